@@ -1,0 +1,64 @@
+// Rigid bodies (platens, punches, die walls): analytic signed-distance contactors driven by a
+// prescribed displacement history, piecewise linear in load time (MOOSE-style rigid tools).
+//
+// A body is a flat face: a reference origin o, a unit normal n pointing to the side where the
+// particles are, and in-plane axes t_k with extents [lo_k, hi_k]. In 2D it is the segment from
+// `-rigid_<name>_segment x0,y0,x1,y1`. The body translates rigidly by u(t).
+#pragma once
+
+#include <Eigen/Core>
+#include <petscsys.h>
+
+#include <string>
+#include <vector>
+
+namespace compax {
+
+template <int dim>
+class RigidBody {
+ public:
+  using Vec = Eigen::Matrix<double, dim, 1>;
+
+  // Reads -rigid_<name>_* options and validates them.
+  PetscErrorCode setFromOptions(MPI_Comm comm, const std::string &name);
+
+  const std::string &name() const { return name_; }
+  const Vec &normal() const { return n_; }
+  // Prescribed displacement at load time t (constant beyond the last time point).
+  Vec displacement(double t) const;
+  // Latest time of the history (the natural end of a run driven by this body).
+  double endTime() const { return times_.back(); }
+  bool moves() const;
+
+  // Signed distance of the current point x from the face at time t: g > 0 on the particles' side.
+  // Returns false when x does not project onto the face (beyond its extents).
+  bool gap(const Vec &x, double t, double &g) const
+  {
+    const Vec d = x - o_ - displacement(t);
+    for (int k = 0; k < dim - 1; ++k) {
+      const double s = d.dot(axes_[k]);
+      if (s < lo_[k] - tol_ || s > hi_[k] + tol_) return false;
+    }
+    g = d.dot(n_);
+    return true;
+  }
+  // Coordinate of x along the first in-plane axis (for contact widths).
+  double tangential(const Vec &x, double t) const { return (x - o_ - displacement(t)).dot(axes_[0]); }
+  // Current length (2D) of the face, used to turn forces into stresses.
+  double length() const { return hi_[0] - lo_[0]; }
+
+  // Friction coefficient against particles (0: frictionless, no friction terms assembled).
+  double friction() const { return mu_; }
+
+ private:
+  std::string name_;
+  Vec o_, n_;
+  Vec axes_[dim - 1];
+  double lo_[dim - 1], hi_[dim - 1];
+  double tol_ = 0.0;
+  double mu_ = 0.0;
+  std::vector<double> times_;
+  std::vector<Vec> disp_;
+};
+
+}  // namespace compax

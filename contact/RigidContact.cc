@@ -1,0 +1,170 @@
+#include "contact/RigidContact.hh"
+
+#include <algorithm>
+#include <cmath>
+
+namespace compax {
+
+template <int dim>
+void RigidContact<dim>::setup(const SurfaceMesh *surface, const std::vector<RigidBody<dim>> *bodies,
+                              std::vector<ContactLaw> laws)
+{
+  surf_ = surface;
+  bodies_ = bodies;
+  laws_ = std::move(laws);
+}
+
+template <int dim>
+bool RigidContact<dim>::nearBody(const double *x, int f, int b, double t) const
+{
+  const int nfn = surf_->nfn;
+  const int *fn = &surf_->faceNodes[(size_t)f * nfn];
+  const double margin = surf_->h[f] + laws_[surf_->faceParticle[f]].t;
+  for (int a = 0; a < nfn; ++a) {
+    Vec xa = Eigen::Map<const Vec>(&x[(size_t)fn[a] * dim]);
+    double g;
+    if ((*bodies_)[b].gap(xa, t, g) && g < margin) return true;
+  }
+  return false;
+}
+
+template <int dim>
+PetscErrorCode RigidContact<dim>::evaluate(const double *x, double t, double *R, Mat K,
+                                           Result &res) const
+{
+  const int nfn = surf_->nfn, nqp = surf_->nqp, nb = (int)bodies_->size();
+  PetscFunctionBeginUser;
+  res = Result();
+  res.bodyForce.assign(nb, Vec::Zero());
+  res.bodyPenetration.assign(nb, 0.0);
+  PetscInt idx[3];
+  double Ke[3 * dim * 3 * dim];
+  for (int f = 0; f < surf_->numFaces(); ++f) {
+    const int *fn = &surf_->faceNodes[(size_t)f * nfn];
+    const ContactLaw &law = laws_[surf_->faceParticle[f]];
+    for (int b = 0; b < nb; ++b) {
+      if (!nearBody(x, f, b, t)) continue;
+      const RigidBody<dim> &body = (*bodies_)[b];
+      const Vec &n = body.normal();
+      bool touched = false;
+      std::fill(Ke, Ke + nfn * dim * nfn * dim, 0.0);
+      for (int q = 0; q < nqp; ++q) {
+        const double *N = &surf_->N[(size_t)q * nfn];
+        Vec xq = Vec::Zero();
+        for (int a = 0; a < nfn; ++a) xq += N[a] * Eigen::Map<const Vec>(&x[(size_t)fn[a] * dim]);
+        double g;
+        if (!body.gap(xq, t, g) || g >= 0.0) continue;
+        const double pen = -g, dS = surf_->dS[(size_t)f * nqp + q];
+        double p, dp;
+        if (!law.pressure(pen, p, dp)) {
+          res.admissible = false;
+          continue;
+        }
+        touched = true;
+        res.active++;
+        res.signature = res.signature * 1000003u + (std::uint64_t)((f * nqp + q) * nb + b + 1);
+        res.energy += law.energy(pen) * dS;
+        res.maxPenetrationRatio = std::max(res.maxPenetrationRatio, law.penetrationRatio(pen, surf_->h[f]));
+        res.bodyPenetration[b] = std::max(res.bodyPenetration[b], pen);
+        res.bodyForce[b] += p * dS * n;
+        if (R)
+          for (int a = 0; a < nfn; ++a)
+            for (int i = 0; i < dim; ++i) R[(size_t)fn[a] * dim + i] -= N[a] * p * dS * n(i);
+        if (K)
+          for (int a = 0; a < nfn; ++a)
+            for (int c = 0; c < nfn; ++c)
+              for (int i = 0; i < dim; ++i)
+                for (int j = 0; j < dim; ++j)
+                  Ke[(a * dim + i) * nfn * dim + c * dim + j] += dp * dS * N[a] * N[c] * n(i) * n(j);
+      }
+      if (K && touched) {
+        for (int a = 0; a < nfn; ++a) idx[a] = fn[a];
+        PetscCall(MatSetValuesBlocked(K, nfn, idx, nfn, idx, Ke, ADD_VALUES));
+      }
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+double RigidContact<dim>::stepLimit(const double *x, const double *du, double t, double tau) const
+{
+  const int nfn = surf_->nfn, nqp = surf_->nqp, nb = (int)bodies_->size();
+  double alpha = 1.0;
+  for (int f = 0; f < surf_->numFaces(); ++f) {
+    const ContactLaw &law = laws_[surf_->faceParticle[f]];
+    if (law.type != ContactLawType::Halo) continue;
+    const int *fn = &surf_->faceNodes[(size_t)f * nfn];
+    for (int b = 0; b < nb; ++b) {
+      const RigidBody<dim> &body = (*bodies_)[b];
+      for (int q = 0; q < nqp; ++q) {
+        const double *N = &surf_->N[(size_t)q * nfn];
+        Vec xq = Vec::Zero(), dq = Vec::Zero();
+        for (int a = 0; a < nfn; ++a) {
+          xq += N[a] * Eigen::Map<const Vec>(&x[(size_t)fn[a] * dim]);
+          dq += N[a] * Eigen::Map<const Vec>(&du[(size_t)fn[a] * dim]);
+        }
+        double g;
+        const double dg = dq.dot(body.normal());
+        if (dg >= 0.0 || !body.gap(xq + dq, t, g)) continue;  // opening, or not reaching the face
+        double g0;
+        if (!body.gap(xq, t, g0)) g0 = g - dg;
+        const double pen0 = std::max(-g0, 0.0);
+        const double allowed = pen0 + tau * (law.t - pen0);  // largest penetration we accept
+        if (g >= -allowed) continue;
+        alpha = std::min(alpha, (g0 + allowed) / (-dg));
+      }
+    }
+  }
+  return std::max(alpha, 0.0);
+}
+
+template <int dim>
+void RigidContact<dim>::widths(const double *x, double t, std::vector<double> &width) const
+{
+  const int nfn = surf_->nfn, nb = (int)bodies_->size();
+  width.assign(nb, 0.0);
+  // Sub-segments of a face along which the gap is interpolated linearly between nodes.
+  const int segs = nfn == 2 ? 1 : 2;
+  const int segNodes[2][2] = {{0, nfn == 2 ? 1 : 2}, {2, 1}};
+  for (int f = 0; f < surf_->numFaces(); ++f) {
+    const int *fn = &surf_->faceNodes[(size_t)f * nfn];
+    for (int b = 0; b < nb; ++b) {
+      if (!nearBody(x, f, b, t)) continue;
+      const RigidBody<dim> &body = (*bodies_)[b];
+      for (int s = 0; s < segs; ++s) {
+        Vec xa = Eigen::Map<const Vec>(&x[(size_t)fn[segNodes[s][0]] * dim]);
+        Vec xb = Eigen::Map<const Vec>(&x[(size_t)fn[segNodes[s][1]] * dim]);
+        double ga, gb;
+        if (!body.gap(xa, t, ga) || !body.gap(xb, t, gb)) continue;
+        const double sa = body.tangential(xa, t), sb = body.tangential(xb, t);
+        double frac = 0.0;
+        if (ga < 0 && gb < 0) frac = 1.0;
+        else if (ga < 0) frac = ga / (ga - gb);
+        else if (gb < 0) frac = gb / (gb - ga);
+        width[b] += frac * std::abs(sb - sa);
+      }
+    }
+  }
+}
+
+template <int dim>
+void RigidContact<dim>::nodalPressure(const double *x, double t, std::vector<double> &p) const
+{
+  const int nfn = surf_->nfn, nb = (int)bodies_->size();
+  for (int f = 0; f < surf_->numFaces(); ++f) {
+    const int *fn = &surf_->faceNodes[(size_t)f * nfn];
+    const ContactLaw &law = laws_[surf_->faceParticle[f]];
+    for (int a = 0; a < nfn; ++a)
+      for (int b = 0; b < nb; ++b) {
+        Vec xa = Eigen::Map<const Vec>(&x[(size_t)fn[a] * dim]);
+        double g, pa, dp;
+        if ((*bodies_)[b].gap(xa, t, g) && g < 0.0 && law.pressure(-g, pa, dp))
+          p[fn[a]] = std::max(p[fn[a]], pa);
+      }
+  }
+}
+
+template class RigidContact<2>;
+
+}  // namespace compax

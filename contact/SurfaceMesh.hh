@@ -1,0 +1,21 @@
+// Boundary faces of all particles, with their reference-configuration quadrature data: what the
+// contact component needs of the discretization.
+#pragma once
+
+#include <vector>
+
+namespace compax {
+
+struct SurfaceMesh {
+  int nfn = 2;                    // nodes per face (2D: 2 linear, 3 quadratic [v0 v1 n01])
+  int nqp = 0;                    // Gauss points per face
+  std::vector<int> faceNodes;     // face-major, nfn per face, oriented with the body on the left
+  std::vector<int> faceParticle;  // particle of each face
+  std::vector<double> N;          // nqp x nfn shape values at the Gauss points (same for every face)
+  std::vector<double> dS;         // faces x nqp: Gauss weight times reference length element
+  std::vector<double> h;          // reference size of each face (for penetration ratios)
+
+  int numFaces() const { return static_cast<int>(faceParticle.size()); }
+};
+
+}  // namespace compax

@@ -1,0 +1,448 @@
+#include "meshing/DiscMesher.hh"
+
+#include <gmsh.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "meshing/GmshSession.hh"
+
+namespace compax {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// gmsh element type numbers (fixed by the MSH format).
+constexpr int kGmshTriangle3 = 2;
+constexpr int kGmshTriangle6 = 9;
+
+// Mesh before the final numbering: 2 coordinates per node, nodesPerCell ids per cell.
+struct RawMesh {
+  int nodesPerCell = 3;
+  std::vector<double> X;
+  std::vector<std::int32_t> cells;
+  int numNodes() const { return static_cast<int>(X.size() / 2); }
+  int numCells() const { return static_cast<int>(cells.size()) / nodesPerCell; }
+};
+
+// Geometry of the meshed domain: the quarter disc (sector between +x and +y) or the disc.
+struct Geometry {
+  int surface = -1;
+  std::vector<int> arcs;
+  int lineOnXAxis = -1;  // y = 0 mirror line (quarter only)
+  int lineOnYAxis = -1;  // x = 0 mirror line (quarter only)
+};
+
+Geometry buildGeometry(double R, bool quarter) {
+  namespace geo = gmsh::model::geo;
+  Geometry g;
+  const int centre = geo::addPoint(0, 0, 0);
+  std::vector<int> loop;
+  if (quarter) {
+    const int a = geo::addPoint(R, 0, 0);
+    const int b = geo::addPoint(0, R, 0);
+    g.lineOnXAxis = geo::addLine(centre, a);
+    g.arcs.push_back(geo::addCircleArc(a, centre, b));
+    g.lineOnYAxis = geo::addLine(b, centre);
+    loop = {g.lineOnXAxis, g.arcs[0], g.lineOnYAxis};
+  } else {
+    // Four quarter arcs: gmsh arcs must be smaller than pi.
+    const std::array<int, 4> q = {geo::addPoint(R, 0, 0), geo::addPoint(0, R, 0),
+                                  geo::addPoint(-R, 0, 0), geo::addPoint(0, -R, 0)};
+    for (int i = 0; i < 4; ++i) g.arcs.push_back(geo::addCircleArc(q[i], centre, q[(i + 1) % 4]));
+    loop = g.arcs;
+  }
+  g.surface = geo::addPlaneSurface({geo::addCurveLoop(loop)});
+  geo::synchronize();
+  return g;
+}
+
+void setSizeField(const DiscMeshParams &p, const Geometry &g) {
+  namespace field = gmsh::model::mesh::field;
+  // The Distance field measures the distance to points sampled on the curves; spacing
+  // them at h_surface / 4 keeps the size error near the circle at a few percent.
+  const double arcLength = 0.5 * kPi * p.radius;
+  const double samples = std::min(1e6, std::ceil(arcLength / (0.25 * p.h_surface)) + 1);
+  const int dist = field::add("Distance");
+  field::setNumbers(dist, "CurvesList", std::vector<double>(g.arcs.begin(), g.arcs.end()));
+  field::setNumber(dist, "NumPointsPerCurve", samples);
+  const int thr = field::add("Threshold");
+  field::setNumber(thr, "InField", dist);
+  field::setNumber(thr, "SizeMin", p.h_surface);
+  field::setNumber(thr, "SizeMax", p.h_interior);
+  field::setNumber(thr, "DistMin", 0);
+  field::setNumber(thr, "DistMax", DiscMesher::gradingDistance(p));
+  field::setNumber(thr, "Sigmoid", 0);
+  field::setNumber(thr, "StopAtDistMax", 0);
+  field::setAsBackgroundMesh(thr);
+}
+
+// Marks (flag = value) the nodes classified on curve `curve` or its end points.
+void flagCurveNodes(int curve, const std::vector<int> &tagToLocal, std::vector<char> &flags,
+                    char value) {
+  std::vector<std::size_t> tags;
+  std::vector<double> coords, params;
+  gmsh::model::mesh::getNodes(tags, coords, params, 1, curve, true, false);
+  for (std::size_t t : tags) {
+    if (t < tagToLocal.size() && tagToLocal[t] >= 0) flags[tagToLocal[t]] |= value;
+  }
+}
+
+constexpr char kOnArc = 1, kOnXAxis = 2, kOnYAxis = 4;
+
+// Runs gmsh on the quarter disc (p.symmetric) or the whole disc and extracts the used
+// nodes and the triangles. Exceptions from gmsh propagate to the caller; the session
+// ends (model removed, lock released) before the mesh is post-processed.
+bool meshWithGmsh(const DiscMeshParams &p, RawMesh &raw, std::string &error) {
+  // gmsh meshes the unit disc: its geometric tolerances are absolute (1e-8 by default)
+  // and would break particles measured in metres. Coordinates are scaled back below.
+  DiscMeshParams unit = p;
+  unit.radius = 1.0;
+  unit.h_surface = p.h_surface / p.radius;
+  unit.h_interior = p.h_interior / p.radius;
+  unit.grading_distance = DiscMesher::gradingDistance(p) / p.radius;
+  GmshSession session("compax_disc");
+  gmsh::option::setNumber("Mesh.Algorithm", 6);  // Frontal-Delaunay
+  gmsh::option::setNumber("Mesh.Smoothing", 1);
+  gmsh::option::setNumber("Mesh.MeshSizeMax", unit.h_interior);
+  const Geometry g = buildGeometry(1.0, p.symmetric);
+  setSizeField(unit, g);
+  gmsh::model::mesh::generate(2);
+  if (p.order == 2) gmsh::model::mesh::setOrder(2);
+
+  raw.nodesPerCell = p.order == 2 ? 6 : 3;
+  std::vector<std::size_t> elemTags, elemNodes;
+  gmsh::model::mesh::getElementsByType(p.order == 2 ? kGmshTriangle6 : kGmshTriangle3, elemTags,
+                                       elemNodes, g.surface);
+  std::vector<std::size_t> nodeTags;
+  std::vector<double> coords, params;
+  gmsh::model::mesh::getNodes(nodeTags, coords, params, -1, -1, false, false);
+  if (elemTags.empty() || elemNodes.size() != elemTags.size() * raw.nodesPerCell) {
+    error = "gmsh produced no triangles";
+    return false;
+  }
+  std::size_t maxTag = 0;
+  for (std::size_t t : nodeTags) maxTag = std::max(maxTag, t);
+  std::vector<std::size_t> tagToCoord(maxTag + 1, SIZE_MAX);
+  for (std::size_t i = 0; i < nodeTags.size(); ++i) tagToCoord[nodeTags[i]] = i;
+
+  // Keep only nodes used by triangles (the arc centre of the whole disc is not).
+  std::vector<int> tagToLocal(maxTag + 1, -1);
+  raw.cells.reserve(elemNodes.size());
+  for (std::size_t t : elemNodes) {
+    if (t > maxTag || tagToCoord[t] == SIZE_MAX) {
+      error = "gmsh triangle references an unknown node";
+      return false;
+    }
+    if (tagToLocal[t] < 0) {
+      tagToLocal[t] = raw.numNodes();
+      raw.X.push_back(p.radius * coords[3 * tagToCoord[t]]);
+      raw.X.push_back(p.radius * coords[3 * tagToCoord[t] + 1]);
+    }
+    raw.cells.push_back(tagToLocal[t]);
+  }
+
+  std::vector<char> flags(raw.numNodes(), 0);
+  for (int arc : g.arcs) flagCurveNodes(arc, tagToLocal, flags, kOnArc);
+  if (p.symmetric) {
+    flagCurveNodes(g.lineOnXAxis, tagToLocal, flags, kOnXAxis);
+    flagCurveNodes(g.lineOnYAxis, tagToLocal, flags, kOnYAxis);
+  }
+  // Nodes on the mirror lines must lie exactly on them for the mirrored copies to merge
+  // bitwise. gmsh's line interpolation already gives exact zeros; snapping makes that a
+  // guarantee, and a large offset would reveal a misclassified node.
+  for (int i = 0; i < raw.numNodes(); ++i) {
+    for (int axis = 0; axis < 2; ++axis) {
+      if (!(flags[i] & (axis == 0 ? kOnYAxis : kOnXAxis))) continue;
+      double &c = raw.X[2 * i + axis];
+      if (std::abs(c) > 1e-12 * p.radius) {
+        error = "node on a mirror line is off the axis";
+        return false;
+      }
+      c = 0.0;
+    }
+  }
+  // Straight edges get their edge node at the exact midpoint; only edges on the circle
+  // keep gmsh's node on the arc.
+  if (p.order == 2) {
+    for (int c = 0; c < raw.numCells(); ++c) {
+      const std::int32_t *n = &raw.cells[6 * c];
+      for (int e = 0; e < 3; ++e) {
+        const int a = n[e], b = n[(e + 1) % 3], m = n[3 + e];
+        if (flags[m] & kOnArc) continue;
+        for (int k = 0; k < 2; ++k) raw.X[2 * m + k] = 0.5 * (raw.X[2 * a + k] + raw.X[2 * b + k]);
+      }
+    }
+  }
+  return true;
+}
+
+// Reverses a cell's orientation (swaps corners 1 and 2 and the edge nodes to match).
+void flipCell(std::int32_t *n, int nodesPerCell) {
+  std::swap(n[1], n[2]);
+  if (nodesPerCell == 6) std::swap(n[3], n[5]);  // n01 <-> n20, n12 stays
+}
+
+// Builds the whole disc from the quarter mesh by reflections about x = 0 and y = 0.
+// A node on a mirror line is its own image, so it is created once and shared by the
+// copies on both sides; zeros are never negated, so no -0.0 appears.
+RawMesh mirrorQuarter(const RawMesh &q) {
+  // Quadrants counter-clockwise: (+,+), (-,+), (-,-), (+,-).
+  static const int sx[4] = {1, -1, -1, 1}, sy[4] = {1, 1, -1, -1};
+  auto quadrantOf = [](int x, int y) { return y > 0 ? (x > 0 ? 0 : 1) : (x < 0 ? 2 : 3); };
+  RawMesh full;
+  full.nodesPerCell = q.nodesPerCell;
+  std::vector<std::int32_t> image(4 * q.numNodes(), -1);
+  auto imageOf = [&](int node, int quadrant) {
+    const double x = q.X[2 * node], y = q.X[2 * node + 1];
+    const int fx = x == 0.0 ? 1 : sx[quadrant], fy = y == 0.0 ? 1 : sy[quadrant];
+    std::int32_t &id = image[4 * node + quadrantOf(fx, fy)];
+    if (id < 0) {
+      id = full.numNodes();
+      full.X.push_back(fx < 0 ? -x : x);
+      full.X.push_back(fy < 0 ? -y : y);
+    }
+    return id;
+  };
+  const int npc = q.nodesPerCell;
+  for (int k = 0; k < 4; ++k) {
+    for (int c = 0; c < q.numCells(); ++c) {
+      std::int32_t n[6];
+      for (int j = 0; j < npc; ++j) n[j] = imageOf(q.cells[npc * c + j], k);
+      if (sx[k] * sy[k] < 0) flipCell(n, npc);  // one reflection reverses orientation
+      full.cells.insert(full.cells.end(), n, n + npc);
+    }
+  }
+  return full;
+}
+
+double signedArea(const std::vector<double> &X, const std::int32_t *n) {
+  const double ax = X[2 * n[1]] - X[2 * n[0]], ay = X[2 * n[1] + 1] - X[2 * n[0] + 1];
+  const double bx = X[2 * n[2]] - X[2 * n[0]], by = X[2 * n[2] + 1] - X[2 * n[0] + 1];
+  return 0.5 * (ax * by - ay * bx);
+}
+
+// Orients the cells, numbers corners before edge nodes and extracts the boundary loop.
+bool assemble(RawMesh raw, const DiscMeshParams &p, TemplateMesh &out, std::string &error) {
+  const int npc = raw.nodesPerCell;
+  for (int c = 0; c < raw.numCells(); ++c) {
+    std::int32_t *n = &raw.cells[npc * c];
+    const double a = signedArea(raw.X, n);
+    if (!(std::abs(a) > 1e-14 * p.radius * p.radius)) {
+      error = "degenerate triangle in the mesh";
+      return false;
+    }
+    if (a < 0) flipCell(n, npc);
+  }
+
+  // Renumber: corners in order of first use, then edge nodes in order of first use.
+  std::vector<std::int32_t> newId(raw.numNodes(), -1);
+  int next = 0;
+  for (int pass = 0; pass < (npc == 6 ? 2 : 1); ++pass) {
+    for (int c = 0; c < raw.numCells(); ++c) {
+      for (int j = pass * 3; j < pass * 3 + 3; ++j) {
+        std::int32_t &id = newId[raw.cells[npc * c + j]];
+        if (id < 0) id = next++;
+      }
+    }
+    if (pass == 0) out.numVertices = next;
+  }
+  for (int c = 0; c < raw.numCells() && npc == 6; ++c) {
+    for (int j = 0; j < 6; ++j) {
+      if ((newId[raw.cells[npc * c + j]] < out.numVertices) != (j < 3)) {
+        error = "a node is used both as a corner and as an edge node";
+        return false;
+      }
+    }
+  }
+  out.dim = 2;
+  out.order = p.order;
+  out.nodesPerCell = npc;
+  out.nodesPerFace = npc == 6 ? 3 : 2;
+  out.X.assign(2 * static_cast<std::size_t>(next), 0.0);
+  for (int i = 0; i < raw.numNodes(); ++i) {
+    if (newId[i] < 0) continue;
+    out.X[2 * newId[i]] = raw.X[2 * i];
+    out.X[2 * newId[i] + 1] = raw.X[2 * i + 1];
+  }
+  out.cells.resize(raw.cells.size());
+  for (std::size_t i = 0; i < raw.cells.size(); ++i) out.cells[i] = newId[raw.cells[i]];
+
+  // Two nodes at the same place would split the body: refuse rather than hand it out.
+  std::vector<std::pair<double, double>> pts(next);
+  for (int i = 0; i < next; ++i) pts[i] = {out.X[2 * i], out.X[2 * i + 1]};
+  std::sort(pts.begin(), pts.end());
+  if (std::adjacent_find(pts.begin(), pts.end()) != pts.end()) {
+    error = "duplicate nodes in the mesh";
+    return false;
+  }
+
+  // Boundary edges are the edges of exactly one cell; taken from that cell they run
+  // counter-clockwise with the body on the left.
+  struct Edge {
+    std::int32_t lo, hi, cell, local;
+  };
+  std::vector<Edge> edges;
+  edges.reserve(3 * out.numCells());
+  for (int c = 0; c < out.numCells(); ++c) {
+    const std::int32_t *n = &out.cells[npc * c];
+    for (int e = 0; e < 3; ++e) {
+      const std::int32_t a = n[e], b = n[(e + 1) % 3];
+      edges.push_back({std::min(a, b), std::max(a, b), c, e});
+    }
+  }
+  std::sort(edges.begin(), edges.end(), [](const Edge &a, const Edge &b) {
+    return std::tie(a.lo, a.hi, a.cell) < std::tie(b.lo, b.hi, b.cell);
+  });
+  std::vector<std::int32_t> faceFrom(out.numVertices, -1);  // start vertex -> face
+  std::vector<std::int32_t> faces;
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi) ++j;
+    if (j - i > 2) {
+      error = "an edge is shared by more than two cells";
+      return false;
+    }
+    if (j - i == 1) {
+      const std::int32_t *n = &out.cells[npc * edges[i].cell];
+      const int e = edges[i].local;
+      if (faceFrom[n[e]] >= 0) {
+        error = "the boundary is not a simple closed curve";
+        return false;
+      }
+      faceFrom[n[e]] = static_cast<std::int32_t>(faces.size() / out.nodesPerFace);
+      faces.push_back(n[e]);
+      faces.push_back(n[(e + 1) % 3]);
+      if (npc == 6) faces.push_back(n[3 + e]);
+    }
+    i = j;
+  }
+
+  // Order the faces as one loop starting at the node of smallest polar angle in
+  // [0, 2 pi), i.e. (R, 0): a reproducible, easily described start.
+  const int nf = static_cast<int>(faces.size()) / out.nodesPerFace;
+  if (nf == 0) {
+    error = "the mesh has no boundary";
+    return false;
+  }
+  auto angle = [&](std::int32_t v) {
+    const double t = std::atan2(out.X[2 * v + 1], out.X[2 * v]);
+    return t < 0 ? t + 2 * kPi : t;
+  };
+  int start = 0;
+  for (int f = 1; f < nf; ++f) {
+    if (angle(faces[f * out.nodesPerFace]) < angle(faces[start * out.nodesPerFace])) start = f;
+  }
+  out.faces.clear();
+  out.faces.reserve(faces.size());
+  int f = start;
+  for (int k = 0; k < nf; ++k) {
+    out.faces.insert(out.faces.end(), faces.begin() + f * out.nodesPerFace,
+                     faces.begin() + (f + 1) * out.nodesPerFace);
+    const std::int32_t endVertex = faces[f * out.nodesPerFace + 1];
+    f = faceFrom[endVertex];
+    if (f < 0 || (f == start) != (k == nf - 1)) {
+      error = "the boundary edges do not form one closed loop";
+      return false;
+    }
+  }
+  return true;
+}
+
+// The parameter set with the default grading distance resolved, as a cache key.
+using CacheKey = std::tuple<double, double, double, double, int, bool>;
+
+CacheKey keyOf(const DiscMeshParams &p) {
+  return {p.radius, p.h_surface, p.h_interior, DiscMesher::gradingDistance(p),
+          p.order,  p.symmetric};
+}
+
+}  // namespace
+
+double DiscMesher::gradingDistance(const DiscMeshParams &p) {
+  return p.grading_distance > 0 ? p.grading_distance : 0.5 * p.radius;
+}
+
+std::string DiscMesher::validate(const DiscMeshParams &p) {
+  std::ostringstream msg;
+  if (!(std::isfinite(p.radius) && p.radius > 0)) {
+    msg << "disc mesh: radius must be a finite positive number (got " << p.radius << ")";
+  } else if (!(std::isfinite(p.h_surface) && p.h_surface > 0)) {
+    msg << "disc mesh: h_surface must be a finite positive number (got " << p.h_surface << ")";
+  } else if (!(std::isfinite(p.h_interior) && p.h_interior >= p.h_surface)) {
+    msg << "disc mesh: h_interior must be finite and >= h_surface (got h_interior = "
+        << p.h_interior << ", h_surface = " << p.h_surface << ")";
+  } else if (p.h_surface > p.radius) {
+    // Coarser than this leaves fewer than ~6 edges around the circle: not a disc.
+    msg << "disc mesh: h_surface must not exceed the radius (got h_surface = " << p.h_surface
+        << ", radius = " << p.radius << ")";
+  } else if (std::isnan(p.grading_distance) || std::isinf(p.grading_distance)) {
+    msg << "disc mesh: grading_distance must be finite (<= 0 selects 0.5 * radius)";
+  } else if (p.order != 1 && p.order != 2) {
+    msg << "disc mesh: order must be 1 or 2 (got " << p.order << ")";
+  }
+  return msg.str();
+}
+
+bool DiscMesher::build(const DiscMeshParams &p, TemplateMesh &out, std::string &error) {
+  out = TemplateMesh();
+  error = validate(p);
+  if (!error.empty()) return false;
+  RawMesh raw;
+  try {
+    if (!meshWithGmsh(p, raw, error)) {
+      error = "disc mesh: " + error;
+      return false;
+    }
+  } catch (const std::exception &e) {
+    error = std::string("disc mesh: gmsh failed: ") + e.what();
+    return false;
+  } catch (const std::string &e) {
+    error = "disc mesh: gmsh failed: " + e;
+    return false;
+  } catch (...) {
+    error = "disc mesh: gmsh failed with an unknown exception";
+    return false;
+  }
+  if (p.symmetric) raw = mirrorQuarter(raw);
+  if (!assemble(std::move(raw), p, out, error)) {
+    error = "disc mesh: " + error;
+    out = TemplateMesh();
+    return false;
+  }
+  return true;
+}
+
+const TemplateMesh &DiscMesher::get(const DiscMeshParams &p, std::string &error) {
+  static std::mutex cacheMutex;
+  // std::map never moves its elements, so the returned references stay valid.
+  static std::map<CacheKey, TemplateMesh> cache;
+  static const TemplateMesh empty;
+  error = validate(p);
+  if (!error.empty()) return empty;
+  std::lock_guard<std::mutex> lock(cacheMutex);
+  const CacheKey key = keyOf(p);
+  auto it = cache.find(key);
+  if (it != cache.end()) return it->second;
+  TemplateMesh mesh;
+  if (!build(p, mesh, error)) return empty;
+  return cache.emplace(key, std::move(mesh)).first->second;
+}
+
+const TemplateMesh &DiscMesher::get(const DiscMeshParams &p) {
+  std::string ignored;
+  return get(p, ignored);
+}
+
+}  // namespace compax

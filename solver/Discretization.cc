@@ -1,0 +1,270 @@
+#include "solver/Discretization.hh"
+
+#include <petsctime.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include "meshing/DiscMesher.hh"
+#include "solver/ReferenceElement.hh"
+
+namespace compax {
+
+template <int dim>
+Discretization<dim>::~Discretization()
+{
+  if (dm_) DMDestroy(&dm_);
+}
+
+template <int dim>
+const char *Discretization<dim>::xdmfTopology() const
+{
+  if (dim == 2) return order_ == 1 ? "Triangle" : "Triangle_6";
+  return order_ == 1 ? "Tetrahedron" : "Tetrahedron_10";
+}
+
+template <int dim>
+PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene)
+{
+  PetscMPIInt size;
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  PetscCheck(size == 1, comm, PETSC_ERR_SUP, "compax runs serially for now (got %d MPI ranks)", size);
+  PetscCheck(dim == 2, comm, PETSC_ERR_SUP, "only 2D particles (discs) are implemented");
+  order_ = scene.mesh.order;
+  numParticles_ = static_cast<int>(scene.particles.size());
+  hSurface_ = scene.mesh.h_surface;
+
+  // Identical particles share one template mesh: the mesher caches by parameters.
+  std::vector<const TemplateMesh *> meshes(numParticles_);
+  PetscLogDouble t0, t1;
+  PetscCall(PetscTime(&t0));
+  for (int k = 0; k < numParticles_; ++k) {
+    DiscMeshParams p;
+    p.radius = scene.particles[k].radius;
+    p.h_surface = scene.mesh.h_surface;
+    p.h_interior = scene.mesh.h_interior;
+    p.grading_distance = scene.mesh.grading_distance;
+    p.order = scene.mesh.order;
+    p.symmetric = scene.mesh.symmetric;
+    std::string err;
+    meshes[k] = &DiscMesher::get(p, err);
+    PetscCheck(meshes[k]->numCells() > 0, comm, PETSC_ERR_LIB, "meshing particle %d: %s", k,
+               err.c_str());
+  }
+  PetscCall(PetscTime(&t1));
+  meshingTime_ = t1 - t0;
+  const int ncorner = dim + 1;
+  nen_ = meshes[0]->nodesPerCell;
+
+  // Corner vertices of all particles, particle by particle, then the cell lists for DMPlex.
+  std::vector<int> vOff(numParticles_ + 1, 0), cOff(numParticles_ + 1, 0);
+  for (int k = 0; k < numParticles_; ++k) {
+    vOff[k + 1] = vOff[k] + meshes[k]->numVertices;
+    cOff[k + 1] = cOff[k] + meshes[k]->numCells();
+  }
+  const int nv = vOff.back(), nc = cOff.back();
+  std::vector<PetscReal> vcoords(static_cast<size_t>(nv) * dim);
+  std::vector<PetscInt> cells(static_cast<size_t>(nc) * ncorner);
+  cellParticle_.resize(nc);
+  for (int k = 0; k < numParticles_; ++k) {
+    const TemplateMesh &T = *meshes[k];
+    for (int v = 0; v < T.numVertices; ++v)
+      for (int d = 0; d < dim; ++d)
+        vcoords[(size_t)(vOff[k] + v) * dim + d] = T.X[(size_t)v * dim + d] + scene.particles[k].center[d];
+    for (int c = 0; c < T.numCells(); ++c) {
+      cellParticle_[cOff[k] + c] = k;
+      for (int a = 0; a < ncorner; ++a)
+        cells[(size_t)(cOff[k] + c) * ncorner + a] = vOff[k] + T.cells[(size_t)c * T.nodesPerCell + a];
+    }
+  }
+  PetscCall(DMPlexCreateFromCellListPetsc(comm, dim, nc, nv, ncorner, PETSC_TRUE, cells.data(), dim,
+                                          vcoords.data(), &dm_));
+  PetscCall(PetscObjectSetName((PetscObject)dm_, "particles"));
+
+  PetscInt pStart, pEnd, vStart, vEnd, eStart, eEnd;
+  PetscCall(DMPlexGetChart(dm_, &pStart, &pEnd));
+  PetscCall(DMPlexGetDepthStratum(dm_, 0, &vStart, &vEnd));
+  PetscCall(DMPlexGetDepthStratum(dm_, 1, &eStart, &eEnd));
+  PetscSection sec;
+  PetscCall(PetscSectionCreate(comm, &sec));
+  PetscCall(PetscSectionSetChart(sec, pStart, pEnd));
+  for (PetscInt p = vStart; p < vEnd; ++p) PetscCall(PetscSectionSetDof(sec, p, dim));
+  if (order_ == 2)
+    for (PetscInt p = eStart; p < eEnd; ++p) PetscCall(PetscSectionSetDof(sec, p, dim));
+  PetscCall(PetscSectionSetUp(sec));
+  PetscCall(DMSetLocalSection(dm_, sec));
+  PetscCall(PetscSectionDestroy(&sec));
+  PetscCall(DMGetLocalSection(dm_, &sec));
+
+  auto nodeOf = [&](PetscInt point, PetscInt &node) -> PetscErrorCode {
+    PetscInt off;
+    PetscFunctionBeginUser;
+    PetscCall(PetscSectionGetOffset(sec, point, &off));
+    node = off / dim;
+    PetscFunctionReturn(0);
+  };
+  // The DMPlex edge joining two vertices: where P2 edge nodes and 2D faces live.
+  auto edgeOf = [&](PetscInt va, PetscInt vb, PetscInt &edge) -> PetscErrorCode {
+    const PetscInt pts[2] = {vStart + va, vStart + vb};
+    PetscInt n;
+    const PetscInt *join;
+    PetscFunctionBeginUser;
+    PetscCall(DMPlexGetJoin(dm_, 2, pts, &n, &join));
+    PetscCheck(n == 1, comm, PETSC_ERR_PLIB, "vertices %d and %d share %d edges", (int)va, (int)vb, (int)n);
+    edge = join[0];
+    PetscCall(DMPlexRestoreJoin(dm_, 2, pts, &n, &join));
+    PetscFunctionReturn(0);
+  };
+
+  PetscInt ndofs;
+  PetscCall(PetscSectionGetStorageSize(sec, &ndofs));
+  X_.assign(ndofs, 0.0);
+  nodeParticle_.assign(ndofs / dim, -1);
+  cellNodes_.resize((size_t)nc * nen_);
+  static const int edgeCorners[3][2] = {{0, 1}, {1, 2}, {2, 0}};
+  PetscCall(DMCreateLabel(dm_, "particle"));
+  PetscCall(DMCreateLabel(dm_, "particle_boundary"));
+  for (int k = 0; k < numParticles_; ++k) {
+    const TemplateMesh &T = *meshes[k];
+    for (int c = 0; c < T.numCells(); ++c) {
+      const int gc = cOff[k] + c;
+      const std::int32_t *tn = &T.cells[(size_t)c * nen_];
+      PetscCall(DMSetLabelValue(dm_, "particle", gc, k));
+      for (int a = 0; a < nen_; ++a) {
+        PetscInt node = -1;
+        if (a < ncorner) {
+          PetscCall(nodeOf(vStart + vOff[k] + tn[a], node));
+        } else {
+          PetscInt e = -1;
+          const int *ec = edgeCorners[a - ncorner];
+          PetscCall(edgeOf(vOff[k] + tn[ec[0]], vOff[k] + tn[ec[1]], e));
+          PetscCall(nodeOf(e, node));
+        }
+        cellNodes_[(size_t)gc * nen_ + a] = (int)node;
+        nodeParticle_[node] = k;
+        for (int d = 0; d < dim; ++d)
+          X_[(size_t)node * dim + d] = T.X[(size_t)tn[a] * dim + d] + scene.particles[k].center[d];
+      }
+    }
+    // Boundary faces (edges in 2D), labelled by particle for the contact search.
+    for (int f = 0; f < T.numFaces(); ++f) {
+      const std::int32_t *fn = &T.faces[(size_t)f * T.nodesPerFace];
+      PetscInt e = -1, n0 = -1, n1 = -1;
+      PetscCall(edgeOf(vOff[k] + fn[0], vOff[k] + fn[1], e));
+      PetscCall(DMSetLabelValue(dm_, "particle_boundary", e, k));
+      PetscCall(nodeOf(vStart + vOff[k] + fn[0], n0));
+      PetscCall(nodeOf(vStart + vOff[k] + fn[1], n1));
+      surface_.faceNodes.push_back((int)n0);
+      surface_.faceNodes.push_back((int)n1);
+      if (order_ == 2) {
+        PetscInt nm = -1;
+        PetscCall(nodeOf(e, nm));
+        surface_.faceNodes.push_back((int)nm);
+      }
+      surface_.faceParticle.push_back(k);
+    }
+  }
+  surface_.nfn = order_ == 1 ? 2 : 3;
+  int fq = scene.contact.quadrature > 0 ? scene.contact.quadrature : order_ + 2;
+  if (order_ == 1) computeGeometry<Triangle<3>, Line<2>>(fq);
+  else computeGeometry<Triangle<6>, Line<3>>(fq);
+  for (size_t c = 0; c < wdetJ_.size(); ++c)
+    PetscCheck(wdetJ_[c] > 0.0, comm, PETSC_ERR_PLIB, "cell %d is inverted in the reference mesh",
+               (int)(c / nqp_));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+template <class Cell, class Face>
+void Discretization<dim>::computeGeometry(int faceQuadrature)
+{
+  constexpr int nen = Cell::nen, nfn = Face::nfn;
+  const QuadraturePoint2 *qp;
+  nqp_ = TriangleRule(Cell::order == 1 ? 1 : 2, &qp);
+  const int nc = numCells();
+  gradN_.assign((size_t)nc * nqp_ * nen * dim, 0.0);
+  wdetJ_.assign((size_t)nc * nqp_, 0.0);
+  shapeN_.assign((size_t)nqp_ * nen, 0.0);
+  double N[nen], dN[nen][2];
+  for (int q = 0; q < nqp_; ++q) {
+    Cell::shape(qp[q].xi, N, dN);
+    for (int a = 0; a < nen; ++a) shapeN_[q * nen + a] = N[a];
+  }
+  // HRZ lumping: diagonal of the consistent mass (degree-4 rule, exact for P2 products), scaled
+  // per cell to the cell's volume. Positive for P2, where row sums give zero corner masses.
+  const QuadraturePoint2 *mq;
+  const int nmq = TriangleRule(4, &mq);
+  nodeVolume_.assign(numNodes(), 0.0);
+  using Mat = Eigen::Matrix<double, dim, dim>;
+  for (int c = 0; c < nc; ++c) {
+    const int *cn = &cellNodes_[(size_t)c * nen];
+    auto jacobian = [&](const double *xi, double *Nq, double (*dNq)[2], Mat &J) {
+      Cell::shape(xi, Nq, dNq);
+      J.setZero();
+      for (int a = 0; a < nen; ++a)
+        for (int i = 0; i < dim; ++i)
+          for (int j = 0; j < dim; ++j) J(i, j) += X_[(size_t)cn[a] * dim + i] * dNq[a][j];
+    };
+    for (int q = 0; q < nqp_; ++q) {
+      Mat J;
+      jacobian(qp[q].xi, N, dN, J);
+      const double det = J.determinant();
+      const Mat Jinv = J.inverse();
+      wdetJ_[(size_t)c * nqp_ + q] = qp[q].w * det;
+      double *G = &gradN_[((size_t)c * nqp_ + q) * nen * dim];
+      for (int a = 0; a < nen; ++a)
+        for (int j = 0; j < dim; ++j) {
+          double s = 0.0;
+          for (int i = 0; i < dim; ++i) s += dN[a][i] * Jinv(i, j);
+          G[a * dim + j] = s;
+        }
+    }
+    double diag[nen] = {}, vol = 0.0, dsum = 0.0;
+    for (int q = 0; q < nmq; ++q) {
+      Mat J;
+      jacobian(mq[q].xi, N, dN, J);
+      const double w = mq[q].w * J.determinant();
+      vol += w;
+      for (int a = 0; a < nen; ++a) diag[a] += N[a] * N[a] * w;
+    }
+    for (int a = 0; a < nen; ++a) dsum += diag[a];
+    for (int a = 0; a < nen; ++a) nodeVolume_[cn[a]] += vol * diag[a] / dsum;
+  }
+
+  const double *gx, *gw;
+  surface_.nqp = GaussLegendre(faceQuadrature, &gx, &gw);
+  const int nf = surface_.numFaces();
+  surface_.N.assign((size_t)surface_.nqp * nfn, 0.0);
+  surface_.dS.assign((size_t)nf * surface_.nqp, 0.0);
+  surface_.h.assign(nf, 0.0);
+  double Nf[nfn], dNf[nfn];
+  for (int q = 0; q < surface_.nqp; ++q) {
+    Face::shape(gx[q], Nf, dNf);
+    for (int a = 0; a < nfn; ++a) surface_.N[q * nfn + a] = Nf[a];
+  }
+  for (int f = 0; f < nf; ++f) {
+    const int *fn = &surface_.faceNodes[(size_t)f * nfn];
+    for (int q = 0; q < surface_.nqp; ++q) {
+      Face::shape(gx[q], Nf, dNf);
+      double t[dim] = {};
+      for (int a = 0; a < nfn; ++a)
+        for (int d = 0; d < dim; ++d) t[d] += dNf[a] * X_[(size_t)fn[a] * dim + d];
+      double len = 0.0;
+      for (int d = 0; d < dim; ++d) len += t[d] * t[d];
+      surface_.dS[(size_t)f * surface_.nqp + q] = gw[q] * std::sqrt(len);
+    }
+    double h2 = 0.0;
+    for (int d = 0; d < dim; ++d) {
+      const double dx = X_[(size_t)fn[1] * dim + d] - X_[(size_t)fn[0] * dim + d];
+      h2 += dx * dx;
+    }
+    surface_.h[f] = std::sqrt(h2);
+  }
+}
+
+template class Discretization<2>;
+
+}  // namespace compax

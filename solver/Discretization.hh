@@ -1,0 +1,64 @@
+// All particles in one PETSc DMPlex: topology, labels, the displacement section, and the
+// per-cell tables the custom element loops use (node lists and reference-configuration shape
+// gradients at the quadrature points, computed once: the formulation is total Lagrangian).
+#pragma once
+
+#include <petscdmplex.h>
+
+#include <string>
+#include <vector>
+
+#include "contact/SurfaceMesh.hh"
+#include "solver/Scene.hh"
+
+namespace compax {
+
+template <int dim>
+class Discretization {
+ public:
+  Discretization() = default;
+  ~Discretization();
+  Discretization(const Discretization &) = delete;
+  Discretization &operator=(const Discretization &) = delete;
+
+  // Meshes each distinct particle once (gmsh), replicates, and builds the DMPlex.
+  PetscErrorCode create(MPI_Comm comm, const Scene &scene);
+
+  DM dm() const { return dm_; }
+  int order() const { return order_; }
+  int nodesPerCell() const { return nen_; }
+  int quadraturePoints() const { return nqp_; }
+  int numNodes() const { return static_cast<int>(X_.size()) / dim; }
+  int numCells() const { return static_cast<int>(cellParticle_.size()); }
+  int numParticles() const { return numParticles_; }
+  int numDofs() const { return numNodes() * dim; }
+
+  const std::vector<double> &X() const { return X_; }                 // node reference coordinates
+  const std::vector<int> &cellNodes() const { return cellNodes_; }    // nen per cell (gmsh order)
+  const std::vector<int> &cellParticle() const { return cellParticle_; }
+  const std::vector<int> &nodeParticle() const { return nodeParticle_; }
+  // Reference shape gradients: cells x nqp x nen x dim; weights: cells x nqp (w·det J).
+  const std::vector<double> &gradN() const { return gradN_; }
+  const std::vector<double> &wdetJ() const { return wdetJ_; }
+  const std::vector<double> &shapeN() const { return shapeN_; }       // nqp x nen
+  // Positive (HRZ) lumping of the volume onto nodes: the weights of nodal masses and springs.
+  const std::vector<double> &nodeVolume() const { return nodeVolume_; }
+  const SurfaceMesh &surface() const { return surface_; }
+  double hSurface() const { return hSurface_; }
+  double meshingTime() const { return meshingTime_; }  // seconds spent in gmsh
+  // XDMF topology name of the cells ("Triangle", "Triangle_6").
+  const char *xdmfTopology() const;
+
+ private:
+  template <class Cell, class Face>
+  void computeGeometry(int faceQuadrature);
+
+  DM dm_ = nullptr;
+  int order_ = 1, nen_ = 3, nqp_ = 1, numParticles_ = 0;
+  double hSurface_ = 0.0, meshingTime_ = 0.0;
+  std::vector<double> X_, gradN_, wdetJ_, shapeN_, nodeVolume_;
+  std::vector<int> cellNodes_, cellParticle_, nodeParticle_;
+  SurfaceMesh surface_;
+};
+
+}  // namespace compax

@@ -1,0 +1,283 @@
+#include "solver/Model.hh"
+
+#include <petsctime.h>
+
+#include <algorithm>
+#include <set>
+
+#include "materials/MaterialRegistry.hh"
+
+namespace compax {
+
+namespace {
+PetscLogEvent evAssembly = 0, evContact = 0;
+PetscErrorCode RegisterEvents()
+{
+  static bool done = false;
+  PetscClassId id;
+  PetscFunctionBeginUser;
+  if (done) PetscFunctionReturn(0);
+  PetscCall(PetscClassIdRegister("compax", &id));
+  PetscCall(PetscLogEventRegister("cxAssembly", id, &evAssembly));
+  PetscCall(PetscLogEventRegister("cxContact", id, &evContact));
+  done = true;
+  PetscFunctionReturn(0);
+}
+}  // namespace
+
+template <int dim>
+Model<dim>::~Model()
+{
+  if (Un_) VecDestroy(&Un_);
+}
+
+template <int dim>
+PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
+{
+  PetscFunctionBeginUser;
+  PetscCall(RegisterEvents());
+  kin_ = scene.load.kinematics;
+  // Every defined material is created (and so validated), used or not.
+  materials_.clear();
+  for (const std::string &name : scene.materials) {
+    std::unique_ptr<Material<dim>> m;
+    PetscCall(CreateMaterial<dim>(comm, name, m));
+    materials_.push_back(std::move(m));
+  }
+  particleMaterial_.clear();
+  for (const ParticleDesc &p : scene.particles) {
+    const auto it = std::find(scene.materials.begin(), scene.materials.end(), p.material);
+    particleMaterial_.push_back((int)(it - scene.materials.begin()));
+  }
+  bodies_.assign(scene.rigidBodies.size(), RigidBody<dim>());
+  for (size_t b = 0; b < bodies_.size(); ++b)
+    PetscCall(bodies_[b].setFromOptions(comm, scene.rigidBodies[b]));
+
+  PetscCall(disc_.create(comm, scene));
+  const int nc = disc_.numCells(), nqp = disc_.quadraturePoints();
+  cellMaterial_.resize(nc);
+  points_.histOffset.resize(nc);
+  points_.histSize.resize(nc);
+  size_t off = 0;
+  for (int c = 0; c < nc; ++c) {
+    cellMaterial_[c] = materials_[particleMaterial_[disc_.cellParticle()[c]]].get();
+    points_.histOffset[c] = (int)off;
+    points_.histSize[c] = cellMaterial_[c]->historySize();
+    off += (size_t)nqp * points_.histSize[c];
+  }
+  points_.histOld.assign(off, 0.0);
+  for (int c = 0; c < nc; ++c)
+    for (int q = 0; q < nqp && points_.histSize[c]; ++q)
+      cellMaterial_[c]->initHistory(&points_.histOld[points_.histOffset[c] + (size_t)q * points_.histSize[c]]);
+  points_.histNew = points_.histOld;
+  points_.stress.assign((size_t)nc * nqp * 6, 0.0);
+  points_.yielded.assign((size_t)nc * nqp, 0);
+
+  // Contact laws: k proportional to the particle's Young's modulus, halo a fraction of the
+  // surface element size (the paper's stable settings).
+  std::vector<ContactLaw> laws(scene.particles.size());
+  for (size_t k = 0; k < laws.size(); ++k) {
+    laws[k].type = scene.contact.law;
+    laws[k].k = scene.contact.penalty * materials_[particleMaterial_[k]]->youngsModulus();
+    laws[k].t = scene.contact.halo * scene.mesh.h_surface;
+  }
+  rigid_.setup(&disc_.surface(), &bodies_, laws);
+
+  // Regularisation: a spring from each node to its last accepted position, of stiffness
+  // α·E/L² per unit volume (L the particle diameter). It removes the rigid-body modes of
+  // particles that float or touch at one point; at a converged step it exerts α·E/L²·Δu, so its
+  // effect on equilibrium is of relative order α (checked by a test).
+  regSpring_.assign(disc_.numNodes(), 0.0);
+  for (int n = 0; n < disc_.numNodes(); ++n) {
+    const int k = disc_.nodeParticle()[n];
+    const double L = 2.0 * scene.particles[k].radius;
+    regSpring_[n] = scene.load.regularization * materials_[particleMaterial_[k]]->youngsModulus() /
+                    (L * L) * disc_.nodeVolume()[n];
+  }
+  PetscCall(createVector(&Un_));
+  forceN_.assign(bodies_.size(), BodyVec::Zero());
+  time_ = timeN_ = 0.0;
+  // The initial configuration must be admissible: nothing may start past a halo barrier.
+  PetscCall(currentCoordinates(Un_, x_));
+  typename RigidContact<dim>::Result r;
+  PetscCall(rigid_.evaluate(x_.data(), 0.0, nullptr, nullptr, r));
+  PetscCheck(r.admissible, comm, PETSC_ERR_USER_INPUT,
+             "initial state: a particle penetrates a rigid body by more than the halo thickness "
+             "(move the body or the particle)");
+  contact_ = r;
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode Model<dim>::createVector(Vec *U) const
+{
+  PetscFunctionBeginUser;
+  PetscCall(DMCreateGlobalVector(disc_.dm(), U));
+  PetscCall(VecSetBlockSize(*U, dim));
+  PetscCall(VecZeroEntries(*U));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode Model<dim>::createMatrix(Mat *K) const
+{
+  const int nn = disc_.numNodes(), nen = disc_.nodesPerCell();
+  PetscFunctionBeginUser;
+  // Block sparsity from the cells: contact with rigid bodies adds only diagonal-block terms.
+  std::vector<std::vector<int>> adj(nn);
+  const int *cn = disc_.cellNodes().data();
+  for (int c = 0; c < disc_.numCells(); ++c)
+    for (int a = 0; a < nen; ++a)
+      for (int b = 0; b < nen; ++b) adj[cn[c * nen + a]].push_back(cn[c * nen + b]);
+  std::vector<PetscInt> nnz(nn), onnz(nn, 0);
+  for (int n = 0; n < nn; ++n) {
+    std::sort(adj[n].begin(), adj[n].end());
+    nnz[n] = std::unique(adj[n].begin(), adj[n].end()) - adj[n].begin();
+  }
+  PetscCall(MatCreate(PetscObjectComm((PetscObject)disc_.dm()), K));
+  PetscCall(MatSetSizes(*K, nn * dim, nn * dim, PETSC_DETERMINE, PETSC_DETERMINE));
+  PetscCall(MatSetType(*K, MATAIJ));
+  PetscCall(MatSetBlockSize(*K, dim));
+  PetscCall(MatXAIJSetPreallocation(*K, dim, nnz.data(), onnz.data(), nullptr, nullptr));
+  PetscCall(MatSetOption(*K, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
+  if (symmetricTangent()) {
+    PetscCall(MatSetOption(*K, MAT_SYMMETRIC, PETSC_TRUE));
+    PetscCall(MatSetOption(*K, MAT_SYMMETRY_ETERNAL, PETSC_TRUE));
+  }
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+bool Model<dim>::symmetricTangent() const
+{
+  for (const auto &m : materials_)
+    if (!m->symmetricTangent(kin_)) return false;
+  for (const auto &b : bodies_)
+    if (b.friction() > 0.0) return false;
+  return true;
+}
+
+template <int dim>
+PetscErrorCode Model<dim>::currentCoordinates(Vec U, std::vector<double> &x) const
+{
+  const PetscScalar *u;
+  PetscFunctionBeginUser;
+  const std::vector<double> &X = disc_.X();
+  x.resize(X.size());
+  PetscCall(VecGetArrayRead(U, &u));
+  for (size_t i = 0; i < X.size(); ++i) x[i] = X[i] + u[i];
+  PetscCall(VecRestoreArrayRead(U, &u));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode Model<dim>::evaluate(Vec U, double *R, Mat K)
+{
+  const PetscScalar *u, *un;
+  PetscLogDouble t0, t1, t2;
+  PetscFunctionBeginUser;
+  PetscCall(currentCoordinates(U, x_));
+  if (K) PetscCall(MatZeroEntries(K));
+  PetscCall(VecGetArrayRead(U, &u));
+  PetscCall(PetscTime(&t0));
+  PetscCall(PetscLogEventBegin(evAssembly, 0, 0, 0, 0));
+  if (disc_.nodesPerCell() == 3)
+    PetscCall((AssembleCells<dim, 3>(disc_, cellMaterial_, kin_, u, points_, R, K, cellTotals_)));
+  else
+    PetscCall((AssembleCells<dim, 6>(disc_, cellMaterial_, kin_, u, points_, R, K, cellTotals_)));
+  PetscCall(PetscLogEventEnd(evAssembly, 0, 0, 0, 0));
+  PetscCall(PetscTime(&t1));
+  PetscCall(PetscLogEventBegin(evContact, 0, 0, 0, 0));
+  PetscCall(rigid_.evaluate(x_.data(), time_, R, K, contact_));
+  PetscCall(PetscLogEventEnd(evContact, 0, 0, 0, 0));
+  PetscCall(PetscTime(&t2));
+  assemblyTime += t1 - t0;
+  contactTime += t2 - t1;
+  PetscCall(VecGetArrayRead(Un_, &un));
+  for (int n = 0; n < disc_.numNodes(); ++n)
+    for (int i = 0; i < dim; ++i) {
+      const PetscInt row = n * dim + i;
+      if (R) R[row] += regSpring_[n] * (u[row] - un[row]);
+      if (K && regSpring_[n] > 0.0) PetscCall(MatSetValue(K, row, row, regSpring_[n], ADD_VALUES));
+    }
+  PetscCall(VecRestoreArrayRead(Un_, &un));
+  PetscCall(VecRestoreArrayRead(U, &u));
+  if (K) {
+    PetscCall(MatAssemblyBegin(K, MAT_FINAL_ASSEMBLY));
+    PetscCall(MatAssemblyEnd(K, MAT_FINAL_ASSEMBLY));
+  }
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode Model<dim>::residual(Vec U, Vec R)
+{
+  PetscScalar *r;
+  PetscFunctionBeginUser;
+  PetscCall(VecZeroEntries(R));
+  PetscCall(VecGetArray(R, &r));
+  PetscCall(evaluate(U, r, nullptr));
+  PetscCall(VecRestoreArray(R, &r));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode Model<dim>::jacobian(Vec U, Mat K)
+{
+  PetscFunctionBeginUser;
+  PetscCall(evaluate(U, nullptr, K));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode Model<dim>::stepLimit(Vec U, Vec du, double tau, double &alpha)
+{
+  const PetscScalar *d;
+  PetscFunctionBeginUser;
+  PetscCall(currentCoordinates(U, x_));
+  PetscCall(VecGetArrayRead(du, &d));
+  alpha = rigid_.stepLimit(x_.data(), d, time_, tau);
+  PetscCall(VecRestoreArrayRead(du, &d));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode Model<dim>::commit(Vec U)
+{
+  PetscFunctionBeginUser;
+  // Re-evaluate at the converged state so the trial history, stresses and contact results are
+  // those of U (the last evaluation may have been a line-search trial).
+  PetscCall(evaluate(U, nullptr, nullptr));
+  PetscCheck(contact_.admissible, PETSC_COMM_SELF, PETSC_ERR_PLIB, "committing an inadmissible state");
+  for (size_t b = 0; b < bodies_.size(); ++b) {
+    const BodyVec du = bodies_[b].displacement(time_) - bodies_[b].displacement(timeN_);
+    workN_ += 0.5 * (forceN_[b] + contact_.bodyForce[b]).dot(du);
+    forceN_[b] = contact_.bodyForce[b];
+  }
+  points_.histOld = points_.histNew;
+  strainN_ = cellTotals_.strainEnergy;
+  contactEnergyN_ = contact_.energy;
+  timeN_ = time_;
+  PetscCall(VecCopy(U, Un_));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+double Model<dim>::plasticDissipation() const
+{
+  const int nqp = disc_.quadraturePoints();
+  const double *W = disc_.wdetJ().data();
+  double D = 0.0;
+  for (int c = 0; c < disc_.numCells(); ++c) {
+    const int hs = points_.histSize[c];
+    if (!hs) continue;
+    for (int q = 0; q < nqp; ++q)
+      D += cellMaterial_[c]->dissipatedEnergy(&points_.histOld[points_.histOffset[c] + (size_t)q * hs]) *
+           W[(size_t)c * nqp + q];
+  }
+  return D;
+}
+
+template class Model<2>;
+
+}  // namespace compax

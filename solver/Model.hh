@@ -1,0 +1,89 @@
+// The discrete mechanical system: particles (discretization + materials + point history), rigid
+// bodies and contact. Evaluates the residual R(u; t) = f_int − f_contact + f_reg and its tangent
+// at load time t, and owns the committed/trial state so load steps can be accepted or rolled back.
+#pragma once
+
+#include <petscmat.h>
+
+#include <memory>
+#include <vector>
+
+#include "contact/RigidContact.hh"
+#include "materials/Material.hh"
+#include "solver/CellKernels.hh"
+#include "solver/Discretization.hh"
+#include "solver/Scene.hh"
+
+namespace compax {
+
+template <int dim>
+class Model {
+ public:
+  using BodyVec = typename RigidBody<dim>::Vec;
+
+  PetscErrorCode setup(MPI_Comm comm, const Scene &scene);
+  ~Model();
+
+  // Residual and tangent at the trial time. A state past a halo barrier is flagged (not
+  // admissible): the caller must reject it.
+  PetscErrorCode residual(Vec U, Vec R);
+  PetscErrorCode jacobian(Vec U, Mat K);
+  PetscErrorCode createMatrix(Mat *K) const;
+  PetscErrorCode createVector(Vec *U) const;
+
+  void setTrialTime(double t) { time_ = t; }
+  double trialTime() const { return time_; }
+  // Accept the trial state (after a converged step at the trial time): history, U_n, work.
+  PetscErrorCode commit(Vec U);
+  Vec committed() const { return Un_; }
+  double committedTime() const { return timeN_; }
+
+  // Largest fraction of the Newton update du (U + α du) that keeps every halo admissible.
+  PetscErrorCode stepLimit(Vec U, Vec du, double tau, double &alpha);
+
+  // Results of the last residual evaluation.
+  const typename RigidContact<dim>::Result &contactResult() const { return contact_; }
+  bool admissible() const { return contact_.admissible; }
+  std::uint64_t activeSignature() const { return contact_.signature; }
+  // Committed quantities for output.
+  const std::vector<BodyVec> &bodyForce() const { return forceN_; }
+  double externalWork() const { return workN_; }
+  double strainEnergy() const { return strainN_; }
+  double contactEnergy() const { return contactEnergyN_; }
+  double plasticDissipation() const;
+  const RigidContact<dim> &contact() const { return rigid_; }
+  const std::vector<RigidBody<dim>> &bodies() const { return bodies_; }
+  const Discretization<dim> &disc() const { return disc_; }
+  const PointStorage &points() const { return points_; }
+  const Material<dim> &cellMaterial(int c) const { return *cellMaterial_[c]; }
+  int materialIndex(int particle) const { return particleMaterial_[particle]; }
+  Kinematics kinematics() const { return kin_; }
+  bool symmetricTangent() const;
+  // Current coordinates x = X + u for an arbitrary displacement vector.
+  PetscErrorCode currentCoordinates(Vec U, std::vector<double> &x) const;
+
+  // Time split (seconds) of the evaluations so far.
+  double assemblyTime = 0.0, contactTime = 0.0;
+
+ private:
+  PetscErrorCode evaluate(Vec U, double *R, Mat K);
+
+  Discretization<dim> disc_;
+  std::vector<std::unique_ptr<Material<dim>>> materials_;
+  std::vector<int> particleMaterial_;
+  std::vector<const Material<dim> *> cellMaterial_;
+  std::vector<RigidBody<dim>> bodies_;
+  RigidContact<dim> rigid_;
+  typename RigidContact<dim>::Result contact_;
+  PointStorage points_;
+  CellTotals cellTotals_;
+  std::vector<double> regSpring_;  // per node: regularising spring stiffness
+  std::vector<double> x_;          // scratch: current coordinates
+  Kinematics kin_ = Kinematics::Finite;
+  Vec Un_ = nullptr;
+  double time_ = 0.0, timeN_ = 0.0;
+  std::vector<BodyVec> forceN_;
+  double workN_ = 0.0, strainN_ = 0.0, contactEnergyN_ = 0.0;
+};
+
+}  // namespace compax

@@ -1,0 +1,207 @@
+#include "solver/QuasiStaticSolver.hh"
+
+#include <petsctime.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace compax {
+
+template <int dim>
+QuasiStaticSolver<dim>::~QuasiStaticSolver()
+{
+  if (snes_) SNESDestroy(&snes_);
+  if (K_) MatDestroy(&K_);
+  if (U_) VecDestroy(&U_);
+  if (dUprev_) VecDestroy(&dUprev_);
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::FormFunction(SNES snes, Vec U, Vec R, void *ctx)
+{
+  auto *self = static_cast<QuasiStaticSolver<dim> *>(ctx);
+  PetscFunctionBeginUser;
+  PetscCall(self->model_->residual(U, R));
+  if (!self->model_->admissible()) PetscCall(SNESSetFunctionDomainError(snes));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::FormJacobian(SNES snes, Vec U, Mat J, Mat P, void *ctx)
+{
+  auto *self = static_cast<QuasiStaticSolver<dim> *>(ctx);
+  PetscFunctionBeginUser;
+  PetscCall(self->model_->jacobian(U, P));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::PreCheck(SNESLineSearch ls, Vec X, Vec Y, PetscBool *changed,
+                                                void *ctx)
+{
+  auto *self = static_cast<QuasiStaticSolver<dim> *>(ctx);
+  double alpha = 1.0;
+  PetscFunctionBeginUser;
+  // PETSc steps X − λY: the displacement update is −Y. Close at most 90% of any remaining halo.
+  PetscCall(VecScale(Y, -1.0));
+  PetscCall(self->model_->stepLimit(X, Y, 0.9, alpha));
+  PetscCall(VecScale(Y, -1.0));
+  *changed = PETSC_FALSE;
+  if (alpha < 1.0) {
+    PetscCall(VecScale(Y, alpha));
+    *changed = PETSC_TRUE;
+  }
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::Converged(SNES snes, PetscInt it, PetscReal xnorm,
+                                                 PetscReal snorm, PetscReal fnorm,
+                                                 SNESConvergedReason *reason, void *ctx)
+{
+  auto *self = static_cast<QuasiStaticSolver<dim> *>(ctx);
+  PetscReal atol, rtol, stol;
+  PetscInt maxit, maxf;
+  PetscFunctionBeginUser;
+  PetscCall(SNESGetTolerances(snes, &atol, &rtol, &stol, &maxit, &maxf));
+  *reason = SNES_CONVERGED_ITERATING;
+  const std::uint64_t sig = self->model_->activeSignature();
+  if (it == 0) self->fnorm0_ = fnorm;
+  if (PetscIsInfOrNanReal(fnorm)) {
+    *reason = SNES_DIVERGED_FNORM_NAN;
+  } else if (fnorm <= atol || fnorm <= rtol * self->fnorm0_) {
+    // At it == 0 there is no previous iterate: accept only an already-balanced prediction.
+    if (it == 0 || sig == self->lastSignature_)
+      *reason = fnorm <= atol ? SNES_CONVERGED_FNORM_ABS : SNES_CONVERGED_FNORM_RELATIVE;
+  }
+  self->lastSignature_ = sig;
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::setup(Model<dim> *model, const LoadSettings &load,
+                                             double forceScale)
+{
+  KSP ksp;
+  PC pc;
+  SNESLineSearch ls;
+  PetscFunctionBeginUser;
+  model_ = model;
+  load_ = load;
+  PetscCall(model_->createMatrix(&K_));
+  PetscCall(model_->createVector(&U_));
+  PetscCall(model_->createVector(&dUprev_));
+  Vec R;
+  PetscCall(model_->createVector(&R));
+  MPI_Comm comm = PetscObjectComm((PetscObject)U_);
+  PetscCall(SNESCreate(comm, &snes_));
+  PetscCall(SNESSetFunction(snes_, R, FormFunction, this));
+  PetscCall(VecDestroy(&R));
+  PetscCall(SNESSetJacobian(snes_, K_, K_, FormJacobian, this));
+  PetscCall(SNESSetType(snes_, SNESNEWTONLS));
+  // Defaults owned by the formulation (any -snes_/-ksp_/-pc_ option overrides them):
+  // absolute force tolerance ~1e-11 of the force scale E·L, relative 1e-9, direct solver.
+  PetscCall(SNESSetTolerances(snes_, 1e-11 * forceScale, 1e-9, 0.0, 25, 100000));
+  PetscCall(SNESGetKSP(snes_, &ksp));
+  PetscCall(KSPSetType(ksp, KSPPREONLY));
+  PetscCall(KSPGetPC(ksp, &pc));
+  // MUMPS, measured on the Hertz disc (bench/solvers.sh): numeric Cholesky 2.1-2.3x faster than
+  // CHOLMOD at 17k-70k dofs on this machine.
+  PetscCall(PCSetType(pc, model_->symmetricTangent() ? PCCHOLESKY : PCLU));
+  PetscCall(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+  PetscCall(SNESGetLineSearch(snes_, &ls));
+  PetscCall(SNESLineSearchSetType(ls, SNESLINESEARCHBT));
+  PetscCall(SNESLineSearchSetPreCheck(ls, PreCheck, this));
+  PetscCall(SNESSetConvergenceTest(snes_, Converged, this, nullptr));
+  PetscCall(SNESSetFromOptions(snes_));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::trySolve(double t, double dt, double dtPrev, bool &ok,
+                                                std::string &why)
+{
+  SNESConvergedReason reason;
+  PetscInt its, lits;
+  PetscFunctionBeginUser;
+  ok = false;
+  model_->setTrialTime(t + dt);
+  // Predictor: extrapolate the last accepted increment (the bodies move at a steady rate, so the
+  // particles in contact move with them). Fall back to the last state if that is not admissible.
+  PetscCall(VecCopy(model_->committed(), U_));
+  if (dtPrev > 0.0) PetscCall(VecAXPY(U_, dt / dtPrev, dUprev_));
+  Vec R;
+  PetscCall(SNESGetFunction(snes_, &R, nullptr, nullptr));
+  PetscCall(model_->residual(U_, R));
+  if (!model_->admissible() && dtPrev > 0.0) {
+    PetscCall(VecCopy(model_->committed(), U_));
+    PetscCall(model_->residual(U_, R));
+  }
+  if (!model_->admissible()) {
+    why = "the rigid-body motion of the step pushes a point past its halo";
+    PetscFunctionReturn(0);
+  }
+  PetscLogDouble t0, t1;
+  const double eval0 = model_->assemblyTime + model_->contactTime;
+  PetscCall(PetscTime(&t0));
+  PetscCall(SNESSolve(snes_, nullptr, U_));
+  PetscCall(PetscTime(&t1));
+  // What SNESSolve spent outside our residual/tangent evaluations is the linear solver's.
+  stats_.solveTime += (t1 - t0) - (model_->assemblyTime + model_->contactTime - eval0);
+  PetscCall(SNESGetConvergedReason(snes_, &reason));
+  PetscCall(SNESGetIterationNumber(snes_, &its));
+  PetscCall(SNESGetLinearSolveIterations(snes_, &lits));
+  stats_.lastNewtonIts = (int)its;
+  stats_.lastLinearIts = (int)lits;
+  stats_.newtonIts += (int)its;
+  stats_.linearIts += (int)lits;
+  ok = reason > 0;
+  if (!ok) why = SNESConvergedReasons[reason];
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::run(const std::function<PetscErrorCode(const SolverStats &)> &accepted)
+{
+  PetscFunctionBeginUser;
+  const double tEnd = load_.t_end;
+  double t = model_->committedTime(), dt = load_.dt, dtPrev = 0.0;
+  PetscCall(VecZeroEntries(dUprev_));
+  while (t < tEnd * (1.0 - 1e-12)) {
+    PetscCheck(stats_.steps < load_.max_steps, PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED,
+               "stopped after -load_max_steps = %d accepted steps at t = %g", load_.max_steps, t);
+    dt = std::min(dt, tEnd - t);
+    bool ok;
+    std::string why;
+    PetscCall(trySolve(t, dt, dtPrev, ok, why));
+    if (!ok) {
+      stats_.cutbacks++;
+      const double next = dt * load_.cutback;
+      if (next < load_.dt_min) {
+        std::ostringstream s;
+        s << "load step at t = " << t << " failed (" << why << ") and the step " << next
+          << " would fall below -load_dt_min = " << load_.dt_min;
+        stats_.stopReason = s.str();
+        SETERRQ(PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED, "%s", stats_.stopReason.c_str());
+      }
+      dt = next;
+      continue;
+    }
+    PetscCall(VecWAXPY(dUprev_, -1.0, model_->committed(), U_));
+    PetscCall(model_->commit(U_));
+    t += dt;
+    dtPrev = dt;
+    stats_.steps++;
+    stats_.lastDt = dt;
+    PetscCall(accepted(stats_));
+    // Grow fast after trivial steps, moderately after easy ones.
+    if (stats_.lastNewtonIts <= load_.easy_its / 2) dt = std::min(dt * load_.grow * load_.grow, load_.dt_max);
+    else if (stats_.lastNewtonIts <= load_.easy_its) dt = std::min(dt * load_.grow, load_.dt_max);
+  }
+  stats_.stopReason = "completed";
+  PetscFunctionReturn(0);
+}
+
+template class QuasiStaticSolver<2>;
+
+}  // namespace compax

@@ -1,0 +1,57 @@
+// Quasi-static Newton (PETSc SNES) over adaptive load steps of the rigid-body motion.
+//
+// Each step moves the rigid bodies to t + Δt, predicts the displacement by extrapolating the last
+// increment, and solves R(u; t + Δt) = 0. Convergence means "residual small AND contact active set
+// unchanged since the previous iterate" (a converged residual with a still-changing active set is a
+// coincidence, not equilibrium). A line-search pre-check shortens any Newton step that would push a
+// point past its halo barrier. Failed steps are rolled back and cut; easy steps grow.
+#pragma once
+
+#include <petscsnes.h>
+
+#include <functional>
+#include <string>
+
+#include "solver/Model.hh"
+
+namespace compax {
+
+struct SolverStats {
+  int steps = 0, newtonIts = 0, linearIts = 0, cutbacks = 0;
+  int lastNewtonIts = 0, lastLinearIts = 0;
+  double lastDt = 0.0;
+  double solveTime = 0.0;  // seconds in linear solves (factorisation + triangular solves)
+  std::string stopReason;
+};
+
+template <int dim>
+class QuasiStaticSolver {
+ public:
+  ~QuasiStaticSolver();
+  PetscErrorCode setup(Model<dim> *model, const LoadSettings &load, double forceScale);
+  // Runs to t_end; calls `accepted` after every accepted step. Returns an error (after the last
+  // accepted step was recorded) if the load step falls below its minimum.
+  PetscErrorCode run(const std::function<PetscErrorCode(const SolverStats &)> &accepted);
+  const SolverStats &stats() const { return stats_; }
+  SNES snes() const { return snes_; }
+  Vec solution() const { return U_; }
+
+ private:
+  static PetscErrorCode FormFunction(SNES, Vec, Vec, void *);
+  static PetscErrorCode FormJacobian(SNES, Vec, Mat, Mat, void *);
+  static PetscErrorCode PreCheck(SNESLineSearch, Vec, Vec, PetscBool *, void *);
+  static PetscErrorCode Converged(SNES, PetscInt, PetscReal, PetscReal, PetscReal,
+                                  SNESConvergedReason *, void *);
+  PetscErrorCode trySolve(double t, double dt, double dtPrev, bool &ok, std::string &why);
+
+  Model<dim> *model_ = nullptr;
+  LoadSettings load_;
+  SNES snes_ = nullptr;
+  Mat K_ = nullptr;
+  Vec U_ = nullptr, dUprev_ = nullptr;
+  SolverStats stats_;
+  std::uint64_t lastSignature_ = 0;
+  double fnorm0_ = 0.0;
+};
+
+}  // namespace compax

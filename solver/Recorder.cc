@@ -1,0 +1,210 @@
+#include "solver/Recorder.hh"
+
+#include <petsctime.h>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "solver/AtomicFileWriter.hh"
+
+namespace compax {
+
+namespace {
+double VonMises(const double *s)
+{
+  const double a = s[0] - s[1], b = s[1] - s[2], c = s[2] - s[0];
+  return std::sqrt(0.5 * (a * a + b * b + c * c) + 3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
+}
+std::string Num(double v)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.10g", v);
+  return buf;
+}
+}  // namespace
+
+template <int dim>
+PetscErrorCode Recorder<dim>::setup(const Scene &scene, const Model<dim> *model)
+{
+  PetscFunctionBeginUser;
+  scene_ = &scene;
+  model_ = model;
+  dir_ = scene.output.dir;
+  PetscCall(MakeDirectories(dir_));
+  columns_ = {"step", "time", "newton_its"};
+  for (const auto &b : model->bodies())
+    for (const char *s : {"_ux", "_uy", "_fx", "_fy", "_contact_width"}) columns_.push_back(b.name() + s);
+  columns_.push_back("max_penetration_ratio");
+  for (const char *s : {"load_dt", "linear_its", "wall_time", "E_strain", "E_contact", "W_ext",
+                        "D_plastic", "yielded_points"})
+    columns_.push_back(s);
+  for (const auto &b : model->bodies()) columns_.push_back(b.name() + "_penetration");
+  csv_.clear();
+  for (size_t i = 0; i < columns_.size(); ++i) csv_ += (i ? "," : "") + columns_[i];
+  csv_ += "\n";
+  PetscCall(PetscTime(&start_));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
+{
+  PetscLogDouble t0, t1;
+  PetscFunctionBeginUser;
+  PetscCall(PetscTime(&t0));
+  const Model<dim> &m = *model_;
+  const double t = m.committedTime();
+  std::vector<double> x;
+  PetscCall(m.currentCoordinates(U, x));
+  std::vector<double> width;
+  m.contact().widths(x.data(), t, width);
+  const auto &cr = m.contactResult();
+  int yielded = 0;
+  for (unsigned char y : m.points().yielded) yielded += y;
+  std::vector<std::string> row = {std::to_string(st.steps), Num(t), std::to_string(st.lastNewtonIts)};
+  for (size_t b = 0; b < m.bodies().size(); ++b) {
+    const auto u = m.bodies()[b].displacement(t);
+    row.push_back(Num(u(0)));
+    row.push_back(Num(u(1)));
+    row.push_back(Num(m.bodyForce()[b](0)));
+    row.push_back(Num(m.bodyForce()[b](1)));
+    row.push_back(Num(width[b]));
+  }
+  row.push_back(Num(cr.maxPenetrationRatio));
+  row.push_back(Num(st.lastDt));
+  row.push_back(std::to_string(st.lastLinearIts));
+  row.push_back(Num(t0 - start_));
+  row.push_back(Num(m.strainEnergy()));
+  row.push_back(Num(m.contactEnergy()));
+  row.push_back(Num(m.externalWork()));
+  row.push_back(Num(m.plasticDissipation()));
+  row.push_back(std::to_string(yielded));
+  for (size_t b = 0; b < m.bodies().size(); ++b) row.push_back(Num(cr.bodyPenetration[b]));
+  for (size_t i = 0; i < row.size(); ++i) csv_ += (i ? "," : "") + row[i];
+  csv_ += "\n";
+  PetscCall(WriteFileAtomically(dir_ + "/history.csv", csv_));
+
+  fieldsWrittenLast_ = false;
+  if (++stepsSinceFields_ >= scene_->output.fields_every || last) {
+    PetscCall(writeFields(U));
+    stepsSinceFields_ = 0;
+    fieldsWrittenLast_ = true;
+  }
+  PetscCall(PetscTime(&t1));
+  outputTime_ += t1 - t0;
+  const double frac = t / scene_->load.t_end, elapsed = t1 - start_;
+  const double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : 0.0;
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD,
+                        "step %4d  t %.5g (%5.1f%%)  dt %.3g  newton %2d  elapsed %.1fs  ETA %.1fs\n",
+                        st.steps, t, 100.0 * frac, st.lastDt, st.lastNewtonIts, elapsed, eta));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode Recorder<dim>::writeFields(Vec U)
+{
+  const Model<dim> &m = *model_;
+  const Discretization<dim> &d = m.disc();
+  const int nn = d.numNodes(), nc = d.numCells(), nqp = d.quadraturePoints(), nen = d.nodesPerCell();
+  const PointStorage &ps = m.points();
+  PetscFunctionBeginUser;
+  if (!fieldsOpen_) {
+    std::vector<std::int64_t> conn(d.cellNodes().begin(), d.cellNodes().end());
+    PetscCall(xdmf_.open(dir_, dim, d.X(), d.xdmfTopology(), nen, conn));
+    fieldsOpen_ = true;
+  }
+  std::vector<double> x;
+  PetscCall(m.currentCoordinates(U, x));
+  // Cell means of the Gauss-point values, then volume-weighted nodal averages of the cell means.
+  OutputField cStress{"stress_cell", 9, std::vector<double>((size_t)nc * 9, 0.0)};
+  OutputField cVm{"von_mises_cell", 1, std::vector<double>(nc, 0.0)};
+  OutputField cEps{"equivalent_plastic_strain_cell", 1, std::vector<double>(nc, 0.0)};
+  OutputField cPart{"particle_id", 1, std::vector<double>(nc)};
+  OutputField cMat{"material_id", 1, std::vector<double>(nc)};
+  std::vector<double> vol(nc, 0.0);
+  const double *W = d.wdetJ().data();
+  static const int map9[9] = {0, 3, 5, 3, 1, 4, 5, 4, 2};
+  for (int c = 0; c < nc; ++c) {
+    const Material<dim> &mat = m.cellMaterial(c);
+    const int hs = ps.histSize[c];
+    for (int q = 0; q < nqp; ++q) {
+      const size_t cq = (size_t)c * nqp + q;
+      const double w = W[cq];
+      const double *s = &ps.stress[cq * 6];
+      for (int k = 0; k < 9; ++k) cStress.data[(size_t)c * 9 + k] += w * s[map9[k]];
+      cVm.data[c] += w * VonMises(s);
+      if (hs) cEps.data[c] += w * mat.equivalentPlasticStrain(&ps.histOld[ps.histOffset[c] + (size_t)q * hs]);
+      vol[c] += w;
+    }
+    for (int k = 0; k < 9; ++k) cStress.data[(size_t)c * 9 + k] /= vol[c];
+    cVm.data[c] /= vol[c];
+    cEps.data[c] /= vol[c];
+    const int p = d.cellParticle()[c];
+    cPart.data[c] = p;
+    cMat.data[c] = m.materialIndex(p);
+  }
+  OutputField nStress{"stress", 9, std::vector<double>((size_t)nn * 9, 0.0)};
+  OutputField nVm{"von_mises", 1, std::vector<double>(nn, 0.0)};
+  OutputField nEps{"equivalent_plastic_strain", 1, std::vector<double>(nn, 0.0)};
+  std::vector<double> nw(nn, 0.0);
+  for (int c = 0; c < nc; ++c)
+    for (int a = 0; a < nen; ++a) {
+      const int n = d.cellNodes()[(size_t)c * nen + a];
+      nw[n] += vol[c];
+      for (int k = 0; k < 9; ++k) nStress.data[(size_t)n * 9 + k] += vol[c] * cStress.data[(size_t)c * 9 + k];
+      nVm.data[n] += vol[c] * cVm.data[c];
+      nEps.data[n] += vol[c] * cEps.data[c];
+    }
+  for (int n = 0; n < nn; ++n) {
+    for (int k = 0; k < 9; ++k) nStress.data[(size_t)n * 9 + k] /= nw[n];
+    nVm.data[n] /= nw[n];
+    nEps.data[n] /= nw[n];
+  }
+  OutputField disp{"displacement", 3, std::vector<double>((size_t)nn * 3, 0.0)};
+  OutputField pres{"contact_pressure", 1, std::vector<double>(nn, 0.0)};
+  for (int n = 0; n < nn; ++n) {
+    for (int i = 0; i < dim; ++i) disp.data[(size_t)n * 3 + i] = x[(size_t)n * dim + i] - d.X()[(size_t)n * dim + i];
+  }
+  m.contact().nodalPressure(x.data(), m.committedTime(), pres.data);
+  PetscCall(xdmf_.writeStep(m.committedTime(), x, {disp, nVm, nStress, pres, nEps},
+                            {cPart, cMat, cVm, cStress, cEps}));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode Recorder<dim>::finish(const SolverStats &st, Vec U,
+                                     const std::map<std::string, double> &timeSplit, double wallTime)
+{
+  PetscFunctionBeginUser;
+  if (st.steps > 0 && !fieldsWrittenLast_) PetscCall(writeFields(U));
+  if (fieldsOpen_) PetscCall(xdmf_.close());
+  const Model<dim> &m = *model_;
+  std::ostringstream j;
+  j << "{\n  \"scene\": \"" << scene_->name << "\",\n";
+  j << "  \"status\": \"" << (st.stopReason == "completed" ? "completed" : "stopped") << "\",\n";
+  std::string reason = st.stopReason;
+  for (char &c : reason)
+    if (c == '"') c = '\'';
+  j << "  \"stop_reason\": \"" << reason << "\",\n";
+  j << "  \"wall_time\": " << Num(wallTime) << ",\n";
+  j << "  \"steps\": " << st.steps << ",\n  \"newton_iterations\": " << st.newtonIts << ",\n";
+  j << "  \"linear_iterations\": " << st.linearIts << ",\n  \"cutbacks\": " << st.cutbacks << ",\n";
+  j << "  \"dofs\": " << m.disc().numDofs() << ",\n  \"nodes\": " << m.disc().numNodes() << ",\n";
+  j << "  \"cells\": " << m.disc().numCells() << ",\n  \"particles\": " << m.disc().numParticles() << ",\n";
+  j << "  \"element_order\": " << m.disc().order() << ",\n";
+  j << "  \"final_time\": " << Num(m.committedTime()) << ",\n";
+  j << "  \"time_split\": {";
+  bool first = true;
+  for (const auto &[k, v] : timeSplit) {
+    j << (first ? "" : ",") << "\n    \"" << k << "\": " << Num(v);
+    first = false;
+  }
+  j << "\n  }\n}\n";
+  PetscCall(WriteFileAtomically(dir_ + "/summary.json", j.str()));
+  PetscFunctionReturn(0);
+}
+
+template class Recorder<2>;
+
+}  // namespace compax

@@ -1,0 +1,44 @@
+// Everything a run writes: one history.csv row and a progress line per accepted step, fields
+// (XDMF/HDF5) every N steps and at the end, summary.json at the end (or at a stop).
+#pragma once
+
+#include <petscsys.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "solver/Model.hh"
+#include "solver/QuasiStaticSolver.hh"
+#include "solver/XdmfWriter.hh"
+
+namespace compax {
+
+template <int dim>
+class Recorder {
+ public:
+  PetscErrorCode setup(const Scene &scene, const Model<dim> *model);
+  // After an accepted step (U: its displacement).
+  PetscErrorCode step(const SolverStats &st, Vec U, bool last);
+  // Summary of the run; timings in seconds.
+  PetscErrorCode finish(const SolverStats &st, Vec U, const std::map<std::string, double> &timeSplit,
+                        double wallTime);
+  double outputTime() const { return outputTime_; }
+  // Column names of history.csv in order (documented in the README).
+  const std::vector<std::string> &columns() const { return columns_; }
+
+ private:
+  PetscErrorCode writeFields(Vec U);
+
+  const Scene *scene_ = nullptr;
+  const Model<dim> *model_ = nullptr;
+  std::string dir_;
+  std::vector<std::string> columns_;
+  std::string csv_;
+  XdmfWriter xdmf_;
+  bool fieldsOpen_ = false, fieldsWrittenLast_ = false;
+  int stepsSinceFields_ = 0;
+  double outputTime_ = 0.0, start_ = 0.0;
+};
+
+}  // namespace compax

@@ -1,0 +1,255 @@
+#include "solver/Scene.hh"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include "solver/Options.hh"
+
+namespace compax {
+
+PetscErrorCode DefinedMaterials(std::vector<std::string> &names)
+{
+  char *all = nullptr;
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsGetAll(nullptr, &all));
+  std::istringstream in(all ? all : "");
+  std::string tok;
+  names.clear();
+  const std::string pre = "-mat_", suf = "_model";
+  while (in >> tok) {
+    if (tok.size() > pre.size() + suf.size() && tok.compare(0, pre.size(), pre) == 0 &&
+        tok.compare(tok.size() - suf.size(), suf.size(), suf) == 0)
+      names.push_back(tok.substr(pre.size(), tok.size() - pre.size() - suf.size()));
+  }
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  PetscCall(PetscFree(all));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Scene::readParticles(MPI_Comm comm)
+{
+  const char *layouts[] = {"list", "rect", "hex"};
+  PetscInt layout = 0, nx = 0, ny = 0;
+  PetscReal radius = 0.0, gap = 0.0;
+  std::vector<double> centers, radii, origin = {0.0, 0.0};
+  std::vector<std::string> mats, pattern;
+  PetscBool hasMats = PETSC_FALSE, hasPattern = PETSC_FALSE, hasCenters = PETSC_FALSE;
+  PetscFunctionBeginUser;
+  PetscOptionsBegin(comm, "particles_", "Particle placement", "scene");
+  PetscCall(PetscOptionsEList("-layout", "How particles are placed", nullptr, layouts, 3,
+                              layouts[layout], &layout, nullptr));
+  PetscCall(OptionsRealArray(PetscOptionsObject, "-centers",
+                             "layout list: particle centres x0,y0,x1,y1,... (mm)", nullptr, centers,
+                             &hasCenters));
+  PetscCall(OptionsRealArray(PetscOptionsObject, "-radii",
+                             "layout list: radius of each particle, or one for all (mm)", nullptr,
+                             radii, nullptr));
+  PetscCall(PetscOptionsInt("-nx", "layout rect/hex: particles per row", nullptr, nx, &nx, nullptr));
+  PetscCall(PetscOptionsInt("-ny", "layout rect/hex: number of rows", nullptr, ny, &ny, nullptr));
+  PetscCall(PetscOptionsReal("-radius", "layout rect/hex: particle radius (mm)", nullptr, radius,
+                             &radius, nullptr));
+  PetscCall(PetscOptionsReal("-gap", "layout rect/hex: surface gap between neighbours (mm)", nullptr,
+                             gap, &gap, nullptr));
+  PetscCall(OptionsRealArray(PetscOptionsObject, "-origin",
+                             "layout rect/hex: lower-left corner of the lattice's bounding box (mm)",
+                             nullptr, origin, nullptr));
+  PetscCall(OptionsStringList(PetscOptionsObject, "-material",
+                              "Material of each particle, or one material for all", nullptr, mats,
+                              &hasMats));
+  PetscCall(OptionsStringList(PetscOptionsObject, "-material_pattern",
+                              "Materials assigned cyclically in particle order", nullptr, pattern,
+                              &hasPattern));
+  PetscOptionsEnd();
+
+  particles.clear();
+  if (layout == 0) {
+    PetscCheck(centers.size() % dim == 0, comm, PETSC_ERR_USER_INPUT,
+               "-particles_centers has %d numbers, not a multiple of %d", (int)centers.size(), dim);
+    const size_t n = centers.size() / dim;
+    PetscCheck(radii.size() == 1 || radii.size() == n || n == 0, comm, PETSC_ERR_USER_INPUT,
+               "-particles_radii has %d values for %d particles (give one, or one per particle)",
+               (int)radii.size(), (int)n);
+    PetscCheck(n == 0 || !radii.empty(), comm, PETSC_ERR_USER_INPUT,
+               "-particles_radii is required with -particles_layout list");
+    for (size_t i = 0; i < n; ++i) {
+      ParticleDesc p;
+      for (int d = 0; d < dim; ++d) p.center[d] = centers[dim * i + d];
+      p.radius = radii.size() == 1 ? radii[0] : radii[i];
+      particles.push_back(p);
+    }
+  } else {
+    PetscCheck(nx >= 0 && ny >= 0, comm, PETSC_ERR_USER_INPUT,
+               "-particles_nx and -particles_ny must be non-negative");
+    PetscCheck(origin.size() == (size_t)dim, comm, PETSC_ERR_USER_INPUT,
+               "-particles_origin needs %d numbers", dim);
+    PetscCheck(gap >= 0.0, comm, PETSC_ERR_USER_INPUT, "-particles_gap = %g must be non-negative",
+               (double)gap);
+    const double pitch = 2 * radius + gap;
+    for (PetscInt j = 0; j < ny; ++j)
+      for (PetscInt i = 0; i < nx; ++i) {
+        ParticleDesc p;
+        p.radius = radius;
+        if (layout == 1) {
+          p.center[0] = origin[0] + radius + i * pitch;
+          p.center[1] = origin[1] + radius + j * pitch;
+        } else {
+          // Hexagonal: odd rows shifted by half a pitch, rows √3/2 pitch apart.
+          p.center[0] = origin[0] + radius + i * pitch + (j % 2 ? 0.5 * pitch : 0.0);
+          p.center[1] = origin[1] + radius + j * pitch * std::sqrt(3.0) / 2;
+        }
+        particles.push_back(p);
+      }
+  }
+  const size_t n = particles.size();
+  PetscCheck(!(hasMats && hasPattern), comm, PETSC_ERR_USER_INPUT,
+             "give either -particles_material or -particles_material_pattern, not both");
+  if (hasPattern) {
+    PetscCheck(!pattern.empty(), comm, PETSC_ERR_USER_INPUT, "-particles_material_pattern is empty");
+    for (size_t i = 0; i < n; ++i) particles[i].material = pattern[i % pattern.size()];
+  } else if (n > 0) {
+    PetscCheck(hasMats && !mats.empty(), comm, PETSC_ERR_USER_INPUT,
+               "-particles_material is required (one material, or one per particle)");
+    PetscCheck(mats.size() == 1 || mats.size() == n, comm, PETSC_ERR_USER_INPUT,
+               "-particles_material has %d names for %d particles (give one, or one per particle)",
+               (int)mats.size(), (int)n);
+    for (size_t i = 0; i < n; ++i) particles[i].material = mats.size() == 1 ? mats[0] : mats[i];
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Scene::checkParticles(MPI_Comm comm) const
+{
+  PetscFunctionBeginUser;
+  PetscCheck(!particles.empty(), comm, PETSC_ERR_USER_INPUT,
+             "the scene has no particles (set -particles_layout with -particles_centers, or "
+             "-particles_nx/-particles_ny)");
+  for (size_t i = 0; i < particles.size(); ++i) {
+    PetscCheck(particles[i].radius > 0.0, comm, PETSC_ERR_USER_INPUT,
+               "particle %d: radius %g must be positive", (int)i, particles[i].radius);
+    PetscCheck(std::find(materials.begin(), materials.end(), particles[i].material) != materials.end(),
+               comm, PETSC_ERR_USER_INPUT,
+               "particle %d: material '%s' is not defined (no -mat_%s_model; defined: %s)", (int)i,
+               particles[i].material.c_str(), particles[i].material.c_str(),
+               Join(materials, ", ").c_str());
+  }
+  // Touching is allowed, overlapping is not: a relative tolerance absorbs the round-off of the
+  // lattice placement.
+  for (size_t i = 0; i < particles.size(); ++i)
+    for (size_t j = i + 1; j < particles.size(); ++j) {
+      double d2 = 0.0;
+      for (int d = 0; d < dim; ++d) {
+        const double dx = particles[i].center[d] - particles[j].center[d];
+        d2 += dx * dx;
+      }
+      const double rsum = particles[i].radius + particles[j].radius;
+      PetscCheck(std::sqrt(d2) >= rsum * (1.0 - 1e-9), comm, PETSC_ERR_USER_INPUT,
+                 "particles %d and %d overlap (centre distance %g < sum of radii %g)", (int)i, (int)j,
+                 std::sqrt(d2), rsum);
+    }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
+{
+  const char *laws[] = {"halo", "linear"};
+  const char *kins[] = {"small", "finite"};
+  PetscInt law = contact.law == ContactLawType::Halo ? 0 : 1;
+  PetscInt kin = load.kinematics == Kinematics::Small ? 0 : 1;
+  PetscInt order = mesh.order;
+  PetscBool sym = mesh.symmetric ? PETSC_TRUE : PETSC_FALSE;
+  char dir[PETSC_MAX_PATH_LEN];
+  PetscFunctionBeginUser;
+  PetscCall(DefinedMaterials(materials));
+  PetscCall(readParticles(comm));
+  double rmin = 0.0;
+  for (const auto &p : particles) rmin = rmin == 0.0 ? p.radius : std::min(rmin, p.radius);
+
+  PetscOptionsBegin(comm, "mesh_", "Particle meshes", "meshing");
+  PetscCall(PetscOptionsReal("-h_surface", "Element size on particle surfaces (mm; 0: R/25)", nullptr,
+                             mesh.h_surface, &mesh.h_surface, nullptr));
+  PetscCall(PetscOptionsReal("-h_interior", "Element size inside particles (mm; 0: R/4)", nullptr,
+                             mesh.h_interior, &mesh.h_interior, nullptr));
+  PetscCall(PetscOptionsReal("-grading_distance",
+                             "Depth over which the size grows from surface to interior (mm; 0: R/2)",
+                             nullptr, mesh.grading_distance, &mesh.grading_distance, nullptr));
+  PetscCall(PetscOptionsInt("-order", "Element order: 1 (linear) or 2 (quadratic)", nullptr, order,
+                            &order, nullptr));
+  PetscCall(PetscOptionsBool("-symmetric", "Mirror-symmetric particle meshes (quarter mirrored)",
+                             nullptr, sym, &sym, nullptr));
+  PetscOptionsEnd();
+  mesh.order = (int)order;
+  mesh.symmetric = sym;
+  if (mesh.h_surface == 0.0) mesh.h_surface = rmin / 25;
+  if (mesh.h_interior == 0.0) mesh.h_interior = std::max(rmin / 4, mesh.h_surface);
+
+  PetscOptionsBegin(comm, "contact_", "Contact", "contact");
+  PetscCall(PetscOptionsEList("-law", "Normal contact law: halo p = k x/(t-x), or linear p = (k/t) x",
+                              nullptr, laws, 2, laws[law], &law, nullptr));
+  PetscCall(PetscOptionsReal("-penalty", "Contact modulus k relative to Young's modulus E", nullptr,
+                             contact.penalty, &contact.penalty, nullptr));
+  PetscCall(PetscOptionsReal("-halo", "Halo thickness t relative to the surface element size",
+                             nullptr, contact.halo, &contact.halo, nullptr));
+  PetscCall(PetscOptionsInt("-quadrature", "Gauss points per surface face (0: order + 2)", nullptr,
+                            contact.quadrature, &contact.quadrature, nullptr));
+  PetscOptionsEnd();
+  contact.law = law == 0 ? ContactLawType::Halo : ContactLawType::Linear;
+
+  PetscOptionsBegin(comm, "", "Load stepping and kinematics", "solver");
+  PetscCall(PetscOptionsEList("-kinematics", "small strain, or finite strain (total Lagrangian)",
+                              nullptr, kins, 2, kins[kin], &kin, nullptr));
+  PetscCall(PetscOptionsReal("-load_t_end", "End of load time (0: last rigid-body history time)",
+                             nullptr, load.t_end, &load.t_end, nullptr));
+  PetscCall(PetscOptionsReal("-load_dt", "First load step (0: t_end/500)", nullptr, load.dt, &load.dt,
+                             nullptr));
+  PetscCall(PetscOptionsReal("-load_dt_min", "Smallest load step before giving up (0: 1e-6 t_end)",
+                             nullptr, load.dt_min, &load.dt_min, nullptr));
+  PetscCall(PetscOptionsReal("-load_dt_max", "Largest load step (0: t_end/10)", nullptr, load.dt_max,
+                             &load.dt_max, nullptr));
+  PetscCall(PetscOptionsReal("-load_grow", "Step growth factor after an easy step", nullptr, load.grow,
+                             &load.grow, nullptr));
+  PetscCall(PetscOptionsReal("-load_cutback", "Step reduction factor after a failed step", nullptr,
+                             load.cutback, &load.cutback, nullptr));
+  PetscCall(PetscOptionsInt("-load_easy_its", "Newton iterations at or below which a step is easy",
+                            nullptr, load.easy_its, &load.easy_its, nullptr));
+  PetscCall(PetscOptionsInt("-load_max_steps", "Largest number of accepted load steps", nullptr,
+                            load.max_steps, &load.max_steps, nullptr));
+  PetscCall(PetscOptionsReal("-solver_regularization",
+                             "Spring to the last accepted state, relative to E/L^2 per unit volume: "
+                             "removes the rigid modes of floating particles",
+                             nullptr, load.regularization, &load.regularization, nullptr));
+  PetscCall(OptionsStringList(PetscOptionsObject, "-rigid_bodies", "Names of the rigid bodies",
+                              nullptr, rigidBodies, nullptr));
+  const std::string defDir = "out/" + name;
+  PetscCall(PetscStrncpy(dir, defDir.c_str(), sizeof(dir)));
+  PetscCall(PetscOptionsString("-output_dir", "Directory for results", nullptr, dir, dir, sizeof(dir),
+                               nullptr));
+  PetscCall(PetscOptionsInt("-output_fields_every", "Write fields every N accepted steps (and the last)",
+                            nullptr, output.fields_every, &output.fields_every, nullptr));
+  PetscOptionsEnd();
+  load.kinematics = kin == 0 ? Kinematics::Small : Kinematics::Finite;
+  output.dir = dir;
+
+  PetscCall(checkParticles(comm));
+  PetscCheck(mesh.order == 1 || mesh.order == 2, comm, PETSC_ERR_USER_INPUT,
+             "-mesh_order = %d must be 1 or 2", mesh.order);
+  PetscCheck(mesh.h_surface > 0.0 && mesh.h_interior >= mesh.h_surface, comm, PETSC_ERR_USER_INPUT,
+             "-mesh_h_surface = %g and -mesh_h_interior = %g: need 0 < h_surface <= h_interior",
+             mesh.h_surface, mesh.h_interior);
+  PetscCheck(contact.penalty > 0.0, comm, PETSC_ERR_USER_INPUT, "-contact_penalty = %g must be positive",
+             contact.penalty);
+  PetscCheck(contact.halo > 0.0, comm, PETSC_ERR_USER_INPUT, "-contact_halo = %g must be positive",
+             contact.halo);
+  PetscCheck(!rigidBodies.empty(), comm, PETSC_ERR_USER_INPUT,
+             "the scene has no rigid bodies (-rigid_bodies): nothing loads the particles");
+  PetscCheck(load.grow >= 1.0 && load.cutback > 0.0 && load.cutback < 1.0, comm, PETSC_ERR_USER_INPUT,
+             "need -load_grow >= 1 and 0 < -load_cutback < 1");
+  PetscCheck(load.regularization >= 0.0, comm, PETSC_ERR_USER_INPUT,
+             "-solver_regularization = %g must be non-negative", load.regularization);
+  PetscCheck(output.fields_every >= 1, comm, PETSC_ERR_USER_INPUT, "-output_fields_every must be >= 1");
+  PetscFunctionReturn(0);
+}
+
+}  // namespace compax

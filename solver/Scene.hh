@@ -1,0 +1,73 @@
+// A scene as plain data, read from the PETSc options database and validated before anything is
+// built: particles and their materials, mesh settings, rigid bodies, contact, solver and output.
+#pragma once
+
+#include <petscsys.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "contact/ContactLaw.hh"
+#include "materials/Material.hh"
+
+namespace compax {
+
+struct ParticleDesc {
+  std::array<double, 3> center{0.0, 0.0, 0.0};
+  double radius = 0.0;
+  std::string material;
+};
+
+struct MeshSettings {
+  double h_surface = 0.0;   // mm, element size on particle surfaces
+  double h_interior = 0.0;  // mm, element size inside
+  double grading_distance = 0.0;
+  int order = 2;
+  bool symmetric = true;
+};
+
+struct ContactSettings {
+  ContactLawType law = ContactLawType::Halo;
+  double penalty = 1.0;  // k / E (E of the softer body in contact)
+  double halo = 0.1;     // t / h_surface
+  int quadrature = 0;    // Gauss points per face (0: order + 2)
+};
+
+struct LoadSettings {
+  Kinematics kinematics = Kinematics::Finite;
+  double t_end = 0.0, dt = 0.0, dt_min = 0.0, dt_max = 0.0;
+  double grow = 1.5, cutback = 0.5;
+  int easy_its = 4, max_steps = 100000;
+  double regularization = 1e-8;
+};
+
+struct OutputSettings {
+  std::string dir;
+  int fields_every = 1;
+};
+
+struct Scene {
+  std::string name;
+  int dim = 2;
+  std::vector<ParticleDesc> particles;
+  std::vector<std::string> materials;  // every material defined in the options database
+  std::vector<std::string> rigidBodies;
+  MeshSettings mesh;
+  ContactSettings contact;
+  LoadSettings load;
+  OutputSettings output;
+
+  // Reads and validates everything except the material parameters and rigid-body details, which
+  // their own components read.
+  PetscErrorCode setFromOptions(MPI_Comm comm);
+
+ private:
+  PetscErrorCode readParticles(MPI_Comm comm);
+  PetscErrorCode checkParticles(MPI_Comm comm) const;
+};
+
+// Names <m> for which -mat_<m>_model is set in the options database.
+PetscErrorCode DefinedMaterials(std::vector<std::string> &names);
+
+}  // namespace compax

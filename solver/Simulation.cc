@@ -1,0 +1,99 @@
+#include "solver/Simulation.hh"
+
+#include <petsctime.h>
+
+#include <algorithm>
+#include <map>
+
+#include "solver/Model.hh"
+#include "solver/Options.hh"
+#include "solver/QuasiStaticSolver.hh"
+#include "solver/Recorder.hh"
+#include "solver/Scene.hh"
+
+namespace compax {
+
+namespace {
+
+template <int dim>
+PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
+{
+  Model<dim> model;
+  QuasiStaticSolver<dim> solver;
+  Recorder<dim> recorder;
+  PetscBool help = PETSC_FALSE;
+  PetscFunctionBeginUser;
+  PetscCall(model.setup(comm, scene));
+  double tEnd = 0.0, E = 0.0, L = 0.0;
+  for (const auto &b : model.bodies()) tEnd = std::max(tEnd, b.endTime());
+  LoadSettings &ld = scene.load;
+  if (ld.t_end <= 0.0) ld.t_end = tEnd;
+  PetscCheck(ld.t_end > 0.0, comm, PETSC_ERR_USER_INPUT,
+             "-load_t_end must be positive (rigid-body histories end at t = 0)");
+  // A small first step: contact starts at a point and its active set must grow, which Newton
+  // handles in few iterations only when the first increment is small.
+  if (ld.dt <= 0.0) ld.dt = ld.t_end / 500;
+  if (ld.dt_max <= 0.0) ld.dt_max = ld.t_end / 10;
+  if (ld.dt_min <= 0.0) ld.dt_min = 1e-6 * ld.t_end;
+  ld.dt = std::min(ld.dt, ld.dt_max);
+  for (int c = 0; c < model.disc().numCells(); ++c) E = std::max(E, model.cellMaterial(c).youngsModulus());
+  for (const auto &p : scene.particles) L = std::max(L, 2 * p.radius);
+  PetscCall(solver.setup(&model, ld, E * L));
+  // Everything has now read its options: whatever is left is misspelt or unknown.
+  PetscCall(CheckUnknownOptions(comm, scene.materials));
+  PetscCall(PetscOptionsHasName(nullptr, nullptr, "-help", &help));
+  if (help) PetscFunctionReturn(0);
+
+  PetscCall(recorder.setup(scene, &model));
+  PetscCall(PetscPrintf(comm, "compax: scene %s: %d particles, %d cells, %d dofs (P%d), output %s\n",
+                        scene.name.c_str(), model.disc().numParticles(), model.disc().numCells(),
+                        model.disc().numDofs(), model.disc().order(), scene.output.dir.c_str()));
+  auto accepted = [&](const SolverStats &st) -> PetscErrorCode {
+    return recorder.step(st, solver.solution(), model.committedTime() >= ld.t_end * (1 - 1e-12));
+  };
+  // A failed run still writes its summary and the fields of its last accepted step.
+  PetscErrorCode ierr = solver.run(accepted);
+  PetscLogDouble end;
+  PetscCall(PetscTime(&end));
+  SolverStats st = solver.stats();
+  if (ierr && st.stopReason.empty()) st.stopReason = "error";
+  const double wall = end - start;
+  std::map<std::string, double> split = {{"meshing", model.disc().meshingTime()},
+                                         {"assembly", model.assemblyTime},
+                                         {"contact", model.contactTime},
+                                         {"linear_solve", st.solveTime},
+                                         {"output", recorder.outputTime()}};
+  double other = wall;
+  for (const auto &kv : split) other -= kv.second;
+  split["other"] = other;
+  PetscCall(recorder.finish(st, model.committed(), split, wall));
+  PetscCall(ierr);
+  PetscCall(PetscPrintf(comm, "compax: done in %.2f s: %d steps, %d Newton iterations\n", wall,
+                        st.steps, st.newtonIts));
+  PetscCall(ReportUnusedOptions(comm));
+  PetscFunctionReturn(0);
+}
+
+}  // namespace
+
+PetscErrorCode RunSimulation(MPI_Comm comm, const std::string &sceneName)
+{
+  PetscLogDouble start;
+  char file[PETSC_MAX_PATH_LEN] = COMPAX_SOURCE_DIR "/inputs/materials.yaml";
+  PetscFunctionBeginUser;
+  PetscCall(PetscTime(&start));
+  PetscOptionsBegin(comm, "", "compax materials table", "compax");
+  PetscCall(PetscOptionsString("-materials_file",
+                               "YAML file of named materials (lowest precedence: scenes and the command "
+                               "line override it)",
+                               nullptr, file, file, sizeof(file), nullptr));
+  PetscOptionsEnd();
+  PetscCall(InsertDefaultsFromYAML(comm, file));
+  Scene scene;
+  scene.name = sceneName;
+  PetscCall(scene.setFromOptions(comm));
+  PetscCall(Run<2>(comm, scene, start));
+  PetscFunctionReturn(0);
+}
+
+}  // namespace compax

@@ -1,0 +1,21 @@
+# Unit tests (GoogleTest): tests/unit/<component>_<name>.cc links compax_<component>.
+file(GLOB UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cc)
+foreach(src ${UNIT_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  string(REGEX REPLACE "_.*" "" component ${name})
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE compax_${component} GTest::gtest)
+  add_test(NAME unit.${name} COMMAND ${name})
+  set_tests_properties(unit.${name} PROPERTIES LABELS "unit"
+    ENVIRONMENT "COMPAX_SOURCE_DIR=${CMAKE_SOURCE_DIR};OMP_NUM_THREADS=1")
+endforeach()
+
+# Integration tests (pytest on Debian's /usr/bin/python3) drive the compax executable.
+set(PYTEST /usr/bin/python3 -m pytest -q -p no:cacheprovider)
+file(GLOB PY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/test_*.py)
+foreach(src ${PY_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_test(NAME integration.${name} COMMAND ${PYTEST} ${src})
+  set_tests_properties(integration.${name} PROPERTIES LABELS "integration"
+    ENVIRONMENT "COMPAX_EXE=$<TARGET_FILE:compax>;COMPAX_SOURCE_DIR=${CMAKE_SOURCE_DIR};OMP_NUM_THREADS=1")
+endforeach()

@@ -1,0 +1,174 @@
+// Unit tests of the material registry: creation from -mat_<name>_* options, the exact error
+// messages users see for bad input, and the -help listing.
+#include "materials/MaterialRegistry.hh"
+
+#include <cstdarg>
+
+#include "PetscTestMain.hh"
+#include "materials/LinearElastic.hh"
+#include "materials/VonMises.hh"
+
+using namespace compax;
+using compax::test::PetscErrorCapture;
+using compax::test::ScopedOptions;
+
+namespace {
+
+// Runs CreateMaterial<dim> with the given options and returns the error message ("" on success).
+template <int dim>
+std::string creationError(const char *options, const std::string &name, std::unique_ptr<Material<dim>> &mat) {
+  ScopedOptions opts(options);
+  PetscErrorCapture capture;
+  const PetscErrorCode ierr = CreateMaterial<dim>(PETSC_COMM_WORLD, name, mat);
+  if (ierr) {
+    EXPECT_EQ(ierr, PETSC_ERR_USER_INPUT) << capture.message();
+  }
+  return ierr ? capture.message() : std::string();
+}
+
+std::string creationError3(const char *options, const std::string &name) {
+  std::unique_ptr<Material<3>> mat;
+  const std::string message = creationError<3>(options, name, mat);
+  EXPECT_EQ(message.empty(), mat != nullptr);
+  return message;
+}
+
+const char *kVonMises =
+    "-mat_x_model von_mises -mat_x_E 70000 -mat_x_nu 0.33 -mat_x_density 2.7e-9 -mat_x_yield_stress 100 "
+    "-mat_x_hardening_modulus 500";
+
+}  // namespace
+
+// Requirement: a complete elastic description creates a LinearElastic with exactly those values,
+// name and model, for dim = 2 and 3.
+TEST(MaterialRegistry, CreatesElastic) {
+  const char *opts = "-mat_steel_model elastic -mat_steel_E 210000 -mat_steel_nu 0.3 -mat_steel_density 7.85e-9";
+  std::unique_ptr<Material<2>> m2;
+  EXPECT_EQ(creationError<2>(opts, "steel", m2), "");
+  ASSERT_NE(dynamic_cast<LinearElastic<2> *>(m2.get()), nullptr);
+  EXPECT_EQ(m2->youngsModulus(), 210000.0);
+  EXPECT_EQ(m2->poissonRatio(), 0.3);
+  EXPECT_EQ(m2->density(), 7.85e-9);
+  EXPECT_EQ(m2->name(), "steel");
+  EXPECT_EQ(m2->model(), "elastic");
+  EXPECT_EQ(m2->historySize(), 0);
+  std::unique_ptr<Material<3>> m3;
+  EXPECT_EQ(creationError<3>(opts, "steel", m3), "");
+  ASSERT_NE(dynamic_cast<LinearElastic<3> *>(m3.get()), nullptr);
+}
+
+// Requirement: a complete von Mises description creates a VonMises with those values.
+TEST(MaterialRegistry, CreatesVonMises) {
+  std::unique_ptr<Material<3>> mat;
+  EXPECT_EQ(creationError<3>(kVonMises, "x", mat), "");
+  const auto *vm = dynamic_cast<VonMises<3> *>(mat.get());
+  ASSERT_NE(vm, nullptr);
+  EXPECT_EQ(vm->initialYieldStress(), 100.0);
+  EXPECT_EQ(vm->hardeningModulus(), 500.0);
+  EXPECT_EQ(vm->model(), "von_mises");
+  EXPECT_EQ(vm->historySize(), 8);
+  std::unique_ptr<Material<2>> m2;
+  EXPECT_EQ(creationError<2>(kVonMises, "x", m2), "");
+  EXPECT_NE(dynamic_cast<VonMises<2> *>(m2.get()), nullptr);
+}
+
+// Requirement: hardening_modulus = 0 (perfect plasticity) is valid.
+TEST(MaterialRegistry, ZeroHardeningAccepted) {
+  EXPECT_EQ(creationError3("-mat_x_model von_mises -mat_x_E 1 -mat_x_nu 0 -mat_x_density 1 -mat_x_yield_stress 1 "
+                           "-mat_x_hardening_modulus 0",
+                           "x"),
+            "");
+}
+
+// Requirement: every required parameter, density included, is reported by name when missing.
+TEST(MaterialRegistry, MissingParametersAreErrors) {
+  EXPECT_EQ(creationError3("-mat_soft_ductile_model von_mises -mat_soft_ductile_nu 0.3 -mat_soft_ductile_density 1 "
+                           "-mat_soft_ductile_yield_stress 1 -mat_soft_ductile_hardening_modulus 1",
+                           "soft_ductile"),
+            "material 'soft_ductile': -mat_soft_ductile_E is required");
+  EXPECT_EQ(creationError3("-mat_x_model elastic -mat_x_E 1 -mat_x_nu 0.3", "x"),
+            "material 'x': -mat_x_density is required");
+  EXPECT_EQ(creationError3("-mat_x_model von_mises -mat_x_E 1 -mat_x_nu 0.3 -mat_x_density 1 -mat_x_yield_stress 1", "x"),
+            "material 'x': -mat_x_hardening_modulus is required");
+  EXPECT_EQ(creationError3("-mat_x_E 1 -mat_x_nu 0.3 -mat_x_density 1", "x"),
+            "material 'x': -mat_x_model is required (known: elastic, von_mises)");
+  // Options of another material do not count.
+  EXPECT_EQ(creationError3("-mat_y_model elastic -mat_y_E 1 -mat_y_nu 0.3 -mat_y_density 1", "x"),
+            "material 'x': -mat_x_model is required (known: elastic, von_mises)");
+}
+
+// Requirement: out-of-range values are rejected with the value and the admissible range.
+TEST(MaterialRegistry, OutOfRangeValuesAreErrors) {
+  EXPECT_EQ(creationError3("-mat_x_model elastic -mat_x_E 1 -mat_x_nu 0.5 -mat_x_density 1", "x"),
+            "material 'x': -mat_x_nu = 0.5 must be in (-1, 0.5)");
+  EXPECT_EQ(creationError3("-mat_x_model elastic -mat_x_E 1 -mat_x_nu -1 -mat_x_density 1", "x"),
+            "material 'x': -mat_x_nu = -1 must be in (-1, 0.5)");
+  EXPECT_EQ(creationError3("-mat_x_model elastic -mat_x_E 0 -mat_x_nu 0.3 -mat_x_density 1", "x"),
+            "material 'x': -mat_x_E = 0 must be positive");
+  EXPECT_EQ(creationError3("-mat_x_model elastic -mat_x_E 1 -mat_x_nu 0.3 -mat_x_density -2", "x"),
+            "material 'x': -mat_x_density = -2 must be positive");
+  EXPECT_EQ(creationError3("-mat_x_model von_mises -mat_x_E 1 -mat_x_nu 0.3 -mat_x_density 1 -mat_x_yield_stress -1 "
+                           "-mat_x_hardening_modulus 1",
+                           "x"),
+            "material 'x': -mat_x_yield_stress = -1 must be positive");
+  EXPECT_EQ(creationError3("-mat_x_model von_mises -mat_x_E 1 -mat_x_nu 0.3 -mat_x_density 1 -mat_x_yield_stress 0 "
+                           "-mat_x_hardening_modulus 1",
+                           "x"),
+            "material 'x': -mat_x_yield_stress = 0 must be positive");
+  EXPECT_EQ(creationError3("-mat_x_model von_mises -mat_x_E 1 -mat_x_nu 0.3 -mat_x_density 1 -mat_x_yield_stress 1 "
+                           "-mat_x_hardening_modulus -3",
+                           "x"),
+            "material 'x': -mat_x_hardening_modulus = -3 must be non-negative");
+}
+
+// Requirement: an unknown model names the known ones. A parameter of another model is accepted and
+// ignored, so a model can be switched on the command line over a defaults table that sets the old
+// model's parameters.
+TEST(MaterialRegistry, UnknownModelAndForeignParameters) {
+  EXPECT_EQ(creationError3("-mat_x_model foo -mat_x_E 1 -mat_x_nu 0.3 -mat_x_density 1", "x"),
+            "material 'x': unknown -mat_x_model 'foo' (known: elastic, von_mises)");
+  std::unique_ptr<Material<3>> mat;
+  EXPECT_EQ(creationError<3>("-mat_x_model elastic -mat_x_E 1 -mat_x_nu 0.3 -mat_x_density 1 -mat_x_yield_stress 5",
+                             "x", mat),
+            "");
+  EXPECT_NE(dynamic_cast<LinearElastic<3> *>(mat.get()), nullptr);
+  EXPECT_EQ(knownMaterialModels(), (std::vector<std::string>{"elastic", "von_mises"}));
+}
+
+namespace {
+std::string gHelp;
+PetscErrorCode captureHelp(MPI_Comm, const char format[], ...) {
+  char buf[4096];
+  va_list args;
+  va_start(args, format);
+  vsnprintf(buf, sizeof(buf), format, args);
+  va_end(args);
+  gHelp += buf;
+  return 0;
+}
+}  // namespace
+
+// Requirement: -help lists every option of every model under the material's prefix, so a user can
+// discover them (even those the chosen model does not use). PETSc only honours -help when it comes
+// through PetscOptionsInsert (as from the command line), so the options are inserted that way.
+TEST(MaterialRegistry, HelpListsAllOptions) {
+  const char *argv0[] = {"materials_registry", "-help", "-mat_h_model", "elastic", "-mat_h_E", "1",
+                         "-mat_h_nu", "0.2", "-mat_h_density", "1"};
+  int argc = sizeof(argv0) / sizeof(argv0[0]);
+  char **argv = const_cast<char **>(argv0);
+  PetscOptions options;
+  ASSERT_EQ(PetscOptionsCreate(&options), 0);
+  ASSERT_EQ(PetscOptionsInsert(options, &argc, &argv, nullptr), 0);
+  ASSERT_EQ(PetscOptionsPush(options), 0);
+  auto *saved = PetscHelpPrintf;
+  PetscHelpPrintf = captureHelp;
+  gHelp.clear();
+  std::unique_ptr<Material<3>> mat;
+  EXPECT_EQ(CreateMaterial<3>(PETSC_COMM_WORLD, "h", mat), 0);
+  PetscHelpPrintf = saved;
+  PetscOptionsPop();
+  PetscOptionsDestroy(&options);
+  for (const char *opt : {"-mat_h_model", "-mat_h_E ", "-mat_h_nu", "-mat_h_density", "-mat_h_yield_stress",
+                          "-mat_h_hardening_modulus"})
+    EXPECT_NE(gHelp.find(opt), std::string::npos) << opt << "\n" << gHelp;
+}

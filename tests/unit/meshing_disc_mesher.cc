@@ -1,0 +1,462 @@
+// Unit tests of DiscMesher: geometry, refinement, symmetry, orientation, topology,
+// determinism and input validation of the disc template mesh.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "meshing/DiscMesher.hh"
+
+namespace compax {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+using Point = std::pair<double, double>;
+
+TemplateMesh buildOrDie(const DiscMeshParams &p) {
+  TemplateMesh m;
+  std::string error;
+  EXPECT_TRUE(DiscMesher::build(p, m, error)) << error;
+  EXPECT_TRUE(error.empty()) << error;
+  return m;
+}
+
+Point node(const TemplateMesh &m, int i) { return {m.X[2 * i], m.X[2 * i + 1]}; }
+double radiusOf(const TemplateMesh &m, int i) { return std::hypot(m.X[2 * i], m.X[2 * i + 1]); }
+double distance(const TemplateMesh &m, int a, int b) {
+  return std::hypot(m.X[2 * a] - m.X[2 * b], m.X[2 * a + 1] - m.X[2 * b + 1]);
+}
+
+// Jacobian determinant of the (P1 or isoparametric P2) map of cell c at reference point
+// (xi, eta); node order of gmsh: corners (0,0) (1,0) (0,1), then edges 01 12 20.
+double jacobianDet(const TemplateMesh &m, int c, double xi, double eta) {
+  const std::int32_t *n = &m.cells[m.nodesPerCell * c];
+  const double l[3] = {1 - xi - eta, xi, eta};
+  const double dl[3][2] = {{-1, -1}, {1, 0}, {0, 1}};
+  double J[2][2] = {{0, 0}, {0, 0}};  // J[i][k] = d x_i / d ref_k
+  auto add = [&](int node, double dxi, double deta) {
+    for (int i = 0; i < 2; ++i) {
+      J[i][0] += m.X[2 * node + i] * dxi;
+      J[i][1] += m.X[2 * node + i] * deta;
+    }
+  };
+  if (m.nodesPerCell == 3) {
+    for (int a = 0; a < 3; ++a) add(n[a], dl[a][0], dl[a][1]);
+  } else {
+    for (int a = 0; a < 3; ++a) add(n[a], (4 * l[a] - 1) * dl[a][0], (4 * l[a] - 1) * dl[a][1]);
+    for (int e = 0; e < 3; ++e) {
+      const int a = e, b = (e + 1) % 3;
+      add(n[3 + e], 4 * (l[a] * dl[b][0] + l[b] * dl[a][0]),
+          4 * (l[a] * dl[b][1] + l[b] * dl[a][1]));
+    }
+  }
+  return J[0][0] * J[1][1] - J[0][1] * J[1][0];
+}
+
+// det J is a polynomial of degree <= 2 in (xi, eta), so this 3-point rule (exact for
+// degree 2) gives the area of the isoparametric cell exactly, up to rounding.
+const std::array<std::array<double, 2>, 3> kQuadPoints = {
+    {{1.0 / 6, 1.0 / 6}, {2.0 / 3, 1.0 / 6}, {1.0 / 6, 2.0 / 3}}};
+
+double meshArea(const TemplateMesh &m) {
+  double area = 0;
+  for (int c = 0; c < m.numCells(); ++c) {
+    for (const auto &q : kQuadPoints) area += jacobianDet(m, c, q[0], q[1]) / 6.0;
+  }
+  return area;
+}
+
+double chordAngle(const TemplateMesh &m, int f, double R) {
+  const std::int32_t *n = &m.faces[m.nodesPerFace * f];
+  return 2 * std::asin(distance(m, n[0], n[1]) / (2 * R));
+}
+
+double maxBoundaryEdge(const TemplateMesh &m) {
+  double h = 0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const std::int32_t *n = &m.faces[m.nodesPerFace * f];
+    h = std::max(h, distance(m, n[0], n[1]));
+  }
+  return h;
+}
+
+std::vector<DiscMeshParams> allVariants(double R, double hs, double hi) {
+  std::vector<DiscMeshParams> v;
+  for (bool sym : {true, false}) {
+    for (int order : {1, 2}) v.push_back(DiscMeshParams{R, hs, hi, 0.0, order, sym});
+  }
+  return v;
+}
+
+std::string describe(const DiscMeshParams &p) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "R=%g hs=%g hi=%g order=%d symmetric=%d", p.radius, p.h_surface,
+                p.h_interior, p.order, p.symmetric);
+  return buf;
+}
+
+// Requirement: order 1 is exactly the inscribed polygon (area error O(h_s^2)), order 2
+// is far closer to pi R^2 (error O(h_s^4)).
+TEST(DiscMesher, AreaConvergesWithOrder) {
+  for (double R : {1.0, 0.25, 3.7e-4}) {
+    const DiscMeshParams p1{R, 0.05 * R, 0.2 * R, 0.0, 1, true};
+    const TemplateMesh m1 = buildOrDie(p1);
+    // Exact polygon area = disc minus the circular segments cut off by the chords.
+    double segments = 0;
+    for (int f = 0; f < m1.numFaces(); ++f) {
+      const double t = chordAngle(m1, f, R);
+      segments += 0.5 * R * R * (t - std::sin(t));
+    }
+    const double disc = kPi * R * R;
+    const double err1 = std::abs(meshArea(m1) - disc) / disc;
+    // Rounding of ~1e3 cell areas: 1e-12 relative is a wide margin above 1e-16 * N.
+    EXPECT_NEAR(meshArea(m1), disc - segments, 1e-12 * disc) << "R=" << R;
+    // Each segment is ~l^3 / (12 R), summing to a relative error l^2 / (6 R^2).
+    const double h = maxBoundaryEdge(m1);
+    EXPECT_LE(err1, h * h / (6 * R * R)) << "R=" << R;
+
+    DiscMeshParams p2 = p1;
+    p2.order = 2;
+    const TemplateMesh m2 = buildOrDie(p2);
+    // With the edge node at the mid-angle of a chord of half angle a, the parabolic edge
+    // misses R^2 (a - sin a cos a - 4/3 (1 - cos a) sin a) ~ R^2 a^5 / 30 per segment,
+    // a relative total of (l / 2R)^4 / 30 = l^4 / (480 R^4).
+    double missing = 0;
+    for (int f = 0; f < m2.numFaces(); ++f) {
+      const double a = 0.5 * chordAngle(m2, f, R);
+      missing +=
+          R * R * (a - std::sin(a) * std::cos(a) - 4.0 / 3.0 * (1 - std::cos(a)) * std::sin(a));
+    }
+    const double err2 = std::abs(meshArea(m2) - disc) / disc;
+    EXPECT_NEAR(meshArea(m2), disc - missing, 1e-12 * disc) << "R=" << R;
+    const double h2 = maxBoundaryEdge(m2);
+    EXPECT_LE(err2, 1.01 * std::pow(h2 / R, 4) / 480 + 1e-13) << "R=" << R;
+    EXPECT_LT(err2, 1e-3 * err1) << "R=" << R;
+    std::printf("[ area     ] R=%-8g h_s/R=0.05  relative area error: order 1 %.3e, order 2 %.3e\n",
+                R, err1, err2);
+  }
+}
+
+// Requirement: every boundary corner and P2 boundary edge node lies on the circle;
+// 1e-12 R allows for the rounding of cos/sin and the scaling by R (~1e-16 R).
+TEST(DiscMesher, BoundaryNodesOnCircle) {
+  for (double R : {1.0, 0.3, 3.7e-4}) {
+    for (const DiscMeshParams &p : allVariants(R, 0.04 * R, 0.25 * R)) {
+      SCOPED_TRACE(describe(p));
+      const TemplateMesh m = buildOrDie(p);
+      for (int n : m.faces) EXPECT_LT(std::abs(radiusOf(m, n) - R), 1e-12 * R);
+    }
+  }
+}
+
+// Requirement: the size is h_surface on the circle and grows to h_interior inside, so a
+// graded mesh has far fewer cells than a uniform h_surface mesh.
+TEST(DiscMesher, SurfaceRefinement) {
+  const double R = 1.0, hs = 0.02, hi = 0.2;
+  for (const DiscMeshParams &p : allVariants(R, hs, hi)) {
+    SCOPED_TRACE(describe(p));
+    const TemplateMesh m = buildOrDie(p);
+    double boundary = 0;
+    for (int f = 0; f < m.numFaces(); ++f) {
+      boundary += distance(m, m.faces[m.nodesPerFace * f], m.faces[m.nodesPerFace * f + 1]);
+    }
+    // The 1D mesher rounds the number of edges per arc: the mean is within a few percent.
+    EXPECT_NEAR(boundary / m.numFaces(), hs, 0.2 * hs);
+    // Beyond the grading distance (0.5 R by default) the field is h_interior; Delaunay
+    // edges scatter around the target size, hence the +-30% band on the mean.
+    double sum = 0;
+    int count = 0;
+    for (int c = 0; c < m.numCells(); ++c) {
+      const std::int32_t *n = &m.cells[m.nodesPerCell * c];
+      bool inner = true;
+      for (int a = 0; a < 3; ++a) inner = inner && radiusOf(m, n[a]) < R - 0.5 * R - hi;
+      if (!inner) continue;
+      for (int a = 0; a < 3; ++a) sum += distance(m, n[a], n[(a + 1) % 3]);
+      count += 3;
+    }
+    ASSERT_GT(count, 0);
+    EXPECT_NEAR(sum / count, hi, 0.3 * hi);
+    // A uniform mesh of equilateral triangles of side hs has pi R^2 / (sqrt(3)/4 hs^2) cells.
+    const double uniform = kPi * R * R / (std::sqrt(3.0) / 4 * hs * hs);
+    EXPECT_LT(m.numCells(), 0.2 * uniform);
+    std::printf("[ grading  ] %s: %d cells (uniform h_s: ~%.0f), mean inner edge %.3f\n",
+                describe(p).c_str(), m.numCells(), uniform, sum / count);
+  }
+}
+
+// Requirement: an explicit grading distance is honoured: cells at the boundary are
+// h_surface-sized, and a short grading reaches h_interior sooner (fewer cells).
+TEST(DiscMesher, GradingDistance) {
+  const TemplateMesh shortGrading = buildOrDie(DiscMeshParams{1.0, 0.02, 0.2, 0.1, 1, true});
+  const TemplateMesh longGrading = buildOrDie(DiscMeshParams{1.0, 0.02, 0.2, 0.8, 1, true});
+  EXPECT_LT(shortGrading.numCells(), longGrading.numCells());
+}
+
+bool bitwiseEqual(const TemplateMesh &a, const TemplateMesh &b) {
+  return a.dim == b.dim && a.order == b.order && a.nodesPerCell == b.nodesPerCell &&
+         a.nodesPerFace == b.nodesPerFace && a.numVertices == b.numVertices &&
+         a.X.size() == b.X.size() && a.cells == b.cells && a.faces == b.faces &&
+         std::memcmp(a.X.data(), b.X.data(), a.X.size() * sizeof(double)) == 0;
+}
+
+// Requirement: the mesh is a pure function of the parameters (bitwise), whatever was
+// meshed before, and the cache meshes each parameter set once.
+TEST(DiscMesher, DeterministicAndCached) {
+  for (const DiscMeshParams &p : allVariants(0.5, 0.02, 0.1)) {
+    SCOPED_TRACE(describe(p));
+    const TemplateMesh first = buildOrDie(p);
+    const TemplateMesh again = buildOrDie(p);
+    buildOrDie(DiscMeshParams{2.0, 0.07, 0.3, 0.4, 3 - p.order, !p.symmetric});
+    const TemplateMesh afterOther = buildOrDie(p);
+    EXPECT_TRUE(bitwiseEqual(first, again));
+    EXPECT_TRUE(bitwiseEqual(first, afterOther));
+
+    std::string error;
+    const TemplateMesh &cached = DiscMesher::get(p, error);
+    EXPECT_TRUE(error.empty()) << error;
+    EXPECT_TRUE(bitwiseEqual(first, cached));
+    EXPECT_EQ(&cached, &DiscMesher::get(p));
+    // The default grading distance is keyed by its value.
+    DiscMeshParams explicitGrading = p;
+    explicitGrading.grading_distance = DiscMesher::gradingDistance(p);
+    EXPECT_EQ(&cached, &DiscMesher::get(explicitGrading));
+    DiscMeshParams other = p;
+    other.h_interior *= 1.5;
+    EXPECT_NE(&cached, &DiscMesher::get(other));
+  }
+}
+
+// Requirement: symmetric meshes are invariant, node by node and cell by cell, under
+// x -> -x and y -> -y; comparisons are exact because mirrored nodes are exact negations.
+TEST(DiscMesher, MirrorSymmetry) {
+  for (const DiscMeshParams &p : allVariants(1.0, 0.03, 0.15)) {
+    if (!p.symmetric) continue;
+    SCOPED_TRACE(describe(p));
+    const TemplateMesh m = buildOrDie(p);
+    std::set<Point> nodes;
+    for (int i = 0; i < m.numNodes(); ++i) {
+      nodes.insert(node(m, i));
+      // No negative zeros: mirrored copies of axis nodes are the same node, bitwise.
+      for (int k = 0; k < 2; ++k) {
+        EXPECT_FALSE(m.X[2 * i + k] == 0.0 && std::signbit(m.X[2 * i + k]));
+      }
+    }
+    auto cellKey = [&](int c, double fx, double fy) {
+      std::vector<Point> key;
+      for (int a = 0; a < m.nodesPerCell; ++a) {
+        const Point q = node(m, m.cells[m.nodesPerCell * c + a]);
+        key.emplace_back(fx * q.first, fy * q.second);
+      }
+      std::sort(key.begin(), key.end());
+      return key;
+    };
+    std::set<std::vector<Point>> cells;
+    for (int c = 0; c < m.numCells(); ++c) cells.insert(cellKey(c, 1, 1));
+    for (const auto &f : std::vector<std::pair<double, double>>{{-1, 1}, {1, -1}, {-1, -1}}) {
+      for (int i = 0; i < m.numNodes(); ++i) {
+        const Point q = node(m, i);
+        EXPECT_EQ(nodes.count({f.first * q.first, f.second * q.second}), 1u);
+      }
+      for (int c = 0; c < m.numCells(); ++c)
+        EXPECT_EQ(cells.count(cellKey(c, f.first, f.second)), 1u);
+    }
+  }
+}
+
+// Requirement: cells have positive Jacobian at corners, edge midpoints, centroid and
+// quadrature points (0 is the only sensible threshold: any sign change is an error), and
+// boundary faces run counter-clockwise: their outward normal points away from the centre.
+TEST(DiscMesher, Orientation) {
+  const double samples[][2] = {{0, 0},
+                               {1, 0},
+                               {0, 1},
+                               {0.5, 0},
+                               {0.5, 0.5},
+                               {0, 0.5},
+                               {1.0 / 3, 1.0 / 3},
+                               {1.0 / 6, 1.0 / 6},
+                               {2.0 / 3, 1.0 / 6},
+                               {1.0 / 6, 2.0 / 3}};
+  for (const DiscMeshParams &p : allVariants(1.0, 0.03, 0.3)) {
+    SCOPED_TRACE(describe(p));
+    const TemplateMesh m = buildOrDie(p);
+    for (int c = 0; c < m.numCells(); ++c) {
+      for (const auto &s : samples) ASSERT_GT(jacobianDet(m, c, s[0], s[1]), 0.0) << "cell " << c;
+    }
+    for (int f = 0; f < m.numFaces(); ++f) {
+      const std::int32_t *n = &m.faces[m.nodesPerFace * f];
+      const Point a = node(m, n[0]), b = node(m, n[1]);
+      const double nx = b.second - a.second, ny = -(b.first - a.first);  // right of a->b
+      EXPECT_GT(nx * (a.first + b.first) + ny * (a.second + b.second), 0.0) << "face " << f;
+    }
+  }
+}
+
+// Requirement: the triangles are well shaped for the solver: smallest corner angle above
+// 20 degrees (Frontal-Delaunay typically stays above ~30; the bound leaves room for the
+// graded band and the mirror lines without admitting slivers).
+TEST(DiscMesher, Quality) {
+  for (const DiscMeshParams &p :
+       {DiscMeshParams{1.0, 0.02, 0.2, 0.0, 1, true}, DiscMeshParams{1.0, 0.02, 0.2, 0.0, 1, false},
+        DiscMeshParams{0.25, 0.001, 0.02, 0.0, 1, true}}) {
+    SCOPED_TRACE(describe(p));
+    const TemplateMesh m = buildOrDie(p);
+    double minAngle = kPi;
+    for (int c = 0; c < m.numCells(); ++c) {
+      const std::int32_t *n = &m.cells[m.nodesPerCell * c];
+      for (int a = 0; a < 3; ++a) {
+        const double opposite = distance(m, n[(a + 1) % 3], n[(a + 2) % 3]);
+        const double b = distance(m, n[a], n[(a + 1) % 3]), c2 = distance(m, n[a], n[(a + 2) % 3]);
+        minAngle =
+            std::min(minAngle, std::acos((b * b + c2 * c2 - opposite * opposite) / (2 * b * c2)));
+      }
+    }
+    std::printf("[ quality  ] %s: smallest angle %.1f deg\n", describe(p).c_str(),
+                minAngle * 180 / kPi);
+    EXPECT_GT(minAngle * 180 / kPi, 20.0);
+  }
+}
+
+// Requirement: the mesh is a valid P1/P2 disc: distinct nodes, all used, corners before
+// edge nodes, one edge node per edge at the exact midpoint of straight (interior) edges,
+// Euler characteristic 1, and boundary faces forming one closed loop from (R, 0).
+TEST(DiscMesher, Topology) {
+  for (const DiscMeshParams &p : allVariants(0.7, 0.035, 0.2)) {
+    SCOPED_TRACE(describe(p));
+    const TemplateMesh m = buildOrDie(p);
+    ASSERT_EQ(m.dim, 2);
+    ASSERT_EQ(m.order, p.order);
+    ASSERT_EQ(m.nodesPerCell, p.order == 2 ? 6 : 3);
+    ASSERT_EQ(m.nodesPerFace, p.order == 2 ? 3 : 2);
+    std::vector<Point> pts;
+    for (int i = 0; i < m.numNodes(); ++i) pts.push_back(node(m, i));
+    std::sort(pts.begin(), pts.end());
+    EXPECT_EQ(std::adjacent_find(pts.begin(), pts.end()), pts.end()) << "duplicate node";
+
+    std::vector<int> used(m.numNodes(), 0);
+    std::map<std::pair<int, int>, std::vector<int>> edgeNodes;  // edge -> its edge node per cell
+    for (int c = 0; c < m.numCells(); ++c) {
+      const std::int32_t *n = &m.cells[m.nodesPerCell * c];
+      for (int a = 0; a < m.nodesPerCell; ++a) {
+        ASSERT_GE(n[a], 0);
+        ASSERT_LT(n[a], m.numNodes());
+        EXPECT_EQ(n[a] < m.numVertices, a < 3) << "corner/edge node ranges";
+        used[n[a]] = 1;
+      }
+      for (int e = 0; e < 3; ++e) {
+        const int a = n[e], b = n[(e + 1) % 3];
+        edgeNodes[{std::min(a, b), std::max(a, b)}].push_back(m.nodesPerCell == 6 ? n[3 + e] : -1);
+      }
+    }
+    EXPECT_EQ(std::count(used.begin(), used.end(), 0), 0) << "unused nodes";
+    std::set<std::pair<int, int>> boundary;
+    for (int f = 0; f < m.numFaces(); ++f) {
+      const std::int32_t *n = &m.faces[m.nodesPerFace * f];
+      boundary.insert({std::min(n[0], n[1]), std::max(n[0], n[1])});
+    }
+    int numEdges = 0, numBoundary = 0;
+    for (const auto &[edge, mids] : edgeNodes) {
+      ++numEdges;
+      ASSERT_LE(mids.size(), 2u);
+      EXPECT_EQ(mids.size() == 1, boundary.count(edge) == 1) << "boundary edge <-> face";
+      numBoundary += mids.size() == 1;
+      if (m.nodesPerCell != 6) continue;
+      EXPECT_EQ(mids.front(), mids.back()) << "edge node not shared";
+      if (mids.size() == 2) {
+        for (int k = 0; k < 2; ++k) {
+          EXPECT_EQ(m.X[2 * mids[0] + k],
+                    0.5 * (m.X[2 * edge.first + k] + m.X[2 * edge.second + k]));
+        }
+      }
+    }
+    const int expectedNodes = m.numVertices + (m.nodesPerCell == 6 ? numEdges : 0);
+    EXPECT_EQ(m.numNodes(), expectedNodes);
+    EXPECT_EQ(numBoundary, m.numFaces());
+    EXPECT_EQ(m.numVertices - numEdges + m.numCells(), 1) << "Euler characteristic of a disc";
+
+    ASSERT_GT(m.numFaces(), 0);
+    const Point start = node(m, m.faces[0]);
+    EXPECT_EQ(start.first, p.radius);
+    EXPECT_EQ(start.second, 0.0);
+    for (int f = 0; f < m.numFaces(); ++f) {
+      const int next = (f + 1) % m.numFaces();
+      EXPECT_EQ(m.faces[m.nodesPerFace * f + 1], m.faces[m.nodesPerFace * next]) << "face " << f;
+    }
+    std::set<int> starts;
+    for (int f = 0; f < m.numFaces(); ++f) starts.insert(m.faces[m.nodesPerFace * f]);
+    EXPECT_EQ(static_cast<int>(starts.size()), m.numFaces()) << "loop visits a vertex twice";
+  }
+}
+
+// Requirement: invalid parameters are refused with a message naming the parameter, from
+// build and from the cache alike, without throwing.
+TEST(DiscMesher, InvalidParameters) {
+  const struct {
+    DiscMeshParams p;
+    const char *word;
+  } cases[] = {
+      {{0.0, 0.01, 0.1, 0, 1, true}, "radius"},
+      {{-1.0, 0.01, 0.1, 0, 1, true}, "radius"},
+      {{NAN, 0.01, 0.1, 0, 1, true}, "radius"},
+      {{1.0, 0.0, 0.1, 0, 1, true}, "h_surface"},
+      {{1.0, -0.1, 0.1, 0, 1, true}, "h_surface"},
+      {{1.0, 0.2, 0.1, 0, 1, true}, "h_interior"},
+      {{1.0, 0.01, INFINITY, 0, 1, true}, "h_interior"},
+      {{1.0, 2.0, 3.0, 0, 1, true}, "h_surface"},
+      {{1.0, 0.01, 0.1, NAN, 1, true}, "grading_distance"},
+      {{1.0, 0.01, 0.1, 0, 3, true}, "order"},
+      {{1.0, 0.01, 0.1, 0, 0, false}, "order"},
+  };
+  for (const auto &c : cases) {
+    SCOPED_TRACE(describe(c.p));
+    TemplateMesh m;
+    std::string error;
+    EXPECT_FALSE(DiscMesher::build(c.p, m, error));
+    EXPECT_NE(error.find(c.word), std::string::npos) << error;
+    EXPECT_EQ(m.numCells(), 0);
+    EXPECT_EQ(DiscMesher::validate(c.p), error);
+    std::string cacheError;
+    EXPECT_EQ(DiscMesher::get(c.p, cacheError).numCells(), 0);
+    EXPECT_EQ(cacheError, error);
+  }
+  EXPECT_EQ(DiscMesher::validate(DiscMeshParams{}), "");
+}
+
+// Requirement: a fine production-size particle meshes quickly; prints the timing. The
+// bound is loose (a slow CI machine must pass); the point is the printed figure.
+TEST(DiscMesher, FineMeshTiming) {
+  for (bool sym : {true, false}) {
+    const DiscMeshParams p{0.25, 0.001, 0.02, 0.0, 2, sym};
+    TemplateMesh m;
+    std::string error;
+    const auto t0 = std::chrono::steady_clock::now();
+    ASSERT_TRUE(DiscMesher::build(p, m, error)) << error;
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("[ timing   ] %s: %d cells, %d nodes (%d vertices), %d boundary faces: %.3f s\n",
+                describe(p).c_str(), m.numCells(), m.numNodes(), m.numVertices, m.numFaces(),
+                seconds);
+    const double disc = kPi * p.radius * p.radius;
+    std::printf("[ timing   ]   relative area error %.2e\n", std::abs(meshArea(m) - disc) / disc);
+    EXPECT_NEAR(m.numFaces(), 2 * kPi * p.radius / p.h_surface,
+                0.1 * 2 * kPi * p.radius / p.h_surface);
+    EXPECT_LT(seconds, 30.0);
+  }
+}
+
+}  // namespace
+}  // namespace compax
+
+int main(int argc, char **argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
