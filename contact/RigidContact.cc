@@ -124,34 +124,57 @@ void RigidContact<dim>::widths(const double *x, double t, std::vector<double> &w
 {
   const int nfn = surf_->nfn, nb = (int)bodies_->size();
   width.assign(nb, 0.0);
-  // Sub-segments of a face along which the gap is interpolated linearly between nodes.
-  const int segs = nfn == 2 ? 1 : 2;
-  const int segNodes[2][2] = {{0, nfn == 2 ? 1 : 2}, {2, 1}};
   for (int f = 0; f < surf_->numFaces(); ++f) {
     const int *fn = &surf_->faceNodes[(size_t)f * nfn];
     for (int b = 0; b < nb; ++b) {
       if (!nearBody(x, f, b, t)) continue;
       const RigidBody<dim> &body = (*bodies_)[b];
-      for (int s = 0; s < segs; ++s) {
-        Vec xa = Eigen::Map<const Vec>(&x[(size_t)fn[segNodes[s][0]] * dim]);
-        Vec xb = Eigen::Map<const Vec>(&x[(size_t)fn[segNodes[s][1]] * dim]);
-        double ga, gb;
-        if (!body.gap(xa, t, ga) || !body.gap(xb, t, gb)) continue;
-        const double sa = body.tangential(xa, t), sb = body.tangential(xb, t);
-        double frac = 0.0;
-        if (ga < 0 && gb < 0) frac = 1.0;
-        else if (ga < 0) frac = ga / (ga - gb);
-        else if (gb < 0) frac = gb / (gb - ga);
-        width[b] += frac * std::abs(sb - sa);
+      // Gap and tangential coordinate along the face are polynomials in the face parameter s
+      // (linear for P1, quadratic for P2, since the face is isoparametric and the body flat):
+      // the penetrating part of the face is found exactly from the roots of the gap.
+      double g[3], tau[3];
+      bool onFace = true;
+      for (int a = 0; a < nfn; ++a) {
+        Vec xa = Eigen::Map<const Vec>(&x[(size_t)fn[a] * dim]);
+        onFace = body.gap(xa, t, g[a]) && onFace;
+        tau[a] = body.tangential(xa, t);
       }
+      if (!onFace) continue;
+      // Coefficients c0 + c1 s + c2 s² of a nodal quantity on [-1, 1].
+      auto coeffs = [&](const double *v, double c[3]) {
+        if (nfn == 2) c[0] = 0.5 * (v[0] + v[1]), c[1] = 0.5 * (v[1] - v[0]), c[2] = 0.0;
+        else c[0] = v[2], c[1] = 0.5 * (v[1] - v[0]), c[2] = 0.5 * (v[0] + v[1]) - v[2];
+      };
+      double cg[3], ct[3];
+      coeffs(g, cg);
+      coeffs(tau, ct);
+      double cuts[4] = {-1.0}, *end = cuts + 1;
+      if (std::abs(cg[2]) > 1e-14 * (std::abs(cg[0]) + std::abs(cg[1]))) {
+        const double disc = cg[1] * cg[1] - 4 * cg[2] * cg[0];
+        if (disc > 0) {
+          const double r = std::sqrt(disc);
+          for (double root : {(-cg[1] - r) / (2 * cg[2]), (-cg[1] + r) / (2 * cg[2])})
+            if (root > -1.0 && root < 1.0) *end++ = root;
+        }
+      } else if (cg[1] != 0.0) {
+        const double root = -cg[0] / cg[1];
+        if (root > -1.0 && root < 1.0) *end++ = root;
+      }
+      std::sort(cuts + 1, end);
+      *end++ = 1.0;
+      auto eval = [](const double c[3], double s) { return c[0] + s * (c[1] + s * c[2]); };
+      for (double *c = cuts; c + 1 < end; ++c)
+        if (eval(cg, 0.5 * (c[0] + c[1])) < 0.0) width[b] += std::abs(eval(ct, c[1]) - eval(ct, c[0]));
     }
   }
 }
 
 template <int dim>
-void RigidContact<dim>::nodalPressure(const double *x, double t, std::vector<double> &p) const
+void RigidContact<dim>::nodalPressure(const double *x, double t, std::vector<double> &p,
+                                      std::vector<double> *peak) const
 {
   const int nfn = surf_->nfn, nb = (int)bodies_->size();
+  if (peak) peak->assign(nb, 0.0);
   for (int f = 0; f < surf_->numFaces(); ++f) {
     const int *fn = &surf_->faceNodes[(size_t)f * nfn];
     const ContactLaw &law = laws_[surf_->faceParticle[f]];
@@ -159,8 +182,10 @@ void RigidContact<dim>::nodalPressure(const double *x, double t, std::vector<dou
       for (int b = 0; b < nb; ++b) {
         Vec xa = Eigen::Map<const Vec>(&x[(size_t)fn[a] * dim]);
         double g, pa, dp;
-        if ((*bodies_)[b].gap(xa, t, g) && g < 0.0 && law.pressure(-g, pa, dp))
+        if ((*bodies_)[b].gap(xa, t, g) && g < 0.0 && law.pressure(-g, pa, dp)) {
           p[fn[a]] = std::max(p[fn[a]], pa);
+          if (peak) (*peak)[b] = std::max((*peak)[b], pa);
+        }
       }
   }
 }

@@ -47,7 +47,8 @@ class RigidContact {
   // Post-processing at the nodes: contact width on each body (length of the surface in
   // penetration, from the gap interpolated along each face) and nodal contact pressure.
   void widths(const double *x, double t, std::vector<double> &width) const;
-  void nodalPressure(const double *x, double t, std::vector<double> &p) const;
+  // p[n] = largest contact pressure at node n over all bodies; peak[b] = largest over body b.
+  void nodalPressure(const double *x, double t, std::vector<double> &p, std::vector<double> *peak = nullptr) const;
 
  private:
   // Broad phase: can face f touch body b at all? (nodes within one face size of the face)

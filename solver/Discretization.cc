@@ -168,7 +168,7 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene)
     }
   }
   surface_.nfn = order_ == 1 ? 2 : 3;
-  int fq = scene.contact.quadrature > 0 ? scene.contact.quadrature : order_ + 2;
+  int fq = scene.contact.quadrature > 0 ? scene.contact.quadrature : order_ + 1;
   if (order_ == 1) computeGeometry<Triangle<3>, Line<2>>(fq);
   else computeGeometry<Triangle<6>, Line<3>>(fq);
   for (size_t c = 0; c < wdetJ_.size(); ++c)

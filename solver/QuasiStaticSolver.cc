@@ -194,9 +194,12 @@ PetscErrorCode QuasiStaticSolver<dim>::run(const std::function<PetscErrorCode(co
     stats_.steps++;
     stats_.lastDt = dt;
     PetscCall(accepted(stats_));
-    // Grow fast after trivial steps, moderately after easy ones.
-    if (stats_.lastNewtonIts <= load_.easy_its / 2) dt = std::min(dt * load_.grow * load_.grow, load_.dt_max);
-    else if (stats_.lastNewtonIts <= load_.easy_its) dt = std::min(dt * load_.grow, load_.dt_max);
+    // Grow fast after trivial steps, moderately after easy ones; shrink after hard ones, so the
+    // iteration count stays near the easy target instead of drifting up to failures.
+    const int its = stats_.lastNewtonIts;
+    if (its <= load_.easy_its / 2) dt = std::min(dt * load_.grow * load_.grow, load_.dt_max);
+    else if (its <= load_.easy_its) dt = std::min(dt * load_.grow, load_.dt_max);
+    else if (its > load_.easy_its + 1) dt = std::max(dt / load_.grow, load_.dt_min);
   }
   stats_.stopReason = "completed";
   PetscFunctionReturn(0);

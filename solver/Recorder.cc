@@ -39,7 +39,10 @@ PetscErrorCode Recorder<dim>::setup(const Scene &scene, const Model<dim> *model)
   for (const char *s : {"load_dt", "linear_its", "wall_time", "E_strain", "E_contact", "W_ext",
                         "D_plastic", "yielded_points"})
     columns_.push_back(s);
-  for (const auto &b : model->bodies()) columns_.push_back(b.name() + "_penetration");
+  for (const auto &b : model->bodies()) {
+    columns_.push_back(b.name() + "_penetration");
+    columns_.push_back(b.name() + "_peak_pressure");
+  }
   csv_.clear();
   for (size_t i = 0; i < columns_.size(); ++i) csv_ += (i ? "," : "") + columns_[i];
   csv_ += "\n";
@@ -57,8 +60,9 @@ PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
   const double t = m.committedTime();
   std::vector<double> x;
   PetscCall(m.currentCoordinates(U, x));
-  std::vector<double> width;
+  std::vector<double> width, nodal(m.disc().numNodes(), 0.0), peak;
   m.contact().widths(x.data(), t, width);
+  m.contact().nodalPressure(x.data(), t, nodal, &peak);
   const auto &cr = m.contactResult();
   int yielded = 0;
   for (unsigned char y : m.points().yielded) yielded += y;
@@ -80,7 +84,10 @@ PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
   row.push_back(Num(m.externalWork()));
   row.push_back(Num(m.plasticDissipation()));
   row.push_back(std::to_string(yielded));
-  for (size_t b = 0; b < m.bodies().size(); ++b) row.push_back(Num(cr.bodyPenetration[b]));
+  for (size_t b = 0; b < m.bodies().size(); ++b) {
+    row.push_back(Num(cr.bodyPenetration[b]));
+    row.push_back(Num(peak[b]));
+  }
   for (size_t i = 0; i < row.size(); ++i) csv_ += (i ? "," : "") + row[i];
   csv_ += "\n";
   PetscCall(WriteFileAtomically(dir_ + "/history.csv", csv_));

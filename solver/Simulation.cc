@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <map>
 
+#include "contact/RigidBody.hh"
 #include "solver/Model.hh"
 #include "solver/Options.hh"
 #include "solver/QuasiStaticSolver.hh"
@@ -15,6 +16,40 @@ namespace compax {
 
 namespace {
 
+// Before meshing, on the exact circles: a particle that starts deeper in a rigid body than the halo
+// (the contact law's barrier), or behind its face, is a placement error; name the particle and the
+// body. (Model::setup checks the meshed surface again, at every node.)
+template <int dim>
+PetscErrorCode CheckInitialPlacement(MPI_Comm comm, const Scene &scene)
+{
+  PetscFunctionBeginUser;
+  const double halo = scene.contact.halo * scene.mesh.h_surface;
+  for (const std::string &name : scene.rigidBodies) {
+    RigidBody<dim> body;
+    PetscCall(body.setFromOptions(comm, name));
+    std::vector<double> n(body.normal().data(), body.normal().data() + dim);
+    for (size_t i = 0; i < scene.particles.size(); ++i) {
+      const ParticleDesc &p = scene.particles[i];
+      typename RigidBody<dim>::Vec c;
+      for (int d = 0; d < dim; ++d) c(d) = p.center[d];
+      const std::string centre = FormatReals(std::vector<double>(p.center.begin(), p.center.begin() + dim));
+      double g;
+      // Only particles whose centre faces the body and that reach the plane of its face.
+      if (!body.gap(c, 0.0, g) || std::abs(g) > p.radius) continue;
+      PetscCheck(g >= 0.0, comm, PETSC_ERR_USER_INPUT,
+                 "particle %d (centre %s) is behind rigid body '%s': -rigid_%s_normal %s must point "
+                 "from the face towards the particles",
+                 (int)i, centre.c_str(), name.c_str(), name.c_str(), FormatReals(n).c_str());
+      PetscCheck(p.radius - g <= halo, comm, PETSC_ERR_USER_INPUT,
+                 "particle %d (centre %s, radius %s) starts %s mm inside rigid body '%s', more than the "
+                 "halo thickness %s mm (-contact_halo x -mesh_h_surface): move the body or the particle",
+                 (int)i, centre.c_str(), FormatReals({p.radius}).c_str(), FormatReals({p.radius - g}).c_str(),
+                 name.c_str(), FormatReals({halo}).c_str());
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
 template <int dim>
 PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
 {
@@ -23,6 +58,7 @@ PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
   Recorder<dim> recorder;
   PetscBool help = PETSC_FALSE;
   PetscFunctionBeginUser;
+  PetscCall(CheckInitialPlacement<dim>(comm, scene));
   PetscCall(model.setup(comm, scene));
   double tEnd = 0.0, E = 0.0, L = 0.0;
   for (const auto &b : model.bodies()) tEnd = std::max(tEnd, b.endTime());
@@ -32,7 +68,7 @@ PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
              "-load_t_end must be positive (rigid-body histories end at t = 0)");
   // A small first step: contact starts at a point and its active set must grow, which Newton
   // handles in few iterations only when the first increment is small.
-  if (ld.dt <= 0.0) ld.dt = ld.t_end / 500;
+  if (ld.dt <= 0.0) ld.dt = ld.t_end / 1000;
   if (ld.dt_max <= 0.0) ld.dt_max = ld.t_end / 10;
   if (ld.dt_min <= 0.0) ld.dt_min = 1e-6 * ld.t_end;
   ld.dt = std::min(ld.dt, ld.dt_max);

@@ -1,0 +1,33 @@
+"""Helpers for integration tests: locate the compax executable and run scenes."""
+import csv
+import json
+import os
+import pathlib
+import subprocess
+
+SOURCE_DIR = pathlib.Path(os.environ.get("COMPAX_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2]))
+EXE = pathlib.Path(os.environ.get("COMPAX_EXE", SOURCE_DIR / "build" / "compax"))
+
+
+def scene(relpath):
+    return str(SOURCE_DIR / "inputs" / relpath)
+
+
+def run(scene_file, outdir, *options, check=True, timeout=1800):
+    """Run compax on a scene into outdir; returns the CompletedProcess (stdout/stderr as text)."""
+    cmd = [str(EXE), "-options_file_yaml", scene_file, "-output_dir", str(outdir)] + [str(o) for o in options]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"compax failed ({proc.returncode}): {' '.join(cmd)}\n{proc.stderr}\n{proc.stdout[-2000:]}")
+    return proc
+
+
+def history(outdir):
+    with open(pathlib.Path(outdir) / "history.csv") as f:
+        rows = list(csv.DictReader(f))
+    return {k: [float(r[k]) for r in rows] for k in rows[0].keys()}
+
+
+def summary(outdir):
+    with open(pathlib.Path(outdir) / "summary.json") as f:
+        return json.load(f)
