@@ -102,7 +102,7 @@ PetscErrorCode CreateMaterial(MPI_Comm comm, const std::string &name, std::uniqu
   // Validation happens after PetscOptionsEnd(): returning from inside the block would skip its
   // cleanup.
   PetscOptionsBegin(comm, prefix.c_str(), title.c_str(), "Material");
-  PetscCall(PetscOptionsString("-model", modelHelp.c_str(), "CreateMaterial", model, model, sizeof(model), &modelSet));
+  PetscCall(PetscOptionsString("-model", modelHelp.c_str(), "CreateMaterial", "", model, sizeof(model), &modelSet));
   for (int i = 0; i < kNumParameters; ++i) {
     const std::string option = std::string("-") + kParameters[i].key;
     PetscCall(PetscOptionsReal(option.c_str(), kParameters[i].help, "CreateMaterial", p.value[i], &p.value[i], &p.set[i]));

@@ -1,7 +1,11 @@
 #include "solver/Options.hh"
 
+#include <sys/stat.h>
 #include <yaml.h>
 
+#include <cctype>
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -11,26 +15,22 @@ namespace compax {
 
 namespace {
 
-// Parse a YAML file completely with libyaml: PETSc's own reader aborts inside PetscInitialize with a
-// long traceback, so malformed scenes are caught here first with the line and the reason.
-bool CheckYAMLFile(const std::string &file, std::string &msg)
+// Parse YAML completely with libyaml: PETSc's own reader aborts inside PetscInitialize with a long
+// traceback, so malformed scenes are caught here first with the line and the reason. `what` names
+// the input in messages ("scene file 'x.yaml'").
+bool CheckYAML(yaml_parser_t &parser, const std::string &what, std::string &msg)
 {
-  FILE *fp = std::fopen(file.c_str(), "rb");
-  if (!fp) {
-    msg = "scene file '" + file + "': " + std::strerror(errno);
-    return false;
-  }
-  yaml_parser_t parser;
-  yaml_parser_initialize(&parser);
-  yaml_parser_set_input_file(&parser, fp);
   bool ok = true, done = false, seenRoot = false;
   while (ok && !done) {
     yaml_event_t ev;
     if (!yaml_parser_parse(&parser, &ev)) {
       std::ostringstream s;
-      s << "scene file '" << file << "': malformed YAML at line " << parser.problem_mark.line + 1
-        << ", column " << parser.problem_mark.column + 1 << ": "
-        << (parser.problem ? parser.problem : "parse error");
+      s << what << ": malformed YAML at line " << parser.problem_mark.line + 1 << ", column "
+        << parser.problem_mark.column + 1 << ": " << (parser.problem ? parser.problem : "parse error");
+      // Where the unfinished construct began (an unclosed '[' is only noticed at the end).
+      if (parser.context)
+        s << " (" << parser.context << " at line " << parser.context_mark.line + 1 << ", column "
+          << parser.context_mark.column + 1 << ")";
       msg = s.str();
       ok = false;
       break;
@@ -41,7 +41,7 @@ bool CheckYAMLFile(const std::string &file, std::string &msg)
       seenRoot = true;
       if (ev.type != YAML_MAPPING_START_EVENT) {
         std::ostringstream s;
-        s << "scene file '" << file << "': line " << ev.start_mark.line + 1
+        s << what << ": line " << ev.start_mark.line + 1
           << ": the top level must be a mapping of option names to values";
         msg = s.str();
         ok = false;
@@ -50,18 +50,100 @@ bool CheckYAMLFile(const std::string &file, std::string &msg)
     done = ev.type == YAML_STREAM_END_EVENT;
     yaml_event_delete(&ev);
   }
+  return ok;
+}
+
+// A regular file that can be read: otherwise msg is "<kind> '<file>': <reason>".
+bool CheckReadableFile(const std::string &file, const char *kind, std::string &msg)
+{
+  struct stat st;
+  const std::string what = std::string(kind) + " '" + file + "'";
+  if (stat(file.c_str(), &st) != 0) {
+    msg = what + ": " + std::strerror(errno);
+    return false;
+  }
+  if (S_ISDIR(st.st_mode)) {
+    msg = what + ": is a directory, not a file";
+    return false;
+  }
+  std::ifstream probe(file);
+  if (!probe.good()) {
+    msg = what + ": cannot be read: " + std::strerror(errno);
+    return false;
+  }
+  return true;
+}
+
+bool CheckYAMLFile(const std::string &file, const char *kind, std::string &msg)
+{
+  if (!CheckReadableFile(file, kind, msg)) return false;
+  FILE *fp = std::fopen(file.c_str(), "rb");
+  if (!fp) {
+    msg = std::string(kind) + " '" + file + "': " + std::strerror(errno);
+    return false;
+  }
+  yaml_parser_t parser;
+  yaml_parser_initialize(&parser);
+  yaml_parser_set_input_file(&parser, fp);
+  const bool ok = CheckYAML(parser, std::string(kind) + " '" + file + "'", msg);
   yaml_parser_delete(&parser);
   std::fclose(fp);
   return ok;
+}
+
+// The option of the database whose value (or one comma-separated item of it) is `value`; "" if
+// none. Values never contain blanks in compax input, so the " -key value ..." dump splits cleanly.
+std::string OptionHolding(const std::string &value)
+{
+  char *all = nullptr;
+  if (PetscOptionsGetAll(nullptr, &all) || !all) return "";
+  std::istringstream in(all);
+  std::string tok, key, found;
+  while (found.empty() && in >> tok) {
+    if (tok.size() > 1 && tok[0] == '-' && std::isalpha((unsigned char)tok[1])) {
+      key = tok;
+      continue;
+    }
+    std::istringstream items(tok);
+    for (std::string item; std::getline(items, item, ',');)
+      if (item == value && !key.empty()) found = key;
+  }
+  PetscFree(all);
+  return found;
+}
+
+// PETSc reports a value that does not parse by the value alone ("Input string abc has no numeric
+// value"): name the option that holds it.
+std::string NameUnparsableValue(const std::string &m)
+{
+  static const struct {
+    const char *head, *tail, *what;
+  } forms[] = {{"Input string ", " has no numeric value", "a number"},
+               {"Input string ", " has no integer value", "an integer"},
+               {"Unknown logical value: ", "", "a boolean (true/false, yes/no, 1/0)"}};
+  for (const auto &f : forms) {
+    const size_t h = std::strlen(f.head);
+    if (m.compare(0, h, f.head) != 0) continue;
+    const size_t end = *f.tail ? m.find(f.tail, h) : m.size();
+    if (end == std::string::npos) continue;
+    const std::string value = m.substr(h, end - h), option = OptionHolding(value);
+    if (!option.empty()) return "option " + option + ": '" + value + "' is not " + f.what;
+  }
+  return m;
 }
 
 PetscErrorCode CompaxErrorHandler(MPI_Comm comm, int line, const char *fun, const char *file,
                                   PetscErrorCode n, PetscErrorType p, const char *mess, void *ctx)
 {
   if (p == PETSC_ERROR_INITIAL) {
-    std::string m = mess ? mess : "";
-    for (char &c : m)
-      if (c == '\n') c = ' ';
+    // One line: PETSc's messages may hold newlines, tabs and trailing blanks.
+    std::string m;
+    for (const char *c = mess ? mess : ""; *c; ++c) {
+      const bool blank = std::isspace((unsigned char)*c);
+      if (!(blank && (m.empty() || m.back() == ' '))) m += blank ? ' ' : *c;
+    }
+    while (!m.empty() && m.back() == ' ') m.pop_back();
+    m = NameUnparsableValue(m);
     if (m.empty()) {
       const char *text = nullptr;
       PetscErrorMessage(n, &text, nullptr);
@@ -96,13 +178,26 @@ bool IsLatePetscOption(const std::string &o)
                                    "petsc_", "mpiuni", "options_"};
   for (const char *p : prefixes)
     if (StartsWith(o, p)) return true;
-  // PETSc solver-object options read only when the object views itself or factors.
-  static const char *objects[] = {"snes_", "ksp_", "pc_", "ts_", "dm_", "vec_", "mat_", "sub_",
-                                  "is_", "sf_", "petscpartitioner_", "snes_linesearch_"};
+  // Options of sub-solvers that PCSetUp creates at the first linear solve (block Jacobi/ASM blocks,
+  // multigrid levels, field splits): read then, if at all.
+  static const char *subSolvers[] = {"sub_", "mg_levels_", "mg_coarse_", "mg_fine_", "fieldsplit_",
+                                     "redundant_", "telescope_"};
+  for (const char *p : subSolvers)
+    if (StartsWith(o, p)) return true;
+  // PETSc solver-object options read only when the object views itself or reports (viewers,
+  // -ksp_converged_rate, -ksp_compute_eigenvalues), at the first Jacobian (-snes_test_jacobian) or
+  // when it factors (-mat_mumps_icntl_14). Any other option with an object prefix is read by
+  // SNESSetFromOptions if it applies, so a leftover one is a typo (-snes_rtl) or has no effect in
+  // this configuration (-ksp_rtol with the default direct solver).
+  static const char *objects[] = {"snes_", "ksp_", "pc_", "ts_", "dm_", "vec_", "mat_",
+                                  "is_", "sf_", "petscpartitioner_"};
+  static const char *reports[] = {"view", "converged_reason", "converged_rate", "eigenvalues",
+                                  "singularvalues"};
   for (const char *p : objects) {
     if (!StartsWith(o, p)) continue;
-    if (o.find("view") != std::string::npos || o.find("converged_reason") != std::string::npos)
-      return true;
+    for (const char *r : reports)
+      if (o.find(r) != std::string::npos) return true;
+    if (StartsWith(o, "snes_test_")) return true;
     if (std::strcmp(p, "mat_") == 0) {
       static const char *pkgs[] = {"mat_mumps_", "mat_superlu", "mat_cholmod_", "mat_umfpack_",
                                    "mat_klu_", "mat_pastix_", "mat_strumpack_", "mat_mkl_"};
@@ -118,12 +213,25 @@ bool IsLatePetscOption(const std::string &o)
 bool PrevalidateArgs(int argc, char **argv, std::string &msg)
 {
   for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "-options_file_yaml") != 0) continue;
+    const bool yamlFile = std::strcmp(argv[i], "-options_file_yaml") == 0;
+    const bool yamlString = std::strcmp(argv[i], "-options_string_yaml") == 0;
+    const bool file = std::strcmp(argv[i], "-options_file") == 0;
+    if (!yamlFile && !yamlString && !file) continue;
     if (i + 1 >= argc) {
-      msg = "-options_file_yaml needs a file name";
+      msg = std::string(argv[i]) + " needs " + (yamlString ? "a YAML string" : "a file name");
       return false;
     }
-    if (!CheckYAMLFile(argv[i + 1], msg)) return false;
+    if (yamlFile && !CheckYAMLFile(argv[i + 1], "scene file", msg)) return false;
+    if (file && !CheckReadableFile(argv[i + 1], "options file", msg)) return false;
+    if (yamlString) {
+      yaml_parser_t parser;
+      yaml_parser_initialize(&parser);
+      const char *in = argv[i + 1];
+      yaml_parser_set_input_string(&parser, (const unsigned char *)in, std::strlen(in));
+      const bool ok = CheckYAML(parser, "-options_string_yaml", msg);
+      yaml_parser_delete(&parser);
+      if (!ok) return false;
+    }
   }
   return true;
 }
@@ -132,7 +240,11 @@ PetscErrorCode PushCompaxErrorHandler()
 {
   PetscBool trace = PETSC_FALSE;
   PetscFunctionBeginUser;
-  PetscCall(PetscOptionsGetBool(nullptr, nullptr, "-compax_traceback", &trace, nullptr));
+  PetscOptionsBegin(PETSC_COMM_WORLD, "", "compax error reporting", "compax");
+  PetscCall(PetscOptionsBool(
+    "-compax_traceback", "Show PETSc's full error traceback instead of one line 'compax: error: ...'",
+    nullptr, trace, &trace, nullptr));
+  PetscOptionsEnd();
   if (!trace) PetscCall(PetscPushErrorHandler(CompaxErrorHandler, nullptr));
   PetscFunctionReturn(0);
 }
@@ -142,13 +254,9 @@ PetscErrorCode InsertDefaultsFromYAML(MPI_Comm comm, const std::string &file)
   PetscOptions defaults;
   char *all = nullptr;
   PetscFunctionBeginUser;
-  {
-    std::ifstream probe(file);
-    PetscCheck(probe.good(), comm, PETSC_ERR_FILE_OPEN, "materials file '%s': cannot be read",
-               file.c_str());
-  }
   std::string msg;
-  PetscCheck(CheckYAMLFile(file, msg), comm, PETSC_ERR_FILE_UNEXPECTED, "%s", msg.c_str());
+  PetscCheck(CheckYAMLFile(file, "materials file", msg), comm, PETSC_ERR_FILE_UNEXPECTED, "%s",
+             msg.c_str());
   PetscCall(PetscOptionsCreate(&defaults));
   PetscCall(PetscOptionsInsertFileYAML(comm, defaults, file.c_str(), PETSC_TRUE));
   PetscCall(PetscOptionsGetAll(defaults, &all));
@@ -182,18 +290,20 @@ PetscErrorCode CheckUnknownOptions(MPI_Comm comm, const std::vector<std::string>
   char **names, **values;
   PetscFunctionBeginUser;
   PetscCall(PetscOptionsLeftGet(nullptr, &n, &names, &values));
-  std::string bad;
-  for (PetscInt i = 0; i < n && bad.empty(); ++i) {
+  std::vector<std::string> bad;
+  for (PetscInt i = 0; i < n; ++i) {
     std::string o = names[i];
     bool ours = false;
     // -mat_<material>_... of a defined material was queried in full: leftovers are misspelt.
     for (const auto &m : materialNames)
       if (StartsWith(o, ("mat_" + m + "_").c_str())) ours = true;
-    if (ours || !IsLatePetscOption(o)) bad = o;
+    if (ours || !IsLatePetscOption(o)) bad.push_back("-" + o);
   }
   PetscCall(PetscOptionsLeftRestore(nullptr, &n, &names, &values));
+  // All of them at once, so a scene with several typos is fixed in one go.
   PetscCheck(bad.empty(), comm, PETSC_ERR_USER_INPUT,
-             "unknown option -%s (no compax or PETSc component uses it; see -help)", bad.c_str());
+             "unknown option%s %s (no compax or PETSc component uses %s; see -help)",
+             bad.size() > 1 ? "s" : "", Join(bad, ", ").c_str(), bad.size() > 1 ? "them" : "it");
   PetscFunctionReturn(0);
 }
 
@@ -213,6 +323,30 @@ PetscErrorCode ReportUnusedOptions(MPI_Comm comm)
   PetscFunctionReturn(0);
 }
 
+namespace {
+
+// PETSc's -help line for an array shows only its first value when the option is unset, and no
+// default: print "-<name> <current : default>: text (man)" as PETSc does for scalars instead.
+bool PrintsHelp(PetscOptionItems *PetscOptionsObject)
+{
+  return PetscOptionsObject->printhelp && PetscOptionsObject->count == 1 &&
+         !PetscOptionsObject->alreadyprinted;
+}
+
+PetscErrorCode PrintArrayHelp(PetscOptionItems *PetscOptionsObject, const char *opt,
+                              const char *text, const char *man, const std::string &current,
+                              const std::string &def)
+{
+  PetscFunctionBeginUser;
+  PetscCall((*PetscHelpPrintf)(PetscOptionsObject->comm, "  -%s%s <%s : %s>: %s (%s)\n",
+                               PetscOptionsObject->prefix ? PetscOptionsObject->prefix : "", opt + 1,
+                               current.empty() ? "none" : current.c_str(),
+                               def.empty() ? "none" : def.c_str(), text, man ? man : "None"));
+  PetscFunctionReturn(0);
+}
+
+}  // namespace
+
 PetscErrorCode OptionsRealArray(PetscOptionItems *PetscOptionsObject, const char *opt,
                                 const char *text, const char *man, std::vector<double> &v,
                                 PetscBool *set)
@@ -220,10 +354,24 @@ PetscErrorCode OptionsRealArray(PetscOptionItems *PetscOptionsObject, const char
   std::vector<PetscReal> buf(4096);
   PetscInt n = static_cast<PetscInt>(buf.size());
   PetscBool flg = PETSC_FALSE;
+  const PetscBool help = PetscOptionsObject->printhelp;
+  const std::string def = FormatReals(v);
   PetscFunctionBeginUser;
   for (size_t i = 0; i < v.size() && i < buf.size(); ++i) buf[i] = v[i];
-  PetscCall(PetscOptionsRealArray_Private(PetscOptionsObject, opt, text, man, buf.data(), &n, &flg));
+  const bool printHelp = PrintsHelp(PetscOptionsObject);
+  PetscOptionsObject->printhelp = PETSC_FALSE;
+  PetscErrorCode ierr =
+    PetscOptionsRealArray_Private(PetscOptionsObject, opt, text, man, buf.data(), &n, &flg);
+  PetscOptionsObject->printhelp = help;
+  PetscCall(ierr);
   if (flg) v.assign(buf.begin(), buf.begin() + n);
+  if (printHelp) PetscCall(PrintArrayHelp(PetscOptionsObject, opt, text, man, FormatReals(v), def));
+  // Every array compax reads is geometry, a load history or a list of sizes: nan or inf is a typo.
+  for (PetscInt i = 0; flg && i < n; ++i)
+    PetscCheck(std::isfinite(v[i]), PetscOptionsObject->comm, PETSC_ERR_USER_INPUT,
+               "-%s%s = %s: value %d is not a finite number",
+               PetscOptionsObject->prefix ? PetscOptionsObject->prefix : "", opt + 1,
+               FormatReals(v).c_str(), (int)i + 1);
   if (set) *set = flg;
   PetscFunctionReturn(0);
 }
@@ -235,8 +383,15 @@ PetscErrorCode OptionsStringList(PetscOptionItems *PetscOptionsObject, const cha
   std::vector<char *> buf(4096, nullptr);
   PetscInt n = static_cast<PetscInt>(buf.size());
   PetscBool flg = PETSC_FALSE;
+  const PetscBool help = PetscOptionsObject->printhelp;
+  const std::string def = Join(v);
   PetscFunctionBeginUser;
-  PetscCall(PetscOptionsStringArray_Private(PetscOptionsObject, opt, text, man, buf.data(), &n, &flg));
+  const bool printHelp = PrintsHelp(PetscOptionsObject);
+  PetscOptionsObject->printhelp = PETSC_FALSE;
+  PetscErrorCode ierr =
+    PetscOptionsStringArray_Private(PetscOptionsObject, opt, text, man, buf.data(), &n, &flg);
+  PetscOptionsObject->printhelp = help;
+  PetscCall(ierr);
   if (flg) {
     v.clear();
     for (PetscInt i = 0; i < n; ++i) {
@@ -244,6 +399,7 @@ PetscErrorCode OptionsStringList(PetscOptionItems *PetscOptionsObject, const cha
       PetscCall(PetscFree(buf[i]));
     }
   }
+  if (printHelp) PetscCall(PrintArrayHelp(PetscOptionsObject, opt, text, man, Join(v), def));
   if (set) *set = flg;
   PetscFunctionReturn(0);
 }

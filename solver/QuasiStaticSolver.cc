@@ -105,8 +105,8 @@ PetscErrorCode QuasiStaticSolver<dim>::setup(Model<dim> *model, const LoadSettin
   PetscCall(SNESGetKSP(snes_, &ksp));
   PetscCall(KSPSetType(ksp, KSPPREONLY));
   PetscCall(KSPGetPC(ksp, &pc));
-  // MUMPS, measured on the Hertz disc (bench/solvers.sh): numeric Cholesky 2.1-2.3x faster than
-  // CHOLMOD at 17k-70k dofs on this machine.
+  // MUMPS: measured on the Hertz disc (bench/solvers.py), its factorizations are 1.1-1.7x faster
+  // than CHOLMOD's and 1.5-2x faster than UMFPACK's at 30k-63k dofs on this machine.
   PetscCall(PCSetType(pc, model_->symmetricTangent() ? PCCHOLESKY : PCLU));
   PetscCall(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
   PetscCall(SNESGetLineSearch(snes_, &ls));

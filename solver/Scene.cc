@@ -4,10 +4,16 @@
 #include <cmath>
 #include <cstring>
 #include <sstream>
+#include <utility>
 
 #include "solver/Options.hh"
 
 namespace compax {
+
+namespace {
+// A number for a message: PETSc's %g prints integral values with a trailing '.' ("-1.").
+std::string Num(double v) { return FormatReals({v}); }
+}  // namespace
 
 PetscErrorCode DefinedMaterials(std::vector<std::string> &names)
 {
@@ -85,8 +91,11 @@ PetscErrorCode Scene::readParticles(MPI_Comm comm)
                "-particles_nx and -particles_ny must be non-negative");
     PetscCheck(origin.size() == (size_t)dim, comm, PETSC_ERR_USER_INPUT,
                "-particles_origin needs %d numbers", dim);
-    PetscCheck(gap >= 0.0, comm, PETSC_ERR_USER_INPUT, "-particles_gap = %g must be non-negative",
-               (double)gap);
+    PetscCheck(gap >= 0.0 && std::isfinite(gap), comm, PETSC_ERR_USER_INPUT,
+               "-particles_gap = %s must be non-negative and finite", Num(gap).c_str());
+    PetscCheck(nx * ny == 0 || (radius > 0.0 && std::isfinite(radius)), comm, PETSC_ERR_USER_INPUT,
+               "-particles_radius = %s must be positive and finite (required by -particles_layout %s)",
+               Num(radius).c_str(), layouts[layout]);
     const double pitch = 2 * radius + gap;
     for (PetscInt j = 0; j < ny; ++j)
       for (PetscInt i = 0; i < nx; ++i) {
@@ -127,8 +136,9 @@ PetscErrorCode Scene::checkParticles(MPI_Comm comm) const
              "the scene has no particles (set -particles_layout with -particles_centers, or "
              "-particles_nx/-particles_ny)");
   for (size_t i = 0; i < particles.size(); ++i) {
-    PetscCheck(particles[i].radius > 0.0, comm, PETSC_ERR_USER_INPUT,
-               "particle %d: radius %g must be positive", (int)i, particles[i].radius);
+    PetscCheck(particles[i].radius > 0.0 && std::isfinite(particles[i].radius), comm,
+               PETSC_ERR_USER_INPUT, "particle %d: radius %s must be positive and finite", (int)i,
+               Num(particles[i].radius).c_str());
     PetscCheck(std::find(materials.begin(), materials.end(), particles[i].material) != materials.end(),
                comm, PETSC_ERR_USER_INPUT,
                "particle %d: material '%s' is not defined (no -mat_%s_model; defined: %s)", (int)i,
@@ -146,8 +156,8 @@ PetscErrorCode Scene::checkParticles(MPI_Comm comm) const
       }
       const double rsum = particles[i].radius + particles[j].radius;
       PetscCheck(std::sqrt(d2) >= rsum * (1.0 - 1e-9), comm, PETSC_ERR_USER_INPUT,
-                 "particles %d and %d overlap (centre distance %g < sum of radii %g)", (int)i, (int)j,
-                 std::sqrt(d2), rsum);
+                 "particles %d and %d overlap (centre distance %s < sum of radii %s)", (int)i, (int)j,
+                 Num(std::sqrt(d2)).c_str(), Num(rsum).c_str());
     }
   PetscFunctionReturn(0);
 }
@@ -192,7 +202,7 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
                              contact.penalty, &contact.penalty, nullptr));
   PetscCall(PetscOptionsReal("-halo", "Halo thickness t relative to the surface element size",
                              nullptr, contact.halo, &contact.halo, nullptr));
-  PetscCall(PetscOptionsInt("-quadrature", "Gauss points per surface face (0: order + 2)", nullptr,
+  PetscCall(PetscOptionsInt("-quadrature", "Gauss points per surface face (0: order + 1, exact for the contact mass-like products)", nullptr,
                             contact.quadrature, &contact.quadrature, nullptr));
   PetscOptionsEnd();
   contact.law = law == 0 ? ContactLawType::Halo : ContactLawType::Linear;
@@ -202,7 +212,7 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
                               nullptr, kins, 2, kins[kin], &kin, nullptr));
   PetscCall(PetscOptionsReal("-load_t_end", "End of load time (0: last rigid-body history time)",
                              nullptr, load.t_end, &load.t_end, nullptr));
-  PetscCall(PetscOptionsReal("-load_dt", "First load step (0: t_end/500)", nullptr, load.dt, &load.dt,
+  PetscCall(PetscOptionsReal("-load_dt", "First load step (0: t_end/1000)", nullptr, load.dt, &load.dt,
                              nullptr));
   PetscCall(PetscOptionsReal("-load_dt_min", "Smallest load step before giving up (0: 1e-6 t_end)",
                              nullptr, load.dt_min, &load.dt_min, nullptr));
@@ -224,8 +234,8 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
                               nullptr, rigidBodies, nullptr));
   const std::string defDir = "out/" + name;
   PetscCall(PetscStrncpy(dir, defDir.c_str(), sizeof(dir)));
-  PetscCall(PetscOptionsString("-output_dir", "Directory for results", nullptr, dir, dir, sizeof(dir),
-                               nullptr));
+  PetscCall(PetscOptionsString("-output_dir", "Directory for results", nullptr, defDir.c_str(), dir,
+                               sizeof(dir), nullptr));
   PetscCall(PetscOptionsInt("-output_fields_every", "Write fields every N accepted steps (and the last)",
                             nullptr, output.fields_every, &output.fields_every, nullptr));
   PetscOptionsEnd();
@@ -235,20 +245,52 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
   PetscCall(checkParticles(comm));
   PetscCheck(mesh.order == 1 || mesh.order == 2, comm, PETSC_ERR_USER_INPUT,
              "-mesh_order = %d must be 1 or 2", mesh.order);
-  PetscCheck(mesh.h_surface > 0.0 && mesh.h_interior >= mesh.h_surface, comm, PETSC_ERR_USER_INPUT,
-             "-mesh_h_surface = %g and -mesh_h_interior = %g: need 0 < h_surface <= h_interior",
-             mesh.h_surface, mesh.h_interior);
-  PetscCheck(contact.penalty > 0.0, comm, PETSC_ERR_USER_INPUT, "-contact_penalty = %g must be positive",
-             contact.penalty);
-  PetscCheck(contact.halo > 0.0, comm, PETSC_ERR_USER_INPUT, "-contact_halo = %g must be positive",
-             contact.halo);
+  PetscCheck(mesh.h_surface > 0.0 && mesh.h_interior >= mesh.h_surface &&
+               std::isfinite(mesh.h_interior),
+             comm, PETSC_ERR_USER_INPUT,
+             "-mesh_h_surface = %s and -mesh_h_interior = %s: need 0 < h_surface <= h_interior, "
+             "finite",
+             Num(mesh.h_surface).c_str(), Num(mesh.h_interior).c_str());
+  PetscCheck(mesh.grading_distance >= 0.0 && std::isfinite(mesh.grading_distance), comm,
+             PETSC_ERR_USER_INPUT,
+             "-mesh_grading_distance = %s must be non-negative and finite (0: R/2)",
+             Num(mesh.grading_distance).c_str());
+  PetscCheck(contact.penalty > 0.0 && std::isfinite(contact.penalty), comm, PETSC_ERR_USER_INPUT,
+             "-contact_penalty = %s must be positive and finite", Num(contact.penalty).c_str());
+  PetscCheck(contact.halo > 0.0 && std::isfinite(contact.halo), comm, PETSC_ERR_USER_INPUT,
+             "-contact_halo = %s must be positive and finite", Num(contact.halo).c_str());
+  // Gauss-Legendre rules exist for 1..6 points (solver/ReferenceElement.cc).
+  PetscCheck(contact.quadrature >= 0 && contact.quadrature <= 6, comm, PETSC_ERR_USER_INPUT,
+             "-contact_quadrature = %d must be 0 (automatic) or 1..6", contact.quadrature);
   PetscCheck(!rigidBodies.empty(), comm, PETSC_ERR_USER_INPUT,
              "the scene has no rigid bodies (-rigid_bodies): nothing loads the particles");
-  PetscCheck(load.grow >= 1.0 && load.cutback > 0.0 && load.cutback < 1.0, comm, PETSC_ERR_USER_INPUT,
-             "need -load_grow >= 1 and 0 < -load_cutback < 1");
-  PetscCheck(load.regularization >= 0.0, comm, PETSC_ERR_USER_INPUT,
-             "-solver_regularization = %g must be non-negative", load.regularization);
-  PetscCheck(output.fields_every >= 1, comm, PETSC_ERR_USER_INPUT, "-output_fields_every must be >= 1");
+  for (size_t b = 0; b < rigidBodies.size(); ++b)
+    PetscCheck(std::find(rigidBodies.begin(), rigidBodies.begin() + b, rigidBodies[b]) ==
+                 rigidBodies.begin() + b,
+               comm, PETSC_ERR_USER_INPUT, "-rigid_bodies names '%s' twice", rigidBodies[b].c_str());
+  // 0 selects the automatic value of each load-stepping time; nan or inf would never finish.
+  const std::pair<const char *, double> times[] = {{"-load_t_end", load.t_end},
+                                                   {"-load_dt", load.dt},
+                                                   {"-load_dt_min", load.dt_min},
+                                                   {"-load_dt_max", load.dt_max}};
+  for (const auto &[opt, v] : times)
+    PetscCheck(v >= 0.0 && std::isfinite(v), comm, PETSC_ERR_USER_INPUT,
+               "%s = %s must be non-negative and finite (0: automatic)", opt, Num(v).c_str());
+  PetscCheck(load.grow >= 1.0 && std::isfinite(load.grow) && load.cutback > 0.0 &&
+               load.cutback < 1.0,
+             comm, PETSC_ERR_USER_INPUT,
+             "need 1 <= -load_grow < inf and 0 < -load_cutback < 1 (got %s and %s)",
+             Num(load.grow).c_str(), Num(load.cutback).c_str());
+  PetscCheck(load.easy_its >= 0, comm, PETSC_ERR_USER_INPUT, "-load_easy_its = %d must be non-negative",
+             load.easy_its);
+  PetscCheck(load.max_steps >= 1, comm, PETSC_ERR_USER_INPUT, "-load_max_steps = %d must be at least 1",
+             load.max_steps);
+  PetscCheck(load.regularization >= 0.0 && std::isfinite(load.regularization), comm,
+             PETSC_ERR_USER_INPUT, "-solver_regularization = %s must be non-negative and finite",
+             Num(load.regularization).c_str());
+  PetscCheck(!output.dir.empty(), comm, PETSC_ERR_USER_INPUT, "-output_dir must not be empty");
+  PetscCheck(output.fields_every >= 1, comm, PETSC_ERR_USER_INPUT,
+             "-output_fields_every = %d must be >= 1", output.fields_every);
   PetscFunctionReturn(0);
 }
 

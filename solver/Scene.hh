@@ -31,7 +31,7 @@ struct ContactSettings {
   ContactLawType law = ContactLawType::Halo;
   double penalty = 1.0;  // k / E (E of the softer body in contact)
   double halo = 0.1;     // t / h_surface
-  int quadrature = 0;    // Gauss points per face (0: order + 2)
+  int quadrature = 0;    // Gauss points per face (0: order + 1)
 };
 
 struct LoadSettings {

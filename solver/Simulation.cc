@@ -32,7 +32,8 @@ PetscErrorCode CheckInitialPlacement(MPI_Comm comm, const Scene &scene)
       const ParticleDesc &p = scene.particles[i];
       typename RigidBody<dim>::Vec c;
       for (int d = 0; d < dim; ++d) c(d) = p.center[d];
-      const std::string centre = FormatReals(std::vector<double>(p.center.begin(), p.center.begin() + dim));
+      const std::string centre =
+        FormatReals(std::vector<double>(p.center.begin(), p.center.begin() + dim));
       double g;
       // Only particles whose centre faces the body and that reach the plane of its face.
       if (!body.gap(c, 0.0, g) || std::abs(g) > p.radius) continue;
@@ -43,8 +44,8 @@ PetscErrorCode CheckInitialPlacement(MPI_Comm comm, const Scene &scene)
       PetscCheck(p.radius - g <= halo, comm, PETSC_ERR_USER_INPUT,
                  "particle %d (centre %s, radius %s) starts %s mm inside rigid body '%s', more than the "
                  "halo thickness %s mm (-contact_halo x -mesh_h_surface): move the body or the particle",
-                 (int)i, centre.c_str(), FormatReals({p.radius}).c_str(), FormatReals({p.radius - g}).c_str(),
-                 name.c_str(), FormatReals({halo}).c_str());
+                 (int)i, centre.c_str(), FormatReals({p.radius}).c_str(),
+                 FormatReals({p.radius - g}).c_str(), name.c_str(), FormatReals({halo}).c_str());
     }
   }
   PetscFunctionReturn(0);
@@ -115,14 +116,16 @@ PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
 PetscErrorCode RunSimulation(MPI_Comm comm, const std::string &sceneName)
 {
   PetscLogDouble start;
-  char file[PETSC_MAX_PATH_LEN] = COMPAX_SOURCE_DIR "/inputs/materials.yaml";
+  const char *defaultFile = COMPAX_SOURCE_DIR "/inputs/materials.yaml";
+  char file[PETSC_MAX_PATH_LEN];
   PetscFunctionBeginUser;
   PetscCall(PetscTime(&start));
+  PetscCall(PetscStrncpy(file, defaultFile, sizeof(file)));
   PetscOptionsBegin(comm, "", "compax materials table", "compax");
   PetscCall(PetscOptionsString("-materials_file",
                                "YAML file of named materials (lowest precedence: scenes and the command "
                                "line override it)",
-                               nullptr, file, file, sizeof(file), nullptr));
+                               nullptr, defaultFile, file, sizeof(file), nullptr));
   PetscOptionsEnd();
   PetscCall(InsertDefaultsFromYAML(comm, file));
   Scene scene;

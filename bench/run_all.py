@@ -1,0 +1,14 @@
+#!/usr/bin/env python3
+"""Regenerate every benchmark study and docs/benchmarks.md (one command)."""
+import importlib
+import pathlib
+import sys
+
+HERE = pathlib.Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+STUDIES = ["hertz", "solvers"]
+
+if __name__ == "__main__":
+    for name in sys.argv[1:] or STUDIES:
+        print(f"== bench/{name}.py")
+        importlib.import_module(name).main()

@@ -1,0 +1,365 @@
+"""Bad input: compax refuses it before it writes anything.
+
+Every case asserts the exact one-line message `compax: error: <reason>` (stderr holds that line and
+nothing else: no PETSc traceback), exit status 1 (an error, not a crash or a signal), no load step
+taken, no hang (a timeout fails the test), and an output directory from an earlier run left
+byte-identical. The scene is the Hertz disc made tiny and coarse, so each run takes a fraction of a
+second. Requirements: issue "Foundation", items on bad input and unknown options.
+"""
+import re
+import shutil
+import subprocess
+
+import pytest
+
+from compax_run import EXE, SOURCE_DIR as ROOT
+
+HERTZ = ROOT / "inputs" / "verification" / "hertz_disc.yaml"
+COARSE = ["-mesh_h_surface", "0.02", "-mesh_h_interior", "0.05", "-mesh_order", "1"]
+HALO = 0.1 * 0.02  # -contact_halo (default 0.1) x -mesh_h_surface, mm
+
+# Contents of a finished earlier run; a refused run must leave every byte of them in place.
+SENTINELS = {
+    "history.csv": b"step,time,newton_its\n1,0.5,3\n",
+    "summary.json": b'{"status": "completed", "sentinel": true}\n',
+    "fields.xdmf": b'<?xml version="1.0"?>\n<Xdmf Version="3.0"/>\n',
+    "fields.h5": b"\x89HDF\r\n\x1a\nsentinel data\x00\x01\x02",
+    "force_displacement.png": b"\x89PNG\r\n\x1a\nsentinel",
+}
+
+# A materials table with exactly one material, so messages listing the defined ones are stable.
+MATERIALS = """mat_steel_elastic_model: elastic
+mat_steel_elastic_E: 2.0e5
+mat_steel_elastic_nu: 0.3
+mat_steel_elastic_density: 7.9e-9
+"""
+
+RIGID = """rigid_bodies: top,bottom
+rigid_top_segment: 0.3,0.25,-0.3,0.25
+rigid_top_normal: 0,-1
+rigid_top_times: 0,1
+rigid_top_uy: 0,-0.005
+rigid_bottom_segment: -0.3,-0.25,0.3,-0.25
+rigid_bottom_normal: 0,1
+"""
+PARTICLES = """particles_layout: list
+particles_centers: 0,0
+particles_radii: 0.25
+particles_material: steel_elastic
+"""
+
+
+@pytest.fixture
+def outdir(tmp_path):
+    """An output directory holding the files of an earlier run."""
+    d = tmp_path / "out"
+    d.mkdir()
+    for name, data in SENTINELS.items():
+        (d / name).write_bytes(data)
+    return d
+
+
+@pytest.fixture
+def materials(tmp_path):
+    path = tmp_path / "materials.yaml"
+    path.write_text(MATERIALS)
+    return path
+
+
+def compax(*args, timeout=60):
+    return subprocess.run([str(EXE), *map(str, args)], capture_output=True, text=True, timeout=timeout,
+                          cwd=ROOT)
+
+
+def assert_untouched(outdir):
+    assert sorted(p.name for p in outdir.iterdir()) == sorted(SENTINELS), "files added or removed"
+    for name, data in SENTINELS.items():
+        assert (outdir / name).read_bytes() == data, f"{name} was modified"
+
+
+def assert_refused(outdir, args, message):
+    """compax with -output_dir outdir and args (which may override it) stops with exactly `message`."""
+    r = compax("-output_dir", outdir, *args)
+    assert r.stderr == f"compax: error: {message}\n", r.stderr
+    assert r.returncode == 1, (r.returncode, r.stderr)
+    assert not re.search(r"^step\s", r.stdout, re.M), "a load step was taken"
+    assert "nan" not in r.stdout.lower()
+    assert_untouched(outdir)
+
+
+def scene(tmp_path, text, name="scene.yaml"):
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+def hertz(*extra, materials=None):
+    """Arguments of the coarse Hertz scene with extra options."""
+    args = ["-options_file_yaml", HERTZ, *COARSE]
+    if materials:
+        args += ["-materials_file", materials]
+    return args + list(extra)
+
+
+# --- scene files -------------------------------------------------------------------------------
+
+def test_missing_scene_file(tmp_path, outdir):
+    """A scene file that does not exist is named in the error."""
+    missing = tmp_path / "nowhere.yaml"
+    assert_refused(outdir, ["-options_file_yaml", missing, *COARSE],
+                   f"scene file '{missing}': No such file or directory")
+
+
+def test_scene_file_is_a_directory(tmp_path, outdir):
+    """A directory given as the scene file is reported as such, not as malformed YAML."""
+    assert_refused(outdir, ["-options_file_yaml", tmp_path],
+                   f"scene file '{tmp_path}': is a directory, not a file")
+
+
+def test_malformed_yaml_unclosed_list(tmp_path, outdir):
+    """Malformed YAML (an unclosed '[') is reported with the file, the line and where the list began."""
+    path = scene(tmp_path, "particles_layout: [list\n")
+    assert_refused(outdir, ["-options_file_yaml", path],
+                   f"scene file '{path}': malformed YAML at line 2, column 1: did not find expected "
+                   "',' or ']' (while parsing a flow sequence at line 1, column 19)")
+
+
+def test_malformed_yaml_bad_indentation(tmp_path, outdir):
+    """A wrongly indented key is reported with the file, line and column."""
+    path = scene(tmp_path, "particles_layout: list\n  particles_radii: 0.25\nmesh_order: 1\n")
+    assert_refused(outdir, ["-options_file_yaml", path],
+                   f"scene file '{path}': malformed YAML at line 2, column 18: mapping values are not "
+                   "allowed in this context")
+
+
+def test_yaml_top_level_not_a_mapping(tmp_path, outdir):
+    """A scene that is a YAML list instead of a mapping of options is refused."""
+    path = scene(tmp_path, "- particles_layout\n- list\n")
+    assert_refused(outdir, ["-options_file_yaml", path],
+                   f"scene file '{path}': line 1: the top level must be a mapping of option names to values")
+
+
+def test_missing_materials_file(tmp_path, outdir):
+    """A -materials_file that does not exist is named in the error."""
+    missing = tmp_path / "nomaterials.yaml"
+    assert_refused(outdir, hertz(materials=missing),
+                   f"materials file '{missing}': No such file or directory")
+
+
+# --- unknown options ---------------------------------------------------------------------------
+
+@pytest.mark.parametrize("args,message", [
+    (["-mesh_h_surfce", "0.001"],
+     "unknown option -mesh_h_surfce (no compax or PETSc component uses it; see -help)"),
+    (["-mat_steel_elastic_youngs", "1"],
+     "unknown option -mat_steel_elastic_youngs (no compax or PETSc component uses it; see -help)"),
+    (["-mat_steel_elastc_E", "1"],
+     "unknown option -mat_steel_elastc_E (no compax or PETSc component uses it; see -help)"),
+    (["-contact_hallo", "0.2", "-load_tend", "1"],
+     "unknown options -contact_hallo, -load_tend (no compax or PETSc component uses them; see -help)"),
+], ids=["mesh_typo", "material_parameter_typo", "material_name_typo", "two_typos"])
+def test_unknown_option_on_command_line(outdir, materials, args, message):
+    """A misspelt compax option or material parameter is an error naming it (all of them at once)."""
+    assert_refused(outdir, hertz(*args, materials=materials), message)
+
+
+def test_unknown_option_in_scene_file(tmp_path, outdir, materials):
+    """A misspelt key in the scene file is as much an error as on the command line."""
+    path = scene(tmp_path, PARTICLES + RIGID + "mesh_h_surfce: 0.02\n")
+    assert_refused(outdir, ["-options_file_yaml", path, "-materials_file", materials, *COARSE],
+                   "unknown option -mesh_h_surfce (no compax or PETSc component uses it; see -help)")
+
+
+@pytest.mark.parametrize("option", ["-snes_rtl", "-ksp_rtoll", "-pc_factor_mat_solver_typ"])
+def test_misspelt_petsc_solver_option(outdir, materials, option):
+    """A misspelt PETSc solver option (snes_/ksp_/pc_, not a viewer) is an error, not silently ignored."""
+    assert_refused(outdir, hertz(option, "1e-3", materials=materials),
+                   f"unknown option {option} (no compax or PETSc component uses it; see -help)")
+
+
+def test_petsc_option_without_effect(outdir, materials):
+    """A PETSc option that the configured solver never reads (-mat_type: compax sets the matrix type)
+    is refused rather than silently doing nothing."""
+    assert_refused(outdir, hertz("-mat_type", "baij", materials=materials),
+                   "unknown option -mat_type (no compax or PETSc component uses it; see -help)")
+
+
+def test_lazily_read_petsc_options_are_accepted(tmp_path, materials):
+    """PETSc options read only during or after the solve (viewers, reasons, logging, MUMPS controls,
+    sub-solver options) are accepted and the run completes; one never read is a warning at the end."""
+    out = tmp_path / "lazy"
+    r = compax(*hertz("-load_t_end", "0.2", "-snes_view", "-ksp_converged_reason", "-snes_converged_reason",
+                      "-log_view", "-mat_mumps_icntl_14", "50", "-mat_mumps_icntl_144", "1",
+                      materials=materials), "-output_dir", out)
+    assert r.returncode == 0, r.stderr
+    assert r.stderr == ""
+    assert "SNES Object:" in r.stdout                     # -snes_view
+    assert "Linear solve converged due to" in r.stdout    # -ksp_converged_reason
+    assert "Nonlinear solve converged due to" in r.stdout  # -snes_converged_reason
+    assert "Performance Summary" in r.stdout              # -log_view
+    assert "option -mat_mumps_icntl_14 was never used" not in r.stdout
+    assert "compax: warning: option -mat_mumps_icntl_144 was never used" in r.stdout
+    assert '"status": "completed"' in (out / "summary.json").read_text()
+
+
+def test_sub_solver_options_are_accepted(tmp_path, materials):
+    """Options of sub-solvers that PETSc creates at the first solve (-sub_pc_type under block Jacobi)
+    are accepted and take effect."""
+    out = tmp_path / "sub"
+    r = compax(*hertz("-load_t_end", "0.2", "-pc_type", "bjacobi", "-sub_pc_type", "lu", "-ksp_view",
+                      materials=materials), "-output_dir", out)
+    assert r.returncode == 0, r.stderr
+    assert r.stderr == ""
+    assert "type: bjacobi" in r.stdout and "type: lu" in r.stdout
+    assert "never used" not in r.stdout
+
+
+# --- values ------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("args,message", [
+    (["-mat_steel_elastic_E", "abc"], "option -mat_steel_elastic_E: 'abc' is not a number"),
+    (["-output_fields_every", "two"], "option -output_fields_every: 'two' is not an integer"),
+    (["-mesh_symmetric", "maybe"],
+     "option -mesh_symmetric: 'maybe' is not a boolean (true/false, yes/no, 1/0)"),
+    (["-particles_centers", "0,zero"], "option -particles_centers: 'zero' is not a number"),
+    (["-rigid_top_uy", "0,nan"], "-rigid_top_uy = 0,nan: value 2 is not a finite number"),
+    (["-load_t_end", "inf"], "-load_t_end = inf must be non-negative and finite (0: automatic)"),
+    (["-load_t_end", "-1"], "-load_t_end = -1 must be non-negative and finite (0: automatic)"),
+    (["-load_max_steps", "0"], "-load_max_steps = 0 must be at least 1"),
+    (["-contact_quadrature", "1000"], "-contact_quadrature = 1000 must be 0 (automatic) or 1..6"),
+    (["-mesh_grading_distance", "-1"],
+     "-mesh_grading_distance = -1 must be non-negative and finite (0: R/2)"),
+    (["-mesh_order", "3"], "-mesh_order = 3 must be 1 or 2"),
+    (["-contact_law", "hallo"],
+     "Unknown option hallo for -contact_law. Available options: halo linear"),
+    (["-output_dir", ""], "-output_dir must not be empty"),
+], ids=["not_a_number", "not_an_integer", "not_a_boolean", "array_item", "nan_in_array", "infinite_time",
+        "negative_time", "no_steps", "quadrature", "grading", "order", "elist", "empty_output_dir"])
+def test_bad_values(outdir, materials, args, message):
+    """A value that does not parse or is out of range is refused with the option named, never run
+    (an infinite -load_t_end used to hang, nan displacements to run to a garbage result)."""
+    assert_refused(outdir, hertz(*args, materials=materials), message)
+
+
+# --- particles and materials -------------------------------------------------------------------
+
+def test_negative_radius(outdir, materials):
+    """A negative particle radius is refused, naming the particle."""
+    assert_refused(outdir, hertz("-particles_radii", "-0.25", materials=materials),
+                   "particle 0: radius -0.25 must be positive and finite")
+
+
+def test_lattice_without_radius(outdir, materials):
+    """A rect/hex lattice without -particles_radius names that option."""
+    assert_refused(outdir, hertz("-particles_layout", "rect", "-particles_nx", "2", "-particles_ny", "1",
+                                 materials=materials),
+                   "-particles_radius = 0 must be positive and finite (required by -particles_layout rect)")
+
+
+def test_overlapping_particles(outdir, materials):
+    """Two particles that overlap are refused with their distance and radii."""
+    assert_refused(outdir, hertz("-particles_centers", "0,0,0.3,0", materials=materials),
+                   "particles 0 and 1 overlap (centre distance 0.3 < sum of radii 0.5)")
+
+
+def test_undefined_material(outdir, materials):
+    """A particle whose material is not defined is refused, listing the defined materials."""
+    assert_refused(outdir, hertz("-particles_material", "unobtainium", materials=materials),
+                   "particle 0: material 'unobtainium' is not defined (no -mat_unobtainium_model; "
+                   "defined: steel_elastic)")
+
+
+def test_material_missing_required_parameter(outdir, materials):
+    """A material that lacks a required parameter (nu, density) is refused, naming the parameter."""
+    assert_refused(outdir, hertz("-mat_foo_model", "elastic", "-mat_foo_E", "1e5", materials=materials),
+                   "material 'foo': -mat_foo_nu is required")
+    assert_refused(outdir, hertz("-mat_foo_model", "elastic", "-mat_foo_E", "1e5", "-mat_foo_nu", "0.3",
+                                 "-particles_material", "foo", materials=materials),
+                   "material 'foo': -mat_foo_density is required")
+
+
+def test_empty_scene(tmp_path, outdir, materials):
+    """A scene without particles is refused, saying how to place them."""
+    path = scene(tmp_path, RIGID)
+    assert_refused(outdir, ["-options_file_yaml", path, "-materials_file", materials, *COARSE],
+                   "the scene has no particles (set -particles_layout with -particles_centers, or "
+                   "-particles_nx/-particles_ny)")
+
+
+def test_empty_scene_file(tmp_path, outdir, materials):
+    """An empty scene file is an empty scene."""
+    path = scene(tmp_path, "")
+    assert_refused(outdir, ["-options_file_yaml", path, "-materials_file", materials],
+                   "the scene has no particles (set -particles_layout with -particles_centers, or "
+                   "-particles_nx/-particles_ny)")
+
+
+# --- rigid bodies ------------------------------------------------------------------------------
+
+def test_no_rigid_bodies(tmp_path, outdir, materials):
+    """A scene without rigid bodies is refused: nothing would load the particles."""
+    path = scene(tmp_path, PARTICLES)
+    assert_refused(outdir, ["-options_file_yaml", path, "-materials_file", materials, *COARSE],
+                   "the scene has no rigid bodies (-rigid_bodies): nothing loads the particles")
+
+
+def test_rigid_body_listed_twice(outdir, materials):
+    """A rigid body named twice in -rigid_bodies is refused as such."""
+    assert_refused(outdir, hertz("-rigid_bodies", "top,top", materials=materials),
+                   "-rigid_bodies names 'top' twice")
+
+
+def test_rigid_body_without_segment(outdir, materials):
+    """A listed rigid body without its face is refused, naming the option to set."""
+    assert_refused(outdir, hertz("-rigid_bodies", "top,bottom,side", materials=materials),
+                   "rigid body 'side': -rigid_side_segment x0,y0,x1,y1 is required (4 numbers)")
+
+
+@pytest.mark.parametrize("normal,message", [
+    ("0,-2", "rigid body 'top': -rigid_top_normal must be a unit vector"),
+    ("0,0", "rigid body 'top': -rigid_top_normal must be a unit vector"),
+    ("1,0", "rigid body 'top': -rigid_top_normal must be perpendicular to the segment"),
+    ("0,-1,0", "rigid body 'top': -rigid_top_normal needs 2 numbers"),
+    ("0,1", "particle 0 (centre 0,0) is behind rigid body 'top': -rigid_top_normal 0,1 must point from "
+            "the face towards the particles"),
+], ids=["not_unit", "zero", "not_perpendicular", "three_numbers", "pointing_away"])
+def test_bad_rigid_body_normal(outdir, materials, normal, message):
+    """A rigid-body normal that is not a unit vector perpendicular to the face and pointing towards
+    the particles is refused, naming the body and the option."""
+    assert_refused(outdir, hertz("-rigid_top_normal", normal, materials=materials), message)
+
+
+def test_particle_starts_beyond_halo(outdir, materials):
+    """A particle that starts deeper inside a platen than the halo thickness is refused with the
+    particle, the body and both depths."""
+    assert_refused(outdir, hertz("-rigid_top_segment", "0.3,0.2,-0.3,0.2", materials=materials),
+                   "particle 0 (centre 0,0, radius 0.25) starts 0.05 mm inside rigid body 'top', more than "
+                   "the halo thickness 0.002 mm (-contact_halo x -mesh_h_surface): move the body or the "
+                   "particle")
+
+
+def test_particle_starting_within_halo_runs(tmp_path, materials):
+    """A particle that starts inside a platen by less than the halo thickness is a valid scene."""
+    out = tmp_path / "ok"
+    y = 0.25 - 0.5 * HALO
+    r = compax(*hertz("-rigid_top_segment", f"0.3,{y},-0.3,{y}", "-load_t_end", "0.1",
+                      materials=materials), "-output_dir", out)
+    assert r.returncode == 0 and r.stderr == "", r.stderr
+    assert (out / "history.csv").is_file()
+
+
+# --- run.sh ------------------------------------------------------------------------------------
+
+def test_run_sh_missing_scene(tmp_path):
+    """run.sh with a scene file that does not exist says so and exits 2 without creating any output."""
+    # run.sh first sources .ci/setup.sh, which installs packages and rebuilds build/: slow, and it
+    # races with other builds of build/. So the repository's run.sh runs from a copy next to a stub
+    # set-up; what is tested is run.sh's own argument handling.
+    (tmp_path / ".ci").mkdir()
+    (tmp_path / ".ci" / "setup.sh").write_text("# stub: the real set-up is exercised by ./test.sh\n")
+    shutil.copy(ROOT / "run.sh", tmp_path / "run.sh")
+    r = subprocess.run(["bash", str(tmp_path / "run.sh"), "inputs/nowhere.yaml", "-mesh_order", "1"],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2
+    assert r.stderr == "run.sh: error: scene file 'inputs/nowhere.yaml' does not exist\n"
+    assert not (tmp_path / "out").exists()

@@ -1,0 +1,175 @@
+"""`compax -help` on a real scene lists every compax option with its help text and default, exits 0
+and runs nothing. Requirement: issue "Foundation", item on -help.
+
+The expected options are the list below (kept by hand, not parsed from the C++): adding an option
+to compax means adding it here, and an option missing from -help fails the test.
+"""
+import re
+import subprocess
+
+import pytest
+
+from compax_run import EXE, SOURCE_DIR as ROOT
+
+HERTZ = ROOT / "inputs" / "verification" / "hertz_disc.yaml"
+BODIES = ["top", "bottom"]  # -rigid_bodies of hertz_disc.yaml
+
+# (option, help text, default as -help shows it; "none" for an empty list). {body} and {mat} stand
+# for each rigid body of the scene and each defined material.
+OPTIONS = [
+    ("compax_traceback", "Show PETSc's full error traceback instead of one line 'compax: error: ...'", "false"),
+    ("materials_file", "YAML file of named materials (lowest precedence: scenes and the command line "
+     "override it)", str(ROOT / "inputs" / "materials.yaml")),
+    ("particles_layout", "How particles are placed", "list"),
+    ("particles_centers", "layout list: particle centres x0,y0,x1,y1,... (mm)", "none"),
+    ("particles_radii", "layout list: radius of each particle, or one for all (mm)", "none"),
+    ("particles_nx", "layout rect/hex: particles per row", "0"),
+    ("particles_ny", "layout rect/hex: number of rows", "0"),
+    ("particles_radius", "layout rect/hex: particle radius (mm)", "0"),
+    ("particles_gap", "layout rect/hex: surface gap between neighbours (mm)", "0"),
+    ("particles_origin", "layout rect/hex: lower-left corner of the lattice's bounding box (mm)", "0,0"),
+    ("particles_material", "Material of each particle, or one material for all", "none"),
+    ("particles_material_pattern", "Materials assigned cyclically in particle order", "none"),
+    ("mesh_h_surface", "Element size on particle surfaces (mm; 0: R/25)", "0"),
+    ("mesh_h_interior", "Element size inside particles (mm; 0: R/4)", "0"),
+    ("mesh_grading_distance", "Depth over which the size grows from surface to interior (mm; 0: R/2)", "0"),
+    ("mesh_order", "Element order: 1 (linear) or 2 (quadratic)", "2"),
+    ("mesh_symmetric", "Mirror-symmetric particle meshes (quarter mirrored)", "true"),
+    ("contact_law", "Normal contact law: halo p = k x/(t-x), or linear p = (k/t) x", "halo"),
+    ("contact_penalty", "Contact modulus k relative to Young's modulus E", "1"),
+    ("contact_halo", "Halo thickness t relative to the surface element size", "0.1"),
+    ("contact_quadrature", "Gauss points per surface face", "0"),
+    ("kinematics", "small strain, or finite strain (total Lagrangian)", "finite"),
+    ("load_t_end", "End of load time (0: last rigid-body history time)", "0"),
+    ("load_dt", "First load step", "0"),
+    ("load_dt_min", "Smallest load step before giving up (0: 1e-6 t_end)", "0"),
+    ("load_dt_max", "Largest load step (0: t_end/10)", "0"),
+    ("load_grow", "Step growth factor after an easy step", "1.5"),
+    ("load_cutback", "Step reduction factor after a failed step", "0.5"),
+    ("load_easy_its", "Newton iterations at or below which a step is easy", "4"),
+    ("load_max_steps", "Largest number of accepted load steps", "100000"),
+    ("solver_regularization", "Spring to the last accepted state, relative to E/L^2 per unit volume: "
+     "removes the rigid modes of floating particles", "1e-8"),
+    ("rigid_bodies", "Names of the rigid bodies", "none"),
+    ("output_dir", "Directory for results", "out/hertz_disc"),
+    ("output_fields_every", "Write fields every N accepted steps (and the last)", "1"),
+    ("rigid_{body}_segment", "Face of the body in the reference configuration: x0,y0,x1,y1 (mm)", "none"),
+    ("rigid_{body}_normal", "Unit normal of the face, pointing towards the particles", "none"),
+    ("rigid_{body}_times", "Load times of the displacement history (increasing)", "0,1"),
+    ("rigid_{body}_ux", "x displacement at each history time (mm)", "0,0"),
+    ("rigid_{body}_uy", "y displacement at each history time (mm)", "0,0"),
+    ("rigid_{body}_friction", "Coulomb friction coefficient against particles", "0"),
+    # Material parameters have no default (0 shown): a model's parameters are required.
+    ("mat_{mat}_model", "Constitutive model (elastic, von_mises)", ""),
+    ("mat_{mat}_E", "Young's modulus (MPa) [required]", "0"),
+    ("mat_{mat}_nu", "Poisson's ratio, in (-1, 0.5) [required]", "0"),
+    ("mat_{mat}_density", "Mass density (t/mm^3) [required]", "0"),
+    ("mat_{mat}_yield_stress", "Initial yield stress sigma_y0 (MPa) [von_mises, required]", "0"),
+    ("mat_{mat}_hardening_modulus",
+     "Linear isotropic hardening dsigma_y/d(equivalent log plastic strain) (MPa) [von_mises, required]", "0"),
+]
+
+# Help texts whose tail states a default that other work is changing: matched as a prefix.
+PREFIX_ONLY = {"contact_quadrature", "load_dt"}
+
+# PETSc's help lines: "  -name <now cur : formerly def>: text (man)", "  -name <cur : def>: text (man)",
+# "  -name: <cur : def> text (man)" (booleans), "  -name <now cur : formerly def> text (choose one of) ...".
+LINE = re.compile(r"^  -(?P<name>\w+):? <(?:now )?(?P<cur>.*?) : (?:formerly )?(?P<default>.*?)>:? "
+                  r"(?P<text>.*) \((?P<man>[^()]*)\)$")
+
+
+def defined_materials():
+    text = (ROOT / "inputs" / "materials.yaml").read_text()
+    return sorted(set(re.findall(r"^mat_(\w+)_model\s*:", text, re.M)))
+
+
+def expected_options():
+    out = []
+    for name, text, default in OPTIONS:
+        if "{body}" in name:
+            out += [(name.format(body=b), text, default) for b in BODIES]
+        elif "{mat}" in name:
+            out += [(name.format(mat=m), text, default) for m in defined_materials()]
+        else:
+            out.append((name, text, default))
+    return out
+
+
+def same_value(shown, expected):
+    """Compare a value as -help shows it ("0.", "1e-08", "TRUE", "0,-1") with the expected one."""
+    if shown.lower() == expected.lower():
+        return True
+    try:
+        a = [float(v) for v in shown.split(",")]
+        b = [float(v) for v in expected.split(",")]
+    except ValueError:
+        return False
+    return a == b
+
+
+@pytest.fixture(scope="module")
+def help_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("help") / "out"
+    r = subprocess.run([str(EXE), "-options_file_yaml", str(HERTZ), "-help", "-output_dir", str(out)],
+                       capture_output=True, text=True, timeout=120, cwd=ROOT)
+    lines = {}
+    for line in r.stdout.splitlines():
+        m = LINE.match(line)
+        if m:
+            lines.setdefault(m["name"], m)
+    return r, lines, out
+
+
+def test_help_exits_zero_and_runs_nothing(help_run):
+    """-help exits 0 without an error, takes no load step and writes no output files."""
+    r, _, out = help_run
+    assert r.returncode == 0, r.stderr
+    assert r.stderr == ""
+    assert "compax: scene" not in r.stdout
+    assert not re.search(r"^step\s", r.stdout, re.M)
+    assert not out.exists(), "-help created the output directory"
+
+
+def test_help_starts_with_usage(help_run):
+    """-help starts with what compax is and how to call it."""
+    r, _, _ = help_run
+    assert r.stdout.startswith("compax: particles as deformable finite-element bodies")
+    assert "Usage: compax -options_file_yaml scene.yaml [-option value ...]" in r.stdout
+
+
+@pytest.mark.parametrize("name,text,default", expected_options(), ids=lambda v: v if isinstance(v, str)
+                         and re.fullmatch(r"\w+", v) else "")
+def test_option_listed_with_help_and_default(help_run, name, text, default):
+    """Each compax option appears in -help with its help text and its default."""
+    _, lines, _ = help_run
+    assert name in lines, f"-{name} is missing from -help"
+    m = lines[name]
+    shown = m["text"].split(" (choose one of)")[0]
+    if name in PREFIX_ONLY:
+        assert shown.startswith(text), (name, shown)
+    else:
+        assert shown == text, (name, shown)
+    assert same_value(m["default"], default), (name, m["default"], default)
+
+
+def test_help_shows_the_scene_values(help_run):
+    """-help shows the values the scene sets, arrays in full (not only their first number)."""
+    _, lines, _ = help_run
+    for name, value in [("mesh_h_surface", "0.002"), ("mesh_order", "2"), ("kinematics", "small"),
+                        ("particles_material", "steel_elastic"), ("rigid_bodies", "top,bottom"),
+                        ("rigid_top_segment", "0.3,0.25,-0.3,0.25"), ("rigid_top_uy", "0,-0.005"),
+                        ("rigid_bottom_times", "0,1"), ("mat_steel_elastic_E", "2e5")]:
+        assert same_value(lines[name]["cur"], value), (name, lines[name]["cur"])
+
+
+def test_every_compax_option_is_in_the_list(help_run):
+    """No compax option is listed by -help that this test does not know (the list stays complete)."""
+    _, lines, _ = help_run
+    prefixes = ("particles_", "mesh_", "contact_", "load_", "solver_", "rigid_", "mat_", "output_",
+                "kinematics", "materials_file", "compax_")
+    known = {name for name, _, _ in expected_options()}
+    # mat_<package>_ options of PETSc's factorization packages are PETSc's, not compax's.
+    listed = {n for n in lines if n.startswith(prefixes)
+              and not re.match(r"mat_(mumps|superlu|cholmod|umfpack|klu|pastix|strumpack|mkl|seqaij|"
+                               r"no_|inode|view|type|block|is_)", n)}
+    assert listed - known == set()

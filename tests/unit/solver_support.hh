@@ -1,0 +1,156 @@
+// Scaffolding for the solver unit tests: one elastic disc at the origin, optionally squeezed by
+// two flat rigid platens, set up through the options database exactly as a scene file would, and
+// small linear-algebra helpers (dense copies of PETSc matrices, residual evaluation into arrays).
+//
+// Include after PetscTestMain.hh (which defines main()).
+#pragma once
+
+#include <petscksp.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "PetscTestMain.hh"
+#include "solver/Model.hh"
+#include "solver/Scene.hh"
+
+namespace compax::test {
+
+constexpr double kE = 2e5, kNu = 0.3;  // MPa, steel-like
+const double kLambda = kE * kNu / ((1 + kNu) * (1 - 2 * kNu)), kMu = kE / (2 * (1 + kNu));
+
+struct DiscSetup {
+  double radius = 1.0;        // mm
+  double h = 0.25;            // h_surface = h_interior (uniform mesh)
+  int order = 1;
+  const char *kinematics = "small";
+  const char *law = "halo";
+  double regularization = 0.0;
+  // Platens at y = ±radius (touching the disc at one point each at t = 0) that move towards the
+  // centre by `squeeze` each at t = tEnd, linearly in t. Without platens a single rigid body is
+  // put far away (a scene needs one; it never touches the disc).
+  bool platens = false;
+  double squeeze = 0.0, tEnd = 1.0;
+  std::string extra;  // more options, appended last
+};
+
+inline std::string SceneOptions(const DiscSetup &s)
+{
+  std::ostringstream o;
+  o.precision(17);
+  o << "-particles_layout list -particles_centers 0,0 -particles_radii " << s.radius
+    << " -particles_material steel -mat_steel_model elastic -mat_steel_E " << kE
+    << " -mat_steel_nu " << kNu << " -mat_steel_density 7.8e-9"
+    << " -mesh_h_surface " << s.h << " -mesh_h_interior " << s.h << " -mesh_order " << s.order
+    << " -kinematics " << s.kinematics << " -contact_law " << s.law
+    << " -solver_regularization " << s.regularization;
+  const double R = s.radius, W = 3 * s.radius;
+  if (s.platens) {
+    o << " -rigid_bodies top,bottom"
+      << " -rigid_top_segment " << -W << "," << R << "," << W << "," << R
+      << " -rigid_top_normal 0,-1 -rigid_top_times 0," << s.tEnd << " -rigid_top_uy 0," << -s.squeeze
+      << " -rigid_bottom_segment " << -W << "," << -R << "," << W << "," << -R
+      << " -rigid_bottom_normal 0,1 -rigid_bottom_times 0," << s.tEnd << " -rigid_bottom_uy 0,"
+      << s.squeeze;
+  } else {
+    o << " -rigid_bodies far -rigid_far_segment " << -W << "," << 100 * R << "," << W << ","
+      << 100 * R << " -rigid_far_normal 0,-1";
+  }
+  o << " " << s.extra;
+  return o.str();
+}
+
+// Reads the scene from the current options database (see ScopedOptions) and sets the model up.
+inline PetscErrorCode SetupModel(Model<2> &model, Scene &scene)
+{
+  PetscFunctionBeginUser;
+  scene.name = "unit";
+  PetscCall(scene.setFromOptions(PETSC_COMM_SELF));
+  PetscCall(model.setup(PETSC_COMM_SELF, scene));
+  PetscFunctionReturn(0);
+}
+
+// The disc's mesh, options database and model together, for tests that need only the model.
+struct DiscModel {
+  explicit DiscModel(const DiscSetup &s) : setup(s), options(SceneOptions(s).c_str())
+  {
+    ierr = SetupModel(model, scene);
+  }
+  DiscSetup setup;
+  ScopedOptions options;
+  Scene scene;
+  Model<2> model;
+  PetscErrorCode ierr = 0;
+};
+
+inline PetscErrorCode ToDense(Mat A, Eigen::MatrixXd &D)
+{
+  PetscInt m, n;
+  PetscFunctionBeginUser;
+  PetscCall(MatGetSize(A, &m, &n));
+  D.setZero(m, n);
+  for (PetscInt i = 0; i < m; ++i) {
+    PetscInt nc;
+    const PetscInt *cols;
+    const PetscScalar *vals;
+    PetscCall(MatGetRow(A, i, &nc, &cols, &vals));
+    for (PetscInt k = 0; k < nc; ++k) D(i, cols[k]) = vals[k];
+    PetscCall(MatRestoreRow(A, i, &nc, &cols, &vals));
+  }
+  PetscFunctionReturn(0);
+}
+
+inline PetscErrorCode ToEigen(Vec v, Eigen::VectorXd &e)
+{
+  PetscInt n;
+  const PetscScalar *a;
+  PetscFunctionBeginUser;
+  PetscCall(VecGetSize(v, &n));
+  PetscCall(VecGetArrayRead(v, &a));
+  e = Eigen::Map<const Eigen::VectorXd>(a, n);
+  PetscCall(VecRestoreArrayRead(v, &a));
+  PetscFunctionReturn(0);
+}
+
+inline PetscErrorCode FromEigen(const Eigen::VectorXd &e, Vec v)
+{
+  PetscScalar *a;
+  PetscFunctionBeginUser;
+  PetscCall(VecGetArray(v, &a));
+  for (Eigen::Index i = 0; i < e.size(); ++i) a[i] = e(i);
+  PetscCall(VecRestoreArray(v, &a));
+  PetscFunctionReturn(0);
+}
+
+// Residual R(u) of the model at its trial time, as an Eigen vector.
+inline PetscErrorCode Residual(Model<2> &model, const Eigen::VectorXd &u, Eigen::VectorXd &r)
+{
+  Vec U, R;
+  PetscFunctionBeginUser;
+  PetscCall(model.createVector(&U));
+  PetscCall(model.createVector(&R));
+  PetscCall(FromEigen(u, U));
+  PetscCall(model.residual(U, R));
+  PetscCall(ToEigen(R, r));
+  PetscCall(VecDestroy(&U));
+  PetscCall(VecDestroy(&R));
+  PetscFunctionReturn(0);
+}
+
+// Assembled tangent K(u) of the model at its trial time (caller destroys K).
+inline PetscErrorCode Tangent(Model<2> &model, const Eigen::VectorXd &u, Mat *K)
+{
+  Vec U;
+  PetscFunctionBeginUser;
+  PetscCall(model.createVector(&U));
+  PetscCall(FromEigen(u, U));
+  PetscCall(model.createMatrix(K));
+  PetscCall(model.jacobian(U, *K));
+  PetscCall(VecDestroy(&U));
+  PetscFunctionReturn(0);
+}
+
+}  // namespace compax::test
