@@ -25,7 +25,8 @@ struct PointStorage {
 };
 
 struct CellTotals {
-  double strainEnergy = 0.0;  // Σ ψ dV, trial state
+  double strainEnergy = 0.0;       // Σ ψ dV, trial state
+  double incrementalEnergy = 0.0;  // Σ (ψ + dissipation since the committed state) dV
   int yieldedPoints = 0;
 };
 
@@ -66,6 +67,9 @@ PetscErrorCode AssembleCells(const Discretization<dim> &disc,
       double *hn = hs ? &ps.histNew[ps.histOffset[c] + (size_t)q * hs] : nullptr;
       mat.evaluate(kin, H, ho, hn, resp, K != nullptr);
       tot.strainEnergy += resp.psi * w;
+      // Incremental potential of the step (variational updates: P = ∂W/∂H), the merit function of
+      // the energy line search.
+      tot.incrementalEnergy += (resp.psi + (hs ? mat.dissipatedEnergy(hn) - mat.dissipatedEnergy(ho) : 0.0)) * w;
       tot.yieldedPoints += resp.yielded;
       ps.yielded[cq] = resp.yielded;
       // Cauchy stress for output: σ = P Fᵀ/J at finite strain, P itself at small strain.

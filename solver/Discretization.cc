@@ -42,6 +42,13 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene)
   PetscLogDouble t0, t1;
   PetscCall(PetscTime(&t0));
   for (int k = 0; k < numParticles_; ++k) {
+    if (const TemplateMesh *T = scene.particles[k].mesh) {
+      PetscCheck(T->dim == dim && T->order == order_ && T->numCells() > 0, comm, PETSC_ERR_USER_INPUT,
+                 "particle %d: its prebuilt mesh (dim %d, order %d, %d cells) does not match the "
+                 "scene (dim %d, order %d)", k, T->dim, T->order, T->numCells(), dim, order_);
+      meshes[k] = T;
+      continue;
+    }
     DiscMeshParams p;
     p.radius = scene.particles[k].radius;
     p.h_surface = scene.mesh.h_surface;

@@ -21,7 +21,8 @@ class Discretization {
   Discretization(const Discretization &) = delete;
   Discretization &operator=(const Discretization &) = delete;
 
-  // Meshes each distinct particle once (gmsh), replicates, and builds the DMPlex.
+  // Meshes each distinct particle once (gmsh), replicates, and builds the DMPlex. A particle with
+  // a prebuilt mesh (ParticleDesc::mesh, e.g. an AnnulusMesher ring) uses it instead of a disc.
   PetscErrorCode create(MPI_Comm comm, const Scene &scene);
 
   DM dm() const { return dm_; }

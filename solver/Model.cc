@@ -194,10 +194,13 @@ PetscErrorCode Model<dim>::evaluate(Vec U, double *R, Mat K)
   assemblyTime += t1 - t0;
   contactTime += t2 - t1;
   PetscCall(VecGetArrayRead(Un_, &un));
+  regEnergy_ = 0.0;
   for (int n = 0; n < disc_.numNodes(); ++n)
     for (int i = 0; i < dim; ++i) {
       const PetscInt row = n * dim + i;
-      if (R) R[row] += regSpring_[n] * (u[row] - un[row]);
+      const double d = u[row] - un[row];
+      regEnergy_ += 0.5 * regSpring_[n] * d * d;
+      if (R) R[row] += regSpring_[n] * d;
       if (K && regSpring_[n] > 0.0) PetscCall(MatSetValue(K, row, row, regSpring_[n], ADD_VALUES));
     }
   PetscCall(VecRestoreArrayRead(Un_, &un));
@@ -218,6 +221,15 @@ PetscErrorCode Model<dim>::residual(Vec U, Vec R)
   PetscCall(VecGetArray(R, &r));
   PetscCall(evaluate(U, r, nullptr));
   PetscCall(VecRestoreArray(R, &r));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode Model<dim>::objective(Vec U, double &f)
+{
+  PetscFunctionBeginUser;
+  PetscCall(evaluate(U, nullptr, nullptr));
+  f = contact_.admissible ? cellTotals_.incrementalEnergy + contact_.energy + regEnergy_ : PETSC_INFINITY;
   PetscFunctionReturn(0);
 }
 

@@ -27,6 +27,9 @@ class Model {
   // Residual and tangent at the trial time. A state past a halo barrier is flagged (not
   // admissible): the caller must reject it.
   PetscErrorCode residual(Vec U, Vec R);
+  // Incremental potential of the step at U: Σ(ψ + Δ dissipation) + contact energy + regularizing
+  // springs. R is its gradient, so it is the merit function of an energy line search.
+  PetscErrorCode objective(Vec U, double &f);
   PetscErrorCode jacobian(Vec U, Mat K);
   PetscErrorCode createMatrix(Mat *K) const;
   PetscErrorCode createVector(Vec *U) const;
@@ -79,6 +82,7 @@ class Model {
   CellTotals cellTotals_;
   std::vector<double> regSpring_;  // per node: regularising spring stiffness
   std::vector<double> x_;          // scratch: current coordinates
+  double regEnergy_ = 0.0;         // energy of the regularizing springs at the last evaluation
   Kinematics kin_ = Kinematics::Finite;
   Vec Un_ = nullptr;
   double time_ = 0.0, timeN_ = 0.0;

@@ -36,6 +36,17 @@ PetscErrorCode QuasiStaticSolver<dim>::FormJacobian(SNES snes, Vec U, Mat J, Mat
 }
 
 template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::FormObjective(SNES snes, Vec U, PetscReal *f, void *ctx)
+{
+  auto *self = static_cast<QuasiStaticSolver<dim> *>(ctx);
+  double v;
+  PetscFunctionBeginUser;
+  PetscCall(self->model_->objective(U, v));
+  *f = v;
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
 PetscErrorCode QuasiStaticSolver<dim>::PreCheck(SNESLineSearch ls, Vec X, Vec Y, PetscBool *changed,
                                                 void *ctx)
 {
@@ -98,6 +109,7 @@ PetscErrorCode QuasiStaticSolver<dim>::setup(Model<dim> *model, const LoadSettin
   PetscCall(SNESSetFunction(snes_, R, FormFunction, this));
   PetscCall(VecDestroy(&R));
   PetscCall(SNESSetJacobian(snes_, K_, K_, FormJacobian, this));
+  if (load_.energy_linesearch) PetscCall(SNESSetObjective(snes_, FormObjective, this));
   PetscCall(SNESSetType(snes_, SNESNEWTONLS));
   // Defaults owned by the formulation (any -snes_/-ksp_/-pc_ option overrides them):
   // absolute force tolerance ~1e-11 of the force scale E·L, relative 1e-9, direct solver.
@@ -119,12 +131,13 @@ PetscErrorCode QuasiStaticSolver<dim>::setup(Model<dim> *model, const LoadSettin
 
 template <int dim>
 PetscErrorCode QuasiStaticSolver<dim>::trySolve(double t, double dt, double dtPrev, bool &ok,
-                                                std::string &why)
+                                                double &shrink, std::string &why)
 {
   SNESConvergedReason reason;
   PetscInt its, lits;
   PetscFunctionBeginUser;
   ok = false;
+  shrink = 0.0;
   model_->setTrialTime(t + dt);
   // Predictor: extrapolate the last accepted increment (the bodies move at a steady rate, so the
   // particles in contact move with them). Fall back to the last state if that is not admissible.
@@ -140,6 +153,19 @@ PetscErrorCode QuasiStaticSolver<dim>::trySolve(double t, double dt, double dtPr
   if (!model_->admissible()) {
     why = "the rigid-body motion of the step pushes a point past its halo";
     PetscFunctionReturn(0);
+  }
+  // Contact entry control: a point entering contact in the predictor penetrates by about the
+  // bodies' travel in the step, far beyond its equilibrium penetration, and Newton then spends
+  // many iterations undoing the spurious contact force (and, in plastic particles, the plastic
+  // flow it provokes). If the predicted penetration ratio jumps well above the committed one,
+  // shorten the step in proportion before solving.
+  {
+    const double rc = committedRatio_, rp = model_->contactResult().maxPenetrationRatio;
+    const double limit = std::max(load_.entry_factor * rc, load_.entry_floor);
+    if (load_.entry_factor > 0.0 && rp > limit && dt > load_.dt_min) {
+      shrink = std::max(0.1, 0.9 * (limit - rc) / (rp - rc));
+      PetscFunctionReturn(0);
+    }
   }
   PetscLogDouble t0, t1;
   const double eval0 = model_->assemblyTime + model_->contactTime;
@@ -172,8 +198,14 @@ PetscErrorCode QuasiStaticSolver<dim>::run(const std::function<PetscErrorCode(co
                "stopped after -load_max_steps = %d accepted steps at t = %g", load_.max_steps, t);
     dt = std::min(dt, tEnd - t);
     bool ok;
+    double shrink;
     std::string why;
-    PetscCall(trySolve(t, dt, dtPrev, ok, why));
+    PetscCall(trySolve(t, dt, dtPrev, ok, shrink, why));
+    if (shrink > 0.0) {
+      stats_.entryReductions++;
+      dt = std::max(dt * shrink, load_.dt_min);
+      continue;
+    }
     if (!ok) {
       stats_.cutbacks++;
       const double next = dt * load_.cutback;
@@ -189,6 +221,7 @@ PetscErrorCode QuasiStaticSolver<dim>::run(const std::function<PetscErrorCode(co
     }
     PetscCall(VecWAXPY(dUprev_, -1.0, model_->committed(), U_));
     PetscCall(model_->commit(U_));
+    committedRatio_ = model_->contactResult().maxPenetrationRatio;
     t += dt;
     dtPrev = dt;
     stats_.steps++;

@@ -18,6 +18,7 @@ namespace compax {
 
 struct SolverStats {
   int steps = 0, newtonIts = 0, linearIts = 0, cutbacks = 0;
+  int entryReductions = 0;  // steps shortened before solving because a contact entered too deep
   int lastNewtonIts = 0, lastLinearIts = 0;
   double lastDt = 0.0;
   double solveTime = 0.0;  // seconds in linear solves (factorisation + triangular solves)
@@ -39,10 +40,11 @@ class QuasiStaticSolver {
  private:
   static PetscErrorCode FormFunction(SNES, Vec, Vec, void *);
   static PetscErrorCode FormJacobian(SNES, Vec, Mat, Mat, void *);
+  static PetscErrorCode FormObjective(SNES, Vec, PetscReal *, void *);
   static PetscErrorCode PreCheck(SNESLineSearch, Vec, Vec, PetscBool *, void *);
   static PetscErrorCode Converged(SNES, PetscInt, PetscReal, PetscReal, PetscReal,
                                   SNESConvergedReason *, void *);
-  PetscErrorCode trySolve(double t, double dt, double dtPrev, bool &ok, std::string &why);
+  PetscErrorCode trySolve(double t, double dt, double dtPrev, bool &ok, double &shrink, std::string &why);
 
   Model<dim> *model_ = nullptr;
   LoadSettings load_;
@@ -52,6 +54,7 @@ class QuasiStaticSolver {
   SolverStats stats_;
   std::uint64_t lastSignature_ = 0;
   double fnorm0_ = 0.0;
+  double committedRatio_ = 0.0;  // max penetration ratio of the last accepted state
 };
 
 }  // namespace compax

@@ -170,6 +170,7 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
   PetscInt kin = load.kinematics == Kinematics::Small ? 0 : 1;
   PetscInt order = mesh.order;
   PetscBool sym = mesh.symmetric ? PETSC_TRUE : PETSC_FALSE;
+  PetscBool elsFlag = PETSC_FALSE;
   char dir[PETSC_MAX_PATH_LEN];
   PetscFunctionBeginUser;
   PetscCall(DefinedMaterials(materials));
@@ -226,6 +227,17 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
                             nullptr, load.easy_its, &load.easy_its, nullptr));
   PetscCall(PetscOptionsInt("-load_max_steps", "Largest number of accepted load steps", nullptr,
                             load.max_steps, &load.max_steps, nullptr));
+  PetscCall(PetscOptionsReal("-load_entry_factor",
+                             "Shorten a step whose predicted penetration ratio exceeds this multiple "
+                             "of the last accepted one (0: off)",
+                             nullptr, load.entry_factor, &load.entry_factor, nullptr));
+  PetscCall(PetscOptionsBool("-solver_energy_linesearch",
+                             "Line search on the incremental potential (elastic + dissipated + contact "
+                             "energy) instead of the residual norm",
+                             nullptr, load.energy_linesearch ? PETSC_TRUE : PETSC_FALSE, &elsFlag, nullptr));
+  PetscCall(PetscOptionsReal("-load_entry_floor",
+                             "Predicted penetration ratio always allowed by the entry control", nullptr,
+                             load.entry_floor, &load.entry_floor, nullptr));
   PetscCall(PetscOptionsReal("-solver_regularization",
                              "Spring to the last accepted state, relative to E/L^2 per unit volume: "
                              "removes the rigid modes of floating particles",
@@ -283,6 +295,9 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
              Num(load.grow).c_str(), Num(load.cutback).c_str());
   PetscCheck(load.easy_its >= 0, comm, PETSC_ERR_USER_INPUT, "-load_easy_its = %d must be non-negative",
              load.easy_its);
+  load.energy_linesearch = elsFlag;
+  PetscCheck(load.entry_factor >= 0.0 && load.entry_floor > 0.0, comm, PETSC_ERR_USER_INPUT,
+             "need -load_entry_factor >= 0 and -load_entry_floor > 0");
   PetscCheck(load.max_steps >= 1, comm, PETSC_ERR_USER_INPUT, "-load_max_steps = %d must be at least 1",
              load.max_steps);
   PetscCheck(load.regularization >= 0.0 && std::isfinite(load.regularization), comm,

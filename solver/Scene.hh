@@ -13,10 +13,18 @@
 
 namespace compax {
 
+struct TemplateMesh;
+
 struct ParticleDesc {
   std::array<double, 3> center{0.0, 0.0, 0.0};
   double radius = 0.0;
   std::string material;
+  // Hook for non-disc particle shapes: when set, the particle is this prebuilt mesh (in particle
+  // coordinates, translated by center; its order must equal mesh.order) instead of a gmsh disc of
+  // the given radius. Not read from options; the pointee must outlive the Discretization. radius
+  // still sets the particle's length scale (regularisation, overlap checks): give a circumscribing
+  // radius.
+  const TemplateMesh *mesh = nullptr;
 };
 
 struct MeshSettings {
@@ -40,6 +48,8 @@ struct LoadSettings {
   double grow = 1.5, cutback = 0.5;
   int easy_its = 4, max_steps = 100000;
   double regularization = 1e-8;
+  double entry_factor = 3.0, entry_floor = 0.005;  // contact entry control (0: off)
+  bool energy_linesearch = false;  // line search on the incremental potential instead of |R|
 };
 
 struct OutputSettings {

@@ -48,6 +48,11 @@ OPTIONS = [
     ("load_cutback", "Step reduction factor after a failed step", "0.5"),
     ("load_easy_its", "Newton iterations at or below which a step is easy", "4"),
     ("load_max_steps", "Largest number of accepted load steps", "100000"),
+    ("load_entry_factor", "Shorten a step whose predicted penetration ratio exceeds this multiple "
+     "of the last accepted one (0: off)", "3"),
+    ("load_entry_floor", "Predicted penetration ratio always allowed by the entry control", "0.005"),
+    ("solver_energy_linesearch", "Line search on the incremental potential (elastic + dissipated + "
+     "contact energy) instead of the residual norm", "FALSE"),
     ("solver_regularization", "Spring to the last accepted state, relative to E/L^2 per unit volume: "
      "removes the rigid modes of floating particles", "1e-8"),
     ("rigid_bodies", "Names of the rigid bodies", "none"),

@@ -29,7 +29,7 @@ DiscSetup Squeeze(int order, double alpha, const char *kinematics = "finite")
   s.platens = true, s.squeeze = kSqueeze, s.tEnd = 1.0;
   std::ostringstream o;
   o << "-load_t_end 1 -load_dt " << 1.0 / kSteps << " -load_dt_max " << 1.0 / kSteps
-    << " -load_grow 1";
+    << " -load_grow 1 -load_entry_factor 0";  // equal steps in every run: entry control off
   s.extra = o.str();
   return s;
 }
