@@ -148,23 +148,28 @@ void RigidContact<dim>::widths(const double *x, double t, std::vector<double> &w
       double cg[3], ct[3];
       coeffs(g, cg);
       coeffs(tau, ct);
-      double cuts[4] = {-1.0}, *end = cuts + 1;
+      // Break points of [-1, 1]: the gap's roots inside it, sorted.
+      double cuts[4] = {-1.0, 1.0, 1.0, 1.0};
+      int ncut = 1;
+      auto addRoot = [&](double r) {
+        if (r > -1.0 && r < 1.0) cuts[ncut++] = r;
+      };
       if (std::abs(cg[2]) > 1e-14 * (std::abs(cg[0]) + std::abs(cg[1]))) {
         const double disc = cg[1] * cg[1] - 4 * cg[2] * cg[0];
         if (disc > 0) {
           const double r = std::sqrt(disc);
-          for (double root : {(-cg[1] - r) / (2 * cg[2]), (-cg[1] + r) / (2 * cg[2])})
-            if (root > -1.0 && root < 1.0) *end++ = root;
+          addRoot((-cg[1] - r) / (2 * cg[2]));
+          addRoot((-cg[1] + r) / (2 * cg[2]));
         }
       } else if (cg[1] != 0.0) {
-        const double root = -cg[0] / cg[1];
-        if (root > -1.0 && root < 1.0) *end++ = root;
+        addRoot(-cg[0] / cg[1]);
       }
-      std::sort(cuts + 1, end);
-      *end++ = 1.0;
+      if (ncut == 3 && cuts[1] > cuts[2]) std::swap(cuts[1], cuts[2]);
+      cuts[ncut++] = 1.0;
       auto eval = [](const double c[3], double s) { return c[0] + s * (c[1] + s * c[2]); };
-      for (double *c = cuts; c + 1 < end; ++c)
-        if (eval(cg, 0.5 * (c[0] + c[1])) < 0.0) width[b] += std::abs(eval(ct, c[1]) - eval(ct, c[0]));
+      for (int k = 0; k + 1 < ncut; ++k)
+        if (eval(cg, 0.5 * (cuts[k] + cuts[k + 1])) < 0.0)
+          width[b] += std::abs(eval(ct, cuts[k + 1]) - eval(ct, cuts[k]));
     }
   }
 }
