@@ -112,8 +112,12 @@ PetscErrorCode QuasiStaticSolver<dim>::setup(Model<dim> *model, const LoadSettin
   if (load_.energy_linesearch) PetscCall(SNESSetObjective(snes_, FormObjective, this));
   PetscCall(SNESSetType(snes_, SNESNEWTONLS));
   // Defaults owned by the formulation (any -snes_/-ksp_/-pc_ option overrides them):
-  // absolute force tolerance ~1e-11 of the force scale E·L, relative 1e-9, direct solver.
-  PetscCall(SNESSetTolerances(snes_, 1e-11 * forceScale, 1e-9, 0.0, 25, 100000));
+  // absolute force tolerance ~1e-11 of the force scale E·L, relative 1e-9, direct solver, and at
+  // most 10 iterations: a step not converged by then is stuck at a kink of the non-smooth residual
+  // (a contact or plastic point switching right next to the iterate, where the line search can only
+  // take vanishing steps), and cutting the step back is far cheaper than iterating on (measured on
+  // plastic_disc_hard: a 23-iteration stall, gone with the cut-back).
+  PetscCall(SNESSetTolerances(snes_, 1e-11 * forceScale, 1e-9, 0.0, 10, 100000));
   PetscCall(SNESGetKSP(snes_, &ksp));
   PetscCall(KSPSetType(ksp, KSPPREONLY));
   PetscCall(KSPGetPC(ksp, &pc));
@@ -187,12 +191,45 @@ PetscErrorCode QuasiStaticSolver<dim>::trySolve(double t, double dt, double dtPr
 }
 
 template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::equilibrate()
+{
+  Vec R;
+  PetscReal norm, atol, rtol, stol;
+  PetscInt maxit, maxf;
+  SNESConvergedReason reason;
+  PetscFunctionBeginUser;
+  // A scene may start out of balance (a particle placed inside a halo, pressed by it). That is
+  // not a load increment: shortening the step cannot make it easier, so it is resolved once, at the
+  // start time, with a larger iteration budget, before the load steps begin.
+  model_->setTrialTime(model_->committedTime());
+  PetscCall(VecCopy(model_->committed(), U_));
+  PetscCall(SNESGetFunction(snes_, &R, nullptr, nullptr));
+  PetscCall(model_->residual(U_, R));
+  PetscCall(VecNorm(R, NORM_2, &norm));
+  PetscCall(SNESGetTolerances(snes_, &atol, &rtol, &stol, &maxit, &maxf));
+  if (norm <= atol) PetscFunctionReturn(0);
+  PetscCall(SNESSetTolerances(snes_, atol, rtol, stol, 10 * maxit, maxf));
+  PetscCall(SNESSolve(snes_, nullptr, U_));
+  PetscCall(SNESSetTolerances(snes_, atol, rtol, stol, maxit, maxf));
+  PetscCall(SNESGetConvergedReason(snes_, &reason));
+  PetscCheck(reason > 0, PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED,
+             "the initial state is out of balance (residual %g N/mm, e.g. a particle starting inside a "
+             "halo) and Newton could not equilibrate it (%s)",
+             (double)norm, SNESConvergedReasons[reason]);
+  PetscCall(model_->commit(U_));
+  committedRatio_ = model_->contactResult().maxPenetrationRatio;
+  PetscCall(PetscInfo(snes_, "initial state equilibrated from residual %g\n", (double)norm));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
 PetscErrorCode QuasiStaticSolver<dim>::run(const std::function<PetscErrorCode(const SolverStats &)> &accepted)
 {
   PetscFunctionBeginUser;
   const double tEnd = load_.t_end;
   double t = model_->committedTime(), dt = load_.dt, dtPrev = 0.0;
   PetscCall(VecZeroEntries(dUprev_));
+  PetscCall(equilibrate());
   while (t < tEnd * (1.0 - 1e-12)) {
     PetscCheck(stats_.steps < load_.max_steps, PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED,
                "stopped after -load_max_steps = %d accepted steps at t = %g", load_.max_steps, t);

@@ -44,6 +44,7 @@ class QuasiStaticSolver {
   static PetscErrorCode PreCheck(SNESLineSearch, Vec, Vec, PetscBool *, void *);
   static PetscErrorCode Converged(SNES, PetscInt, PetscReal, PetscReal, PetscReal,
                                   SNESConvergedReason *, void *);
+  PetscErrorCode equilibrate();
   PetscErrorCode trySolve(double t, double dt, double dtPrev, bool &ok, double &shrink, std::string &why);
 
   Model<dim> *model_ = nullptr;

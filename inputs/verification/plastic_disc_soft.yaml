@@ -6,7 +6,7 @@ particles_centers: 0,0
 particles_radii: 0.25
 particles_material: soft_ductile
 
-mesh_h_surface: 0.005
+mesh_h_surface: 0.01
 mesh_h_interior: 0.03
 mesh_order: 2
 

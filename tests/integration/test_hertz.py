@@ -117,15 +117,16 @@ def test_newton_converges_quadratically(tmp_path):
     is small: e_{k+1} <= 100 e_k^2 for relative residuals e_k in [1e-7, 1e-2] (linear convergence
     would give e_{k+1} ~ rho e_k, orders of magnitude above e_k^2)."""
     proc = compax_run.run(SCENE, tmp_path, "-snes_monitor")
+    # A residual history belongs to an accepted step when the step's progress line follows it.
     steps, cur = [], []
     for line in proc.stdout.splitlines():
         m = re.match(r"\s*(\d+) SNES Function norm ([0-9.eE+-]+)", line)
         if m:
-            if int(m.group(1)) == 0 and cur:
-                steps.append(cur)
+            if int(m.group(1)) == 0:
                 cur = []
             cur.append(float(m.group(2)))
-    steps.append(cur)
+        elif line.startswith("step "):
+            steps.append(cur)
     print("\n".join(" ".join(f"{r:.3e}" for r in s) for s in steps))
     checked = 0
     for s in steps:
