@@ -12,6 +12,7 @@ struct SurfaceMesh {
   std::vector<int> faceNodes;     // face-major, nfn per face, oriented with the body on the left
   std::vector<int> faceParticle;  // particle of each face
   std::vector<double> N;          // nqp x nfn shape values at the Gauss points (same for every face)
+  std::vector<double> dN;         // nqp x nfn parameter derivatives of the shape values
   std::vector<double> dS;         // faces x nqp: Gauss weight times reference length element
   std::vector<double> h;          // reference size of each face (for penetration ratios)
 

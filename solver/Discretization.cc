@@ -248,9 +248,10 @@ void Discretization<dim>::computeGeometry(int faceQuadrature)
   surface_.dS.assign((size_t)nf * surface_.nqp, 0.0);
   surface_.h.assign(nf, 0.0);
   double Nf[nfn], dNf[nfn];
+  surface_.dN.assign((size_t)surface_.nqp * nfn, 0.0);
   for (int q = 0; q < surface_.nqp; ++q) {
     Face::shape(gx[q], Nf, dNf);
-    for (int a = 0; a < nfn; ++a) surface_.N[q * nfn + a] = Nf[a];
+    for (int a = 0; a < nfn; ++a) surface_.N[q * nfn + a] = Nf[a], surface_.dN[q * nfn + a] = dNf[a];
   }
   for (int f = 0; f < nf; ++f) {
     const int *fn = &surface_.faceNodes[(size_t)f * nfn];

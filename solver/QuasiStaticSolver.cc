@@ -223,7 +223,7 @@ PetscErrorCode QuasiStaticSolver<dim>::equilibrate()
 }
 
 template <int dim>
-PetscErrorCode QuasiStaticSolver<dim>::run(const std::function<PetscErrorCode(const SolverStats &)> &accepted)
+PetscErrorCode QuasiStaticSolver<dim>::run(const AcceptedFn &accepted)
 {
   PetscFunctionBeginUser;
   const double tEnd = load_.t_end;
@@ -263,7 +263,12 @@ PetscErrorCode QuasiStaticSolver<dim>::run(const std::function<PetscErrorCode(co
     dtPrev = dt;
     stats_.steps++;
     stats_.lastDt = dt;
-    PetscCall(accepted(stats_));
+    std::string stop;
+    PetscCall(accepted(stats_, stop));
+    if (!stop.empty()) {
+      stats_.stopReason = "completed: " + stop;
+      PetscFunctionReturn(0);
+    }
     // Grow fast after trivial steps, moderately after easy ones; shrink after hard ones, so the
     // iteration count stays near the easy target instead of drifting up to failures.
     const int its = stats_.lastNewtonIts;

@@ -30,9 +30,12 @@ class QuasiStaticSolver {
  public:
   ~QuasiStaticSolver();
   PetscErrorCode setup(Model<dim> *model, const LoadSettings &load, double forceScale);
-  // Runs to t_end; calls `accepted` after every accepted step. Returns an error (after the last
-  // accepted step was recorded) if the load step falls below its minimum.
-  PetscErrorCode run(const std::function<PetscErrorCode(const SolverStats &)> &accepted);
+  // Called after every accepted step; setting `stop` to a non-empty reason ends the run there (a
+  // target reached, e.g. a relative density: a normal completion).
+  using AcceptedFn = std::function<PetscErrorCode(const SolverStats &, std::string &stop)>;
+  // Runs to t_end or until `accepted` asks to stop. Returns an error (after the last accepted step
+  // was recorded) if the load step falls below its minimum.
+  PetscErrorCode run(const AcceptedFn &accepted);
   const SolverStats &stats() const { return stats_; }
   SNES snes() const { return snes_; }
   Vec solution() const { return U_; }

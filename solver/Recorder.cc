@@ -189,7 +189,7 @@ PetscErrorCode Recorder<dim>::finish(const SolverStats &st, Vec U,
   const Model<dim> &m = *model_;
   std::ostringstream j;
   j << "{\n  \"scene\": \"" << scene_->name << "\",\n";
-  j << "  \"status\": \"" << (st.stopReason == "completed" ? "completed" : "stopped") << "\",\n";
+  j << "  \"status\": \"" << (st.stopReason.rfind("completed", 0) == 0 ? "completed" : "stopped") << "\",\n";
   std::string reason = st.stopReason;
   for (char &c : reason)
     if (c == '"') c = '\'';

@@ -85,7 +85,7 @@ PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
   PetscCall(PetscPrintf(comm, "compax: scene %s: %d particles, %d cells, %d dofs (P%d), output %s\n",
                         scene.name.c_str(), model.disc().numParticles(), model.disc().numCells(),
                         model.disc().numDofs(), model.disc().order(), scene.output.dir.c_str()));
-  auto accepted = [&](const SolverStats &st) -> PetscErrorCode {
+  auto accepted = [&](const SolverStats &st, std::string &stop) -> PetscErrorCode {
     return recorder.step(st, solver.solution(), model.committedTime() >= ld.t_end * (1 - 1e-12));
   };
   // A failed run still writes its summary and the fields of its last accepted step.

@@ -278,6 +278,25 @@ def test_material_missing_required_parameter(outdir, materials):
                    "material 'foo': -mat_foo_density is required")
 
 
+VON_MISES = ["-mat_duct_model", "von_mises", "-mat_duct_E", "2e5", "-mat_duct_nu", "0.3",
+             "-mat_duct_density", "7.9e-9", "-mat_duct_yield_stress", "240", "-mat_duct_hardening_modulus",
+             "500", "-particles_material", "duct"]
+
+
+@pytest.mark.parametrize("override,message", [
+    (("-mat_duct_yield_stress", "-5"), "material 'duct': -mat_duct_yield_stress = -5 must be positive"),
+    (("-mat_duct_yield_stress", "0"), "material 'duct': -mat_duct_yield_stress = 0 must be positive"),
+    (("-mat_duct_nu", "0.5"), "material 'duct': -mat_duct_nu = 0.5 must be in (-1, 0.5)"),
+    (("-mat_duct_nu", "0.7"), "material 'duct': -mat_duct_nu = 0.7 must be in (-1, 0.5)"),
+    (("-mat_duct_hardening_modulus", "-1"),
+     "material 'duct': -mat_duct_hardening_modulus = -1 must be non-negative"),
+])
+def test_bad_ductile_parameters(outdir, materials, override, message):
+    """A ductile material with a non-positive yield stress, nu >= 0.5 or a negative hardening modulus
+    is refused with the material and the parameter named."""
+    assert_refused(outdir, hertz(*VON_MISES, *override, materials=materials), message)
+
+
 def test_empty_scene(tmp_path, outdir, materials):
     """A scene without particles is refused, saying how to place them."""
     path = scene(tmp_path, RIGID)

@@ -57,7 +57,7 @@ Run Solve(DiscModel &dm)
   r.ierr = solver.setup(&model, ld, kE * 2 * dm.setup.radius);
   if (r.ierr) return r;
   PetscErrorCapture capture;  // a failed run reports its error here instead of a traceback
-  r.ierr = solver.run([&](const SolverStats &st) -> PetscErrorCode {
+  r.ierr = solver.run([&](const SolverStats &st, std::string &) -> PetscErrorCode {
     Eigen::VectorXd un, up;
     PetscFunctionBeginUser;
     PetscCall(ToEigen(model.committed(), un));

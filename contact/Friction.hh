@@ -1,0 +1,57 @@
+// Coulomb friction at one contact point, regularised by a tangential penalty (elastic stick):
+// the tangential traction follows the classical return map of a rate-independent plasticity model
+// whose "yield" limit is μ·p.
+//
+//   trial:  t_tr = t_n − ε_T·Δs      (Δs: slip increment of the slave point relative to the master
+//                                      surface since the last accepted step, in the tangent basis)
+//   stick:  |t_tr| ≤ μ p  →  t = t_tr,             ∂t/∂Δs = −ε_T I,            ∂t/∂p = 0
+//   slip:   |t_tr| > μ p  →  t = μ p t_tr/|t_tr|,  ∂t/∂Δs = −ε_T μp/|t_tr| (I − e⊗e), ∂t/∂p = μ e
+//
+// t is the traction the master exerts on the slave (per unit reference area), opposing the slip.
+// The tangent is unsymmetric through ∂t/∂p. The template parameter is the number of tangent
+// directions (1 in 2D, 2 in 3D).
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cmath>
+
+namespace compax {
+
+template <int nt>
+struct FrictionPoint {
+  using Vec = Eigen::Matrix<double, nt, 1>;
+  using Mat = Eigen::Matrix<double, nt, nt>;
+  Vec t = Vec::Zero();          // tangential traction
+  Mat dt_ds = Mat::Zero();      // ∂t/∂Δs
+  Vec dt_dp = Vec::Zero();      // ∂t/∂p
+  bool slipping = false;
+  double dissipation = 0.0;     // frictional work of the increment per unit area (slip only)
+};
+
+// mu: friction coefficient, epsT: tangential penalty (MPa/mm), p: normal pressure (>= 0).
+template <int nt>
+FrictionPoint<nt> CoulombReturn(double mu, double epsT, double p, const Eigen::Matrix<double, nt, 1> &tOld,
+                                const Eigen::Matrix<double, nt, 1> &slip)
+{
+  using Vec = typename FrictionPoint<nt>::Vec;
+  using Mat = typename FrictionPoint<nt>::Mat;
+  FrictionPoint<nt> r;
+  const Vec tr = tOld - epsT * slip;
+  const double ntr = tr.norm(), limit = mu * p;
+  if (ntr <= limit) {
+    r.t = tr;
+    r.dt_ds = -epsT * Mat::Identity();
+    return r;
+  }
+  const Vec e = tr / ntr;
+  r.slipping = true;
+  r.t = limit * e;
+  r.dt_ds = -epsT * limit / ntr * (Mat::Identity() - e * e.transpose());
+  r.dt_dp = mu * e;
+  // The slip part of the increment, (|t_tr| − μp)/ε_T along e, does work μp per unit slip.
+  r.dissipation = limit * (ntr - limit) / epsT;
+  return r;
+}
+
+}  // namespace compax

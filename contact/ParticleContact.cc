@@ -1,0 +1,251 @@
+#include "contact/ParticleContact.hh"
+
+#include <algorithm>
+#include <cmath>
+
+#include "contact/ContactPair.hh"
+
+namespace compax {
+
+template <int dim>
+void ParticleContact<dim>::setup(const SurfaceMesh *surface, const Settings &s,
+                                 std::vector<double> particleE, std::vector<int> particleMaterial,
+                                 std::vector<double> mu, int nmat)
+{
+  surf_ = surface;
+  set_ = s;
+  E_ = std::move(particleE);
+  mat_ = std::move(particleMaterial);
+  mu_ = std::move(mu);
+  nmat_ = nmat;
+  hasFriction_ = false;
+  for (double m : mu_) hasFriction_ = hasFriction_ || m > 0.0;
+  const size_t npts = (size_t)surf_->numFaces() * surf_->nqp;
+  gpPressure_.assign(npts, 0.0);
+  if (hasFriction_) {
+    tOld_.assign(npts, 0.0), tNew_.assign(npts, 0.0);
+    mOld_.assign(npts, -1), mNew_.assign(npts, -1);
+  }
+}
+
+template <int dim>
+ContactLaw ParticleContact<dim>::pairLaw(int pa, int pb) const
+{
+  ContactLaw law;
+  law.type = set_.law;
+  law.k = set_.penalty * std::min(E_[pa], E_[pb]);
+  law.t = set_.halo;
+  return law;
+}
+
+template <int dim>
+bool ParticleContact<dim>::allowed(int fs, int fm) const
+{
+  const int ps = surf_->faceParticle[fs], pm = surf_->faceParticle[fm];
+  if (ps != pm) return true;
+  if (!set_.selfContact || fs == fm) return false;
+  // Self-contact: never between faces that share a node (neighbours along the surface).
+  const int nfn = surf_->nfn;
+  for (int a = 0; a < nfn; ++a)
+    for (int b = 0; b < nfn; ++b)
+      if (surf_->faceNodes[(size_t)fs * nfn + a] == surf_->faceNodes[(size_t)fm * nfn + b]) return false;
+  return true;
+}
+
+template <int dim>
+void ParticleContact<dim>::buildBoxes(const double *x, double margin)
+{
+  const int nf = surf_->numFaces(), nfn = surf_->nfn;
+  lo_.assign((size_t)nf * dim, 1e300);
+  hi_.assign((size_t)nf * dim, -1e300);
+  for (int f = 0; f < nf; ++f) {
+    const int *fn = &surf_->faceNodes[(size_t)f * nfn];
+    // P2 faces bulge beyond their nodes by at most a small fraction of their length.
+    const double m = margin + (nfn == 3 ? 0.1 * surf_->h[f] : 0.0);
+    for (int a = 0; a < nfn; ++a)
+      for (int d = 0; d < dim; ++d) {
+        const double v = x[(size_t)fn[a] * dim + d];
+        lo_[(size_t)f * dim + d] = std::min(lo_[(size_t)f * dim + d], v - m);
+        hi_[(size_t)f * dim + d] = std::max(hi_[(size_t)f * dim + d], v + m);
+      }
+  }
+  broad_.build(lo_, hi_);
+}
+
+template <int dim>
+PetscErrorCode ParticleContact<dim>::evaluate(const double *x, const double *xn, double *R, Mat K,
+                                              Result &res)
+{
+  PetscFunctionBeginUser;
+  res = Result();
+  if (surf_->nfn == 2) PetscCall(evaluateT<2>(x, xn, R, K, res));
+  else PetscCall(evaluateT<3>(x, xn, R, K, res));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+template <int nfn>
+PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn, double *R, Mat K,
+                                               Result &res)
+{
+  static_assert(nfn == 2 || nfn == 3, "line faces only");
+  const int nf = surf_->numFaces(), nqp = surf_->nqp;
+  PetscFunctionBeginUser;
+  buildBoxes(x, set_.halo);
+  std::fill(gpPressure_.begin(), gpPressure_.end(), 0.0);
+  if (hasFriction_) {
+    std::copy(tOld_.begin(), tOld_.end(), tNew_.begin());
+    std::fill(mNew_.begin(), mNew_.end(), -1);
+  }
+  PairResult<nfn> pr;
+  PetscInt idx[2 * nfn];
+  const double *xs[nfn], *xm[nfn], *xsn[nfn], *xmn[nfn];
+  Eigen::Matrix<double, 4 * nfn, 4 * nfn, Eigen::RowMajor> Kr;
+  for (int f = 0; f < nf; ++f) {
+    const int *fs = &surf_->faceNodes[(size_t)f * nfn];
+    const int ps = surf_->faceParticle[f];
+    for (int a = 0; a < nfn; ++a) xs[a] = &x[(size_t)fs[a] * dim], xsn[a] = xn ? &xn[(size_t)fs[a] * dim] : xs[a];
+    for (int q = 0; q < nqp; ++q) {
+      const double *N = &surf_->N[(size_t)q * nfn], *dN = &surf_->dN[(size_t)q * nfn];
+      double xq[2] = {0.0, 0.0}, tq[2] = {0.0, 0.0};
+      for (int a = 0; a < nfn; ++a)
+        for (int d = 0; d < 2; ++d) xq[d] += N[a] * xs[a][d], tq[d] += dN[a] * xs[a][d];
+      const double nsx = tq[1], nsy = -tq[0];  // slave outward normal (unnormalised)
+      broad_.query(xq, xq, cand_);
+      int best = -1;
+      Projection bp;
+      for (int g : cand_) {
+        if (!allowed(f, g)) continue;
+        const int *fm = &surf_->faceNodes[(size_t)g * nfn];
+        const double *xmg[nfn];
+        for (int b = 0; b < nfn; ++b) xmg[b] = &x[(size_t)fm[b] * dim];
+        const Projection p = ProjectOnFace<nfn>(xq, xmg);
+        if (p.n[0] * nsx + p.n[1] * nsy >= 0.0) continue;  // faces must oppose
+        // Prefer a projection inside a face over an end node, then the nearer.
+        if (best < 0 || (bp.endpoint && !p.endpoint) || (bp.endpoint == p.endpoint && p.dist < bp.dist)) {
+          best = g;
+          bp = p;
+        }
+      }
+      if (best < 0 || bp.gap >= 0.0) continue;
+      const int pm = surf_->faceParticle[best];
+      const int *fm = &surf_->faceNodes[(size_t)best * nfn];
+      for (int b = 0; b < nfn; ++b) xm[b] = &x[(size_t)fm[b] * dim], xmn[b] = xn ? &xn[(size_t)fm[b] * dim] : xm[b];
+      const ContactLaw law = pairLaw(ps, pm);
+      PairParams prm;
+      prm.law = &law;
+      prm.w = 0.5 * surf_->dS[(size_t)f * nqp + q];  // two half-passes
+      const size_t gi = (size_t)f * nqp + q;
+      if (hasFriction_) {
+        prm.mu = mu_[(size_t)mat_[ps] * nmat_ + mat_[pm]];
+        prm.epsT = set_.frictionPenalty * law.k / law.t;
+        prm.tOld = mOld_[gi] == pm ? tOld_[gi] : 0.0;  // history is relative to one master body
+      }
+      EvaluatePair<nfn>(xs, xm, xsn, xmn, N, bp, prm, K != nullptr, pr);
+      if (!pr.admissible) {
+        res.admissible = false;
+        continue;
+      }
+      gpPressure_[gi] = pr.p;
+      res.active++;
+      res.signature = res.signature * 1000003u + (std::uint64_t)(gi * 7919u + best + 1);
+      res.energy += pr.energy;
+      res.frictionDissipation += pr.dissipation;
+      res.maxPenetrationRatio = std::max(res.maxPenetrationRatio, law.penetrationRatio(pr.pen, surf_->h[f]));
+      if (hasFriction_) tNew_[gi] = pr.tT, mNew_[gi] = pm;
+      for (int a = 0; a < nfn; ++a) idx[a] = fs[a], idx[nfn + a] = fm[a];
+      if (R)
+        for (int a = 0; a < 2 * nfn; ++a)
+          for (int d = 0; d < 2; ++d) R[(size_t)idx[a] * dim + d] += pr.f(2 * a + d);
+      if (K) {
+        Kr = pr.K;
+        PetscCall(MatSetValuesBlocked(K, 2 * nfn, idx, 2 * nfn, idx, Kr.data(), ADD_VALUES));
+      }
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+void ParticleContact<dim>::commit()
+{
+  if (!hasFriction_) return;
+  tOld_ = tNew_;
+  mOld_ = mNew_;
+}
+
+template <int dim>
+void ParticleContact<dim>::candidatePairs(const double *x, double margin,
+                                          std::vector<std::pair<int, int>> &pairs)
+{
+  pairs.clear();
+  buildBoxes(x, margin);
+  const int nf = surf_->numFaces();
+  for (int f = 0; f < nf; ++f) {
+    broad_.query(&lo_[(size_t)f * dim], &hi_[(size_t)f * dim], cand_);
+    for (int g : cand_)
+      if (allowed(f, g)) pairs.emplace_back(f, g);
+  }
+}
+
+template <int dim>
+double ParticleContact<dim>::stepLimit(const double *x, const double *du, double tau)
+{
+  if (set_.law != ContactLawType::Halo) return 1.0;
+  const int nf = surf_->numFaces(), nqp = surf_->nqp, nfn = surf_->nfn;
+  buildBoxes(x, set_.halo);
+  double alpha = 1.0;
+  for (int f = 0; f < nf; ++f) {
+    const int *fs = &surf_->faceNodes[(size_t)f * nfn];
+    for (int q = 0; q < nqp; ++q) {
+      const double *N = &surf_->N[(size_t)q * nfn], *dN = &surf_->dN[(size_t)q * nfn];
+      double xq[2] = {0.0, 0.0}, dq[2] = {0.0, 0.0}, tq[2] = {0.0, 0.0};
+      for (int a = 0; a < nfn; ++a)
+        for (int d = 0; d < 2; ++d) {
+          xq[d] += N[a] * x[(size_t)fs[a] * dim + d];
+          dq[d] += N[a] * du[(size_t)fs[a] * dim + d];
+          tq[d] += dN[a] * x[(size_t)fs[a] * dim + d];
+        }
+      broad_.query(xq, xq, cand_);
+      for (int g : cand_) {
+        if (!allowed(f, g)) continue;
+        const int *fm = &surf_->faceNodes[(size_t)g * nfn];
+        const double *xmg[3];
+        for (int b = 0; b < nfn; ++b) xmg[b] = &x[(size_t)fm[b] * dim];
+        const Projection p = nfn == 2 ? ProjectOnFace<2>(xq, xmg) : ProjectOnFace<3>(xq, xmg);
+        if (p.n[0] * tq[1] - p.n[1] * tq[0] >= 0.0) continue;
+        // Linearised gap change: n·(Δx_s − Δx_m(ξ)).
+        double Nm[3], dNm[3], d2Nm[3];
+        if (nfn == 2) LineShape<2>::eval(p.xi, Nm, dNm, d2Nm);
+        else LineShape<3>::eval(p.xi, Nm, dNm, d2Nm);
+        double dm[2] = {0.0, 0.0};
+        for (int b = 0; b < nfn; ++b)
+          for (int d = 0; d < 2; ++d) dm[d] += Nm[b] * du[(size_t)fm[b] * dim + d];
+        const double dg = p.n[0] * (dq[0] - dm[0]) + p.n[1] * (dq[1] - dm[1]);
+        if (dg >= 0.0 || p.gap + dg >= 0.0) continue;
+        const double pen0 = std::max(-p.gap, 0.0), allowedPen = pen0 + tau * (set_.halo - pen0);
+        if (-(p.gap + dg) <= allowedPen) continue;
+        alpha = std::min(alpha, (p.gap + allowedPen) / (-dg));
+      }
+    }
+  }
+  return std::max(alpha, 0.0);
+}
+
+template <int dim>
+void ParticleContact<dim>::nodalPressure(std::vector<double> &p) const
+{
+  const int nf = surf_->numFaces(), nqp = surf_->nqp, nfn = surf_->nfn;
+  for (int f = 0; f < nf; ++f) {
+    double m = 0.0;
+    for (int q = 0; q < nqp; ++q) m = std::max(m, gpPressure_[(size_t)f * nqp + q]);
+    for (int a = 0; a < nfn; ++a) {
+      const int n = surf_->faceNodes[(size_t)f * nfn + a];
+      p[n] = std::max(p[n], m);
+    }
+  }
+}
+
+template class ParticleContact<2>;
+
+}  // namespace compax

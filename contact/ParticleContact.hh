@@ -1,0 +1,86 @@
+// Contact between particle surfaces: every boundary face is a slave whose Gauss points are
+// projected onto the nearest opposing face of another particle (the master); since every face is
+// a slave, each surface is both slave and master (two half-passes, each with half the weight),
+// which treats both sides alike and transmits a uniform pressure across non-matching meshes.
+//
+// Detection: a broad phase over face bounding boxes (a grid, rebuilt at every evaluation from the
+// current coordinates: O(faces)), then a closest-point projection on each candidate face, taking
+// the nearest opposing one (contact across face ends falls back to the end node). Laws are those
+// of the rigid contact (halo or linear, k from the softer particle's E); Coulomb friction per
+// material pair with a tangential penalty; friction history per slave point, committed on
+// accepted steps only.
+#pragma once
+
+#include <petscmat.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "contact/BroadPhase.hh"
+#include "contact/ContactLaw.hh"
+#include "contact/SurfaceMesh.hh"
+
+namespace compax {
+
+template <int dim>
+class ParticleContact {
+ public:
+  struct Settings {
+    ContactLawType law = ContactLawType::Halo;
+    double penalty = 1.0;          // k / E of the softer particle
+    double halo = 0.0;             // t (mm)
+    double frictionPenalty = 0.0;  // ε_T / (k/t)
+    bool selfContact = false;      // faces of one particle may touch (not adjacent ones)
+  };
+  struct Result {
+    bool admissible = true;
+    double maxPenetrationRatio = 0.0;
+    double energy = 0.0, frictionDissipation = 0.0;
+    int active = 0;
+    std::uint64_t signature = 0;
+  };
+
+  // particleE: Young's modulus per particle; particleMaterial: material index per particle;
+  // mu: friction coefficient per material pair (nmat x nmat, symmetric).
+  void setup(const SurfaceMesh *surface, const Settings &s, std::vector<double> particleE,
+             std::vector<int> particleMaterial, std::vector<double> mu, int nmat);
+  bool active() const { return surf_ != nullptr; }
+  bool friction() const { return hasFriction_; }
+
+  // x: current, xn: committed node coordinates (dim per node). Adds to R and K when given.
+  PetscErrorCode evaluate(const double *x, const double *xn, double *R, Mat K, Result &res);
+  void commit();
+
+  // Face pairs (slave, master) that may come into contact within `margin` of their current
+  // positions: the couplings the tangent's sparsity must hold.
+  void candidatePairs(const double *x, double margin, std::vector<std::pair<int, int>> &pairs);
+  // Largest step fraction keeping every point's halo admissible (cf. RigidContact::stepLimit).
+  double stepLimit(const double *x, const double *du, double tau);
+  // Largest contact pressure at each face's nodes (for output).
+  void nodalPressure(std::vector<double> &p) const;
+
+ private:
+  template <int nfn>
+  PetscErrorCode evaluateT(const double *x, const double *xn, double *R, Mat K, Result &res);
+  void buildBoxes(const double *x, double margin);
+  double faceSize(int f) const { return surf_->h[f]; }
+  ContactLaw pairLaw(int pa, int pb) const;
+  bool allowed(int fs, int fm) const;
+
+  const SurfaceMesh *surf_ = nullptr;
+  Settings set_;
+  std::vector<double> E_;
+  std::vector<int> mat_;
+  std::vector<double> mu_;
+  int nmat_ = 0;
+  bool hasFriction_ = false;
+  BroadPhase<dim> broad_;
+  std::vector<double> lo_, hi_;
+  std::vector<int> cand_;
+  // Per slave point (face × Gauss point): committed and trial friction traction, master particle.
+  std::vector<double> tOld_, tNew_;
+  std::vector<int> mOld_, mNew_;
+  std::vector<double> gpPressure_;  // trial pressure per slave point (output)
+};
+
+}  // namespace compax
