@@ -44,6 +44,7 @@ struct Projection {
   double gap = 0.0;  // signed distance (> 0 outside the master body)
   double dist = 0.0; // |x_s − x_m|
   bool endpoint = false;
+  bool valid = true;         // false: an end-node projection that cannot be trusted
   double n[2] = {0.0, 0.0};  // unit normal used for the gap
 };
 
@@ -81,9 +82,15 @@ Projection ProjectOnFace(const double *x, const double *const *xm)
   const double along = std::abs(dx * t[0] + dy * t[1]) / (lt * std::max(pr.dist, 1e-300));
   pr.endpoint = (s <= -1.0 || s >= 1.0) && pr.dist > 0.0 && along > 1e-9;
   if (pr.endpoint) {
-    const double sg = dx * nx + dy * ny >= 0.0 ? 1.0 : -1.0;
+    // Beyond the face's end the closest point is the end node. Whether the point is inside the
+    // master body there is only decided when it lies well within the face's normal cone: a point
+    // along the surface beyond a convex end is merely below the face's tangent line by the
+    // curvature, not inside (the neighbouring face sees it properly).
+    const double dn = dx * nx + dy * ny;
+    const double sg = dn >= 0.0 ? 1.0 : -1.0;
     pr.n[0] = sg * dx / pr.dist, pr.n[1] = sg * dy / pr.dist;
     pr.gap = sg * pr.dist;
+    pr.valid = dn >= 0.0 || -dn >= 0.5 * pr.dist;
   } else {
     pr.n[0] = nx, pr.n[1] = ny;
     pr.gap = dx * nx + dy * ny;

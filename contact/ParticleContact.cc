@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "contact/ContactGeometry.hh"
 #include "contact/ContactPair.hh"
 
 namespace compax {
@@ -53,7 +54,7 @@ bool ParticleContact<dim>::allowed(int fs, int fm) const
 }
 
 template <int dim>
-void ParticleContact<dim>::buildBoxes(const double *x, double margin)
+void ParticleContact<dim>::buildBoxes(const double *x, double margin) const
 {
   const int nf = surf_->numFaces(), nfn = surf_->nfn;
   lo_.assign((size_t)nf * dim, 1e300);
@@ -111,22 +112,8 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
       for (int a = 0; a < nfn; ++a)
         for (int d = 0; d < 2; ++d) xq[d] += N[a] * xs[a][d], tq[d] += dN[a] * xs[a][d];
       const double nsx = tq[1], nsy = -tq[0];  // slave outward normal (unnormalised)
-      broad_.query(xq, xq, cand_);
-      int best = -1;
       Projection bp;
-      for (int g : cand_) {
-        if (!allowed(f, g)) continue;
-        const int *fm = &surf_->faceNodes[(size_t)g * nfn];
-        const double *xmg[nfn];
-        for (int b = 0; b < nfn; ++b) xmg[b] = &x[(size_t)fm[b] * dim];
-        const Projection p = ProjectOnFace<nfn>(xq, xmg);
-        if (p.n[0] * nsx + p.n[1] * nsy >= 0.0) continue;  // faces must oppose
-        // Prefer a projection inside a face over an end node, then the nearer.
-        if (best < 0 || (bp.endpoint && !p.endpoint) || (bp.endpoint == p.endpoint && p.dist < bp.dist)) {
-          best = g;
-          bp = p;
-        }
-      }
+      const int best = findMaster<nfn>(f, xq, nsx, nsy, x, bp);
       if (best < 0 || bp.gap >= 0.0) continue;
       const int pm = surf_->faceParticle[best];
       const int *fm = &surf_->faceNodes[(size_t)best * nfn];
@@ -167,6 +154,54 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
 }
 
 template <int dim>
+template <int nfn>
+int ParticleContact<dim>::findMaster(int f, const double *xq, double nsx, double nsy, const double *x,
+                                     Projection &bp) const
+{
+  broad_.query(xq, xq, cand_);
+  int best = -1;
+  for (int g : cand_) {
+    if (!allowed(f, g)) continue;
+    const int *fm = &surf_->faceNodes[(size_t)g * nfn];
+    const double *xmg[nfn];
+    for (int b = 0; b < nfn; ++b) xmg[b] = &x[(size_t)fm[b] * dim];
+    const Projection p = ProjectOnFace<nfn>(xq, xmg);
+    if (!p.valid || p.n[0] * nsx + p.n[1] * nsy >= 0.0) continue;  // faces must oppose
+    // Prefer a projection inside a face over an end node, then the nearer.
+    if (best < 0 || (bp.endpoint && !p.endpoint) || (bp.endpoint == p.endpoint && p.dist < bp.dist)) {
+      best = g;
+      bp = p;
+    }
+  }
+  return best;
+}
+
+template <int dim>
+double ParticleContact<dim>::contactWidth(const double *x) const
+{
+  const int nf = surf_->numFaces(), nfn = surf_->nfn;
+  buildBoxes(x, set_.halo);
+  double width = 0.0;
+  for (int f = 0; f < nf; ++f) {
+    const int *fs = &surf_->faceNodes[(size_t)f * nfn];
+    const double *x0 = &x[(size_t)fs[0] * dim], *x1 = &x[(size_t)fs[1] * dim];
+    const double tx = x1[0] - x0[0], ty = x1[1] - x0[1], lt = std::hypot(tx, ty);
+    double g[3], c[3];
+    bool any = false;
+    for (int a = 0; a < nfn; ++a) {
+      const double *xa = &x[(size_t)fs[a] * dim];
+      Projection bp;
+      const int m = nfn == 2 ? findMaster<2>(f, xa, ty, -tx, x, bp) : findMaster<3>(f, xa, ty, -tx, x, bp);
+      g[a] = m >= 0 ? bp.gap : 1.0;
+      any = any || (m >= 0 && bp.gap < 0.0);
+      c[a] = ((xa[0] - x0[0]) * tx + (xa[1] - x0[1]) * ty) / lt;
+    }
+    if (any) width += NegativeSpan(nfn, g, c);
+  }
+  return 0.5 * width;  // both surfaces of a contact are slaves
+}
+
+template <int dim>
 void ParticleContact<dim>::commit()
 {
   if (!hasFriction_) return;
@@ -192,7 +227,14 @@ template <int dim>
 double ParticleContact<dim>::stepLimit(const double *x, const double *du, double tau)
 {
   if (set_.law != ContactLawType::Halo) return 1.0;
-  const int nf = surf_->numFaces(), nqp = surf_->nqp, nfn = surf_->nfn;
+  return surf_->nfn == 2 ? stepLimitT<2>(x, du, tau) : stepLimitT<3>(x, du, tau);
+}
+
+template <int dim>
+template <int nfn>
+double ParticleContact<dim>::stepLimitT(const double *x, const double *du, double tau)
+{
+  const int nf = surf_->numFaces(), nqp = surf_->nqp;
   buildBoxes(x, set_.halo);
   double alpha = 1.0;
   for (int f = 0; f < nf; ++f) {
@@ -206,27 +248,21 @@ double ParticleContact<dim>::stepLimit(const double *x, const double *du, double
           dq[d] += N[a] * du[(size_t)fs[a] * dim + d];
           tq[d] += dN[a] * x[(size_t)fs[a] * dim + d];
         }
-      broad_.query(xq, xq, cand_);
-      for (int g : cand_) {
-        if (!allowed(f, g)) continue;
-        const int *fm = &surf_->faceNodes[(size_t)g * nfn];
-        const double *xmg[3];
-        for (int b = 0; b < nfn; ++b) xmg[b] = &x[(size_t)fm[b] * dim];
-        const Projection p = nfn == 2 ? ProjectOnFace<2>(xq, xmg) : ProjectOnFace<3>(xq, xmg);
-        if (p.n[0] * tq[1] - p.n[1] * tq[0] >= 0.0) continue;
-        // Linearised gap change: n·(Δx_s − Δx_m(ξ)).
-        double Nm[3], dNm[3], d2Nm[3];
-        if (nfn == 2) LineShape<2>::eval(p.xi, Nm, dNm, d2Nm);
-        else LineShape<3>::eval(p.xi, Nm, dNm, d2Nm);
-        double dm[2] = {0.0, 0.0};
-        for (int b = 0; b < nfn; ++b)
-          for (int d = 0; d < 2; ++d) dm[d] += Nm[b] * du[(size_t)fm[b] * dim + d];
-        const double dg = p.n[0] * (dq[0] - dm[0]) + p.n[1] * (dq[1] - dm[1]);
-        if (dg >= 0.0 || p.gap + dg >= 0.0) continue;
-        const double pen0 = std::max(-p.gap, 0.0), allowedPen = pen0 + tau * (set_.halo - pen0);
-        if (-(p.gap + dg) <= allowedPen) continue;
-        alpha = std::min(alpha, (p.gap + allowedPen) / (-dg));
-      }
+      Projection p;
+      const int g = findMaster<nfn>(f, xq, tq[1], -tq[0], x, p);
+      if (g < 0) continue;
+      // Linearised gap change along the step: n·(Δx_s − Δx_m(ξ)).
+      const int *fm = &surf_->faceNodes[(size_t)g * nfn];
+      double Nm[nfn], dNm[nfn], d2Nm[nfn];
+      LineShape<nfn>::eval(p.xi, Nm, dNm, d2Nm);
+      double dm[2] = {0.0, 0.0};
+      for (int b = 0; b < nfn; ++b)
+        for (int d = 0; d < 2; ++d) dm[d] += Nm[b] * du[(size_t)fm[b] * dim + d];
+      const double dg = p.n[0] * (dq[0] - dm[0]) + p.n[1] * (dq[1] - dm[1]);
+      if (dg >= 0.0 || p.gap + dg >= 0.0) continue;
+      const double pen0 = std::max(-p.gap, 0.0), allowedPen = pen0 + tau * (set_.halo - pen0);
+      if (-(p.gap + dg) <= allowedPen) continue;
+      alpha = std::min(alpha, (p.gap + allowedPen) / (-dg));
     }
   }
   return std::max(alpha, 0.0);

@@ -58,11 +58,19 @@ class ParticleContact {
   double stepLimit(const double *x, const double *du, double tau);
   // Largest contact pressure at each face's nodes (for output).
   void nodalPressure(std::vector<double> &p) const;
+  // Total length of particle surface in contact with other particles (each contact counted once):
+  // nodal gaps against the master found for each face, interpolated along the face.
+  double contactWidth(const double *x) const;
 
  private:
+  // Nearest admissible opposing master face for a point of face f with outward normal (nsx, nsy).
+  template <int nfn>
+  int findMaster(int f, const double *xq, double nsx, double nsy, const double *x, struct Projection &bp) const;
+  template <int nfn>
+  double stepLimitT(const double *x, const double *du, double tau);
   template <int nfn>
   PetscErrorCode evaluateT(const double *x, const double *xn, double *R, Mat K, Result &res);
-  void buildBoxes(const double *x, double margin);
+  void buildBoxes(const double *x, double margin) const;
   double faceSize(int f) const { return surf_->h[f]; }
   ContactLaw pairLaw(int pa, int pb) const;
   bool allowed(int fs, int fm) const;
@@ -74,9 +82,10 @@ class ParticleContact {
   std::vector<double> mu_;
   int nmat_ = 0;
   bool hasFriction_ = false;
-  BroadPhase<dim> broad_;
-  std::vector<double> lo_, hi_;
-  std::vector<int> cand_;
+  // Search scratch (rebuilt from the coordinates of each query).
+  mutable BroadPhase<dim> broad_;
+  mutable std::vector<double> lo_, hi_;
+  mutable std::vector<int> cand_;
   // Per slave point (face × Gauss point): committed and trial friction traction, master particle.
   std::vector<double> tOld_, tNew_;
   std::vector<int> mOld_, mNew_;

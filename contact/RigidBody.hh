@@ -18,6 +18,7 @@ template <int dim>
 class RigidBody {
  public:
   using Vec = Eigen::Matrix<double, dim, 1>;
+  using TVec = Eigen::Matrix<double, dim - 1, 1>;  // components in the in-plane axes
 
   // Reads -rigid_<name>_* options and validates them.
   PetscErrorCode setFromOptions(MPI_Comm comm, const std::string &name);
@@ -44,6 +45,17 @@ class RigidBody {
   }
   // Coordinate of x along the first in-plane axis (for contact widths).
   double tangential(const Vec &x, double t) const { return (x - o_ - displacement(t)).dot(axes_[0]); }
+  // Coordinates of x along all in-plane axes, relative to the body at time t: their change between
+  // two times is the slip of a point over the face, the body's own motion subtracted.
+  TVec tangentialCoords(const Vec &x, double t) const
+  {
+    const Vec d = x - o_ - displacement(t);
+    TVec s;
+    for (int k = 0; k < dim - 1; ++k) s(k) = d.dot(axes_[k]);
+    return s;
+  }
+  // Unit in-plane axis k (k < dim − 1): the tangent basis of friction tractions.
+  const Vec &axis(int k) const { return axes_[k]; }
   // Current length (2D) of the face, used to turn forces into stresses.
   double length() const { return hi_[0] - lo_[0]; }
 

@@ -7,11 +7,20 @@ namespace compax {
 
 template <int dim>
 void RigidContact<dim>::setup(const SurfaceMesh *surface, const std::vector<RigidBody<dim>> *bodies,
-                              std::vector<ContactLaw> laws)
+                              std::vector<ContactLaw> laws, double frictionPenalty)
 {
   surf_ = surface;
   bodies_ = bodies;
   laws_ = std::move(laws);
+  frictionPenalty_ = frictionPenalty;
+  frictionIndex_.assign(bodies_->size(), -1);
+  numFrictional_ = 0;
+  for (size_t b = 0; b < bodies_->size(); ++b)
+    if ((*bodies_)[b].friction() > 0.0) frictionIndex_[b] = numFrictional_++;
+  // The history is allocated by the first commit, and only if some body has friction.
+  slots_.clear();
+  historyStarted_ = false;
+  dissipation_ = lastDissipation_ = 0.0;
 }
 
 template <int dim>
@@ -29,9 +38,23 @@ bool RigidContact<dim>::nearBody(const double *x, int f, int b, double t) const
 }
 
 template <int dim>
+FrictionPoint<dim - 1> RigidContact<dim>::frictionTrial(int m, int f, int q, int b, const Vec &xq,
+                                                        double t, double p) const
+{
+  const RigidBody<dim> &body = (*bodies_)[b];
+  const FrictionSlot &s = slot(m, f, q);
+  // Slip since the last accepted state: the change of the point's coordinates over the face. A
+  // point that was not in contact then has t = 0 and its whole relative tangential motion in the
+  // step counts as slip; the return map bounds what that can do to μp.
+  const TVec slip = body.tangentialCoords(xq, t) - s.xi;
+  return CoulombReturn<dim - 1>(body.friction(), tangentialPenalty(f), p, s.t, slip);
+}
+
+template <int dim>
 PetscErrorCode RigidContact<dim>::evaluate(const double *x, double t, double *R, Mat K,
                                            Result &res) const
 {
+  using DMat = Eigen::Matrix<double, dim, dim>;
   const int nfn = surf_->nfn, nqp = surf_->nqp, nb = (int)bodies_->size();
   PetscFunctionBeginUser;
   res = Result();
@@ -39,6 +62,9 @@ PetscErrorCode RigidContact<dim>::evaluate(const double *x, double t, double *R,
   res.bodyPenetration.assign(nb, 0.0);
   PetscInt idx[3];
   double Ke[3 * dim * 3 * dim];
+  // Signature ids of slipping points are offset past every sticking or frictionless one, so a
+  // stick/slip switch changes the active set like a contact entering or leaving.
+  const std::uint64_t slipOffset = (std::uint64_t)surf_->numFaces() * nqp * nb;
   for (int f = 0; f < surf_->numFaces(); ++f) {
     const int *fn = &surf_->faceNodes[(size_t)f * nfn];
     const ContactLaw &law = laws_[surf_->faceParticle[f]];
@@ -46,6 +72,9 @@ PetscErrorCode RigidContact<dim>::evaluate(const double *x, double t, double *R,
       if (!nearBody(x, f, b, t)) continue;
       const RigidBody<dim> &body = (*bodies_)[b];
       const Vec &n = body.normal();
+      const int m = historyStarted_ ? frictionIndex_[b] : -1;
+      Eigen::Matrix<double, dim, dim - 1> T;  // in-plane axes as columns
+      for (int k = 0; k < dim - 1; ++k) T.col(k) = body.axis(k);
       bool touched = false;
       std::fill(Ke, Ke + nfn * dim * nfn * dim, 0.0);
       for (int q = 0; q < nqp; ++q) {
@@ -62,20 +91,34 @@ PetscErrorCode RigidContact<dim>::evaluate(const double *x, double t, double *R,
         }
         touched = true;
         res.active++;
-        res.signature = res.signature * 1000003u + (std::uint64_t)((f * nqp + q) * nb + b + 1);
+        std::uint64_t id = (std::uint64_t)((f * nqp + q) * nb + b + 1);
         res.energy += law.energy(pen) * dS;
         res.maxPenetrationRatio = std::max(res.maxPenetrationRatio, law.penetrationRatio(pen, surf_->h[f]));
         res.bodyPenetration[b] = std::max(res.bodyPenetration[b], pen);
-        res.bodyForce[b] += p * dS * n;
+        // Traction on the particle and its derivative C = −∂traction/∂x_q (∂p/∂x_q = −dp n).
+        Vec traction = p * n;
+        DMat C = dp * n * n.transpose();
+        if (m >= 0) {
+          const FrictionPoint<dim - 1> fp = frictionTrial(m, f, q, b, xq, t, p);
+          traction += T * fp.t;
+          // ∂(T t)/∂x_q = T (∂t/∂Δs Tᵀ + ∂t/∂p ∂p/∂x_q): the Δs = Tᵀ(x_q − ...) and p terms.
+          if (K) C -= T * fp.dt_ds * T.transpose() - dp * (T * fp.dt_dp) * n.transpose();
+          if (fp.slipping) res.slipping++, id += slipOffset;
+          else res.sticking++;
+          res.frictionDissipation += fp.dissipation * dS;
+          res.frictionEnergy += fp.energy * dS;
+        }
+        res.signature = res.signature * 1000003u + id;
+        res.bodyForce[b] += traction * dS;
         if (R)
           for (int a = 0; a < nfn; ++a)
-            for (int i = 0; i < dim; ++i) R[(size_t)fn[a] * dim + i] -= N[a] * p * dS * n(i);
+            for (int i = 0; i < dim; ++i) R[(size_t)fn[a] * dim + i] -= N[a] * traction(i) * dS;
         if (K)
           for (int a = 0; a < nfn; ++a)
             for (int c = 0; c < nfn; ++c)
               for (int i = 0; i < dim; ++i)
                 for (int j = 0; j < dim; ++j)
-                  Ke[(a * dim + i) * nfn * dim + c * dim + j] += dp * dS * N[a] * N[c] * n(i) * n(j);
+                  Ke[(a * dim + i) * nfn * dim + c * dim + j] += dS * N[a] * N[c] * C(i, j);
       }
       if (K && touched) {
         for (int a = 0; a < nfn; ++a) idx[a] = fn[a];
@@ -84,6 +127,81 @@ PetscErrorCode RigidContact<dim>::evaluate(const double *x, double t, double *R,
     }
   }
   PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode RigidContact<dim>::commit(const double *x, double t)
+{
+  const int nfn = surf_->nfn, nqp = surf_->nqp, nb = (int)bodies_->size(), nf = surf_->numFaces();
+  PetscFunctionBeginUser;
+  if (numFrictional_ == 0) PetscFunctionReturn(0);
+  // New history computed from the old one (the trial states of x), then swapped in.
+  std::vector<FrictionSlot> next((size_t)numFrictional_ * nf * nqp);
+  double D = 0.0;
+  for (int b = 0; b < nb; ++b) {
+    const int m = frictionIndex_[b];
+    if (m < 0) continue;
+    const RigidBody<dim> &body = (*bodies_)[b];
+    for (int f = 0; f < nf; ++f) {
+      const int *fn = &surf_->faceNodes[(size_t)f * nfn];
+      const ContactLaw &law = laws_[surf_->faceParticle[f]];
+      // Same broad phase as evaluate: a point of a face it skips carries no traction.
+      const bool near = historyStarted_ && nearBody(x, f, b, t);
+      for (int q = 0; q < nqp; ++q) {
+        const double *N = &surf_->N[(size_t)q * nfn];
+        Vec xq = Vec::Zero();
+        for (int a = 0; a < nfn; ++a) xq += N[a] * Eigen::Map<const Vec>(&x[(size_t)fn[a] * dim]);
+        FrictionSlot &s = next[((size_t)m * nf + f) * nqp + q];
+        s.xi = body.tangentialCoords(xq, t);
+        double g, p, dp;
+        if (!near || !body.gap(xq, t, g) || g >= 0.0) continue;
+        PetscCheck(law.pressure(-g, p, dp), PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
+                   "committing a contact state past the halo barrier (face %d, Gauss point %d, body "
+                   "'%s': penetration %g >= halo %g)",
+                   f, q, body.name().c_str(), -g, law.t);
+        const FrictionPoint<dim - 1> fp = frictionTrial(m, f, q, b, xq, t, p);
+        s.t = fp.t;
+        D += fp.dissipation * surf_->dS[(size_t)f * nqp + q];
+      }
+    }
+  }
+  slots_.swap(next);
+  historyStarted_ = true;
+  lastDissipation_ = D;
+  dissipation_ += D;
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+void RigidContact<dim>::frictionStates(const double *x, double t, std::vector<FrictionSample> &out) const
+{
+  const int nfn = surf_->nfn, nqp = surf_->nqp, nb = (int)bodies_->size();
+  out.clear();
+  if (!historyStarted_) return;
+  for (int f = 0; f < surf_->numFaces(); ++f) {
+    const int *fn = &surf_->faceNodes[(size_t)f * nfn];
+    const ContactLaw &law = laws_[surf_->faceParticle[f]];
+    for (int b = 0; b < nb; ++b) {
+      const int m = frictionIndex_[b];
+      if (m < 0 || !nearBody(x, f, b, t)) continue;
+      const RigidBody<dim> &body = (*bodies_)[b];
+      for (int q = 0; q < nqp; ++q) {
+        const double *N = &surf_->N[(size_t)q * nfn];
+        Vec xq = Vec::Zero();
+        for (int a = 0; a < nfn; ++a) xq += N[a] * Eigen::Map<const Vec>(&x[(size_t)fn[a] * dim]);
+        double g;
+        FrictionSample s;
+        if (!body.gap(xq, t, g) || g >= 0.0 || !law.pressure(-g, s.pressure, s.dpdx)) continue;
+        const FrictionPoint<dim - 1> fp = frictionTrial(m, f, q, b, xq, t, s.pressure);
+        s.face = f, s.qp = q, s.body = b;
+        s.limit = body.friction() * s.pressure;
+        s.trialNorm = fp.trialNorm;
+        s.traction = fp.t;
+        s.slipping = fp.slipping;
+        out.push_back(s);
+      }
+    }
+  }
 }
 
 template <int dim>

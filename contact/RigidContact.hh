@@ -5,6 +5,15 @@
 // differentiated exactly, so residual and tangent are consistent and the tangent is symmetric for
 // frictionless contact. Pressures act per unit reference area (a penalty regularisation: resultant
 // forces, which are what the run reports, are in exact equilibrium either way).
+//
+// Coulomb friction (bodies with -rigid_<name>_friction μ > 0) acts at the same Gauss points: the
+// tangential traction comes from the regularised return map of contact/Friction.hh with the limit
+// μ·p, p the normal pressure of the point. History per (face Gauss point, frictional body): the
+// point's in-plane coordinates relative to the body and its tangential traction, both at the last
+// accepted state. The slip increment of a trial state is the change of those coordinates (the
+// body's motion subtracted), so every evaluation starts from the committed history and a rejected
+// step is rolled back simply by not committing it. The tangent is the exact derivative, including
+// ∂t/∂p·∂p/∂gap, and therefore unsymmetric.
 #pragma once
 
 #include <petscmat.h>
@@ -13,6 +22,7 @@
 #include <vector>
 
 #include "contact/ContactLaw.hh"
+#include "contact/Friction.hh"
 #include "contact/RigidBody.hh"
 #include "contact/SurfaceMesh.hh"
 
@@ -22,6 +32,7 @@ template <int dim>
 class RigidContact {
  public:
   using Vec = typename RigidBody<dim>::Vec;
+  using TVec = typename RigidBody<dim>::TVec;
 
   struct Result {
     bool admissible = true;         // false: some point reached the halo barrier (x >= t)
@@ -30,15 +41,45 @@ class RigidContact {
     std::vector<double> bodyPenetration;  // largest penetration per body (mm)
     double energy = 0.0;            // stored contact energy Σ∫φ
     int active = 0;                 // number of active Gauss points
-    std::uint64_t signature = 0;    // hash of the active set
+    std::uint64_t signature = 0;    // hash of the active set (and of the stick/slip state)
+    // Friction (zero without frictional bodies or before the first commit):
+    int sticking = 0, slipping = 0;    // active points against frictional bodies, by state
+    double frictionDissipation = 0.0;  // dissipated in the increment from the committed state
+    double frictionEnergy = 0.0;       // elastic energy of the tangential penalty, Σ∫|t|²/(2ε_T)
   };
 
   // laws[k]: contact law of particle k against rigid bodies (k from that particle's E).
+  // frictionPenalty: tangential penalty ε_T of friction relative to the normal stiffness k/t of
+  // each particle's law (-contact_friction_penalty).
   void setup(const SurfaceMesh *surface, const std::vector<RigidBody<dim>> *bodies,
-             std::vector<ContactLaw> laws);
+             std::vector<ContactLaw> laws, double frictionPenalty = kDefaultFrictionPenalty);
 
   // x: current node coordinates (dim per node). Adds to R (length dim*nodes) and K when given.
+  // Friction is evaluated from the committed history; nothing is stored.
   PetscErrorCode evaluate(const double *x, double t, double *R, Mat K, Result &res) const;
+
+  // Accepts the state x at time t: the friction history becomes that of x, and the dissipation of
+  // the increment is added to the total. The first call also starts the history: before it there
+  // is no accepted state to measure slip from, and friction is inactive. Call it with the initial
+  // state (after setup) and after every accepted step. Without frictional bodies it does nothing.
+  PetscErrorCode commit(const double *x, double t);
+  // Frictional dissipation accumulated over the committed increments (N·mm per mm in 2D), and that
+  // of the last committed increment.
+  double frictionDissipation() const { return dissipation_; }
+  double lastFrictionDissipation() const { return lastDissipation_; }
+  bool frictional() const { return numFrictional_ > 0; }
+
+  // Trial friction state of every active Gauss point against a frictional body at x, t (for
+  // post-processing and tests: slip state and how close each point is to switching).
+  struct FrictionSample {
+    int face = 0, qp = 0, body = 0;
+    double pressure = 0.0, dpdx = 0.0;  // normal law at the point: p and dp/dx
+    double limit = 0.0;                 // μ·p
+    double trialNorm = 0.0;             // |t_tr|: sticking iff ≤ limit
+    TVec traction = TVec::Zero();       // in the body's in-plane axes
+    bool slipping = false;
+  };
+  void frictionStates(const double *x, double t, std::vector<FrictionSample> &out) const;
 
   // Largest fraction α in (0, 1] of the step du such that no Gauss point closes more than a
   // fraction `tau` of its remaining halo (halo law only: the barrier must never be crossed).
@@ -54,9 +95,36 @@ class RigidContact {
   // Broad phase: can face f touch body b at all? (nodes within one face size of the face)
   bool nearBody(const double *x, int f, int b, double t) const;
 
+  // History of one (face Gauss point, frictional body) pair at the last accepted state.
+  struct FrictionSlot {
+    TVec xi = TVec::Zero();  // in-plane coordinates of the point relative to the body
+    TVec t = TVec::Zero();   // tangential traction (zero if the point was not in contact)
+  };
+  const FrictionSlot &slot(int m, int f, int q) const
+  {
+    return slots_[((size_t)m * surf_->numFaces() + f) * surf_->nqp + q];
+  }
+  // Return map of Gauss point q of face f at xq against frictional body b (index m among the
+  // frictional bodies), in contact with pressure p: the one computation evaluate, commit and
+  // frictionStates share.
+  FrictionPoint<dim - 1> frictionTrial(int m, int f, int q, int b, const Vec &xq, double t, double p) const;
+  double tangentialPenalty(int f) const
+  {
+    const ContactLaw &law = laws_[surf_->faceParticle[f]];
+    return frictionPenalty_ * law.k / law.t;
+  }
+
   const SurfaceMesh *surf_ = nullptr;
   const std::vector<RigidBody<dim>> *bodies_ = nullptr;
   std::vector<ContactLaw> laws_;
+  // Friction: only bodies with μ > 0 get an index and history; with none, nothing is allocated
+  // and no friction code runs.
+  double frictionPenalty_ = kDefaultFrictionPenalty;
+  std::vector<int> frictionIndex_;  // per body: index among the frictional bodies, or −1
+  int numFrictional_ = 0;
+  std::vector<FrictionSlot> slots_;  // frictional body major, then face, then Gauss point
+  bool historyStarted_ = false;      // false until the first commit
+  double dissipation_ = 0.0, lastDissipation_ = 0.0;
 };
 
 }  // namespace compax

@@ -82,6 +82,21 @@ PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
     laws[k].t = scene.contact.halo * scene.mesh.h_surface;
   }
   rigid_.setup(&disc_.surface(), &bodies_, laws);
+  // Particle–particle contact, when particles can meet: several particles, or self-contact.
+  if (scene.particles.size() > 1 || scene.contact.self) {
+    typename ParticleContact<dim>::Settings ps;
+    ps.law = scene.contact.law;
+    ps.penalty = scene.contact.penalty;
+    ps.halo = scene.contact.halo * scene.mesh.h_surface;
+    ps.frictionPenalty = 1.0;
+    ps.selfContact = scene.contact.self;
+    std::vector<double> pE(scene.particles.size());
+    for (size_t k = 0; k < pE.size(); ++k) pE[k] = materials_[particleMaterial_[k]]->youngsModulus();
+    particles_.setup(&disc_.surface(), ps, pE, particleMaterial_, scene.contact.particleFriction,
+                     (int)materials_.size());
+    // Pairs within one surface element of each other may touch within a step.
+    pairMargin_ = scene.mesh.h_surface + ps.halo;
+  }
 
   // Regularisation: a spring from each node to its last accepted position, of stiffness
   // α·E/L² per unit volume (L the particle diameter). It removes the rigid-body modes of
@@ -101,10 +116,33 @@ PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
   PetscCall(currentCoordinates(Un_, x_));
   typename RigidContact<dim>::Result r;
   PetscCall(rigid_.evaluate(x_.data(), 0.0, nullptr, nullptr, r));
+  xn_ = x_;
+  if (particles_.active()) {
+    bool changed;
+    PetscCall(updateContactPattern(Un_, changed));
+    PetscCall(particles_.evaluate(x_.data(), xn_.data(), nullptr, nullptr, pcontact_));
+    PetscCheck(pcontact_.admissible, comm, PETSC_ERR_USER_INPUT,
+               "initial state: two particles overlap by more than the halo thickness");
+  }
   PetscCheck(r.admissible, comm, PETSC_ERR_USER_INPUT,
              "initial state: a particle penetrates a rigid body by more than the halo thickness "
              "(move the body or the particle)");
   contact_ = r;
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode Model<dim>::updateContactPattern(Vec U, bool &changed)
+{
+  std::vector<std::pair<int, int>> pairs;
+  PetscFunctionBeginUser;
+  changed = false;
+  if (!particles_.active()) PetscFunctionReturn(0);
+  PetscCall(currentCoordinates(U, x_));
+  particles_.candidatePairs(x_.data(), pairMargin_, pairs);
+  std::sort(pairs.begin(), pairs.end());
+  changed = !std::includes(pairs_.begin(), pairs_.end(), pairs.begin(), pairs.end());
+  if (changed) pairs_ = std::move(pairs);
   PetscFunctionReturn(0);
 }
 
@@ -129,6 +167,14 @@ PetscErrorCode Model<dim>::createMatrix(Mat *K) const
   for (int c = 0; c < disc_.numCells(); ++c)
     for (int a = 0; a < nen; ++a)
       for (int b = 0; b < nen; ++b) adj[cn[c * nen + a]].push_back(cn[c * nen + b]);
+  const SurfaceMesh &surf = disc_.surface();
+  for (const auto &[fa, fb] : pairs_)
+    for (int a = 0; a < surf.nfn; ++a)
+      for (int b = 0; b < surf.nfn; ++b) {
+        const int na = surf.faceNodes[(size_t)fa * surf.nfn + a], nb = surf.faceNodes[(size_t)fb * surf.nfn + b];
+        adj[na].push_back(nb);
+        adj[nb].push_back(na);
+      }
   std::vector<PetscInt> nnz(nn), onnz(nn, 0);
   for (int n = 0; n < nn; ++n) {
     std::sort(adj[n].begin(), adj[n].end());
@@ -139,7 +185,9 @@ PetscErrorCode Model<dim>::createMatrix(Mat *K) const
   PetscCall(MatSetType(*K, MATAIJ));
   PetscCall(MatSetBlockSize(*K, dim));
   PetscCall(MatXAIJSetPreallocation(*K, dim, nnz.data(), onnz.data(), nullptr, nullptr));
-  PetscCall(MatSetOption(*K, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
+  // Contact pairs beyond the detected ones (a particle moving farther than the margin within one
+  // step) are accepted at the cost of a reallocation, and picked up by the next pattern update.
+  PetscCall(MatSetOption(*K, MAT_NEW_NONZERO_ALLOCATION_ERR, particles_.active() ? PETSC_FALSE : PETSC_TRUE));
   if (symmetricTangent()) {
     PetscCall(MatSetOption(*K, MAT_SYMMETRIC, PETSC_TRUE));
     PetscCall(MatSetOption(*K, MAT_SYMMETRY_ETERNAL, PETSC_TRUE));
@@ -154,7 +202,7 @@ bool Model<dim>::symmetricTangent() const
     if (!m->symmetricTangent(kin_)) return false;
   for (const auto &b : bodies_)
     if (b.friction() > 0.0) return false;
-  return true;
+  return !particles_.friction();
 }
 
 template <int dim>
@@ -189,6 +237,8 @@ PetscErrorCode Model<dim>::evaluate(Vec U, double *R, Mat K)
   PetscCall(PetscTime(&t1));
   PetscCall(PetscLogEventBegin(evContact, 0, 0, 0, 0));
   PetscCall(rigid_.evaluate(x_.data(), time_, R, K, contact_));
+  if (particles_.active())
+    PetscCall(particles_.evaluate(x_.data(), particles_.friction() ? xn_.data() : nullptr, R, K, pcontact_));
   PetscCall(PetscLogEventEnd(evContact, 0, 0, 0, 0));
   PetscCall(PetscTime(&t2));
   assemblyTime += t1 - t0;
@@ -229,7 +279,8 @@ PetscErrorCode Model<dim>::objective(Vec U, double &f)
 {
   PetscFunctionBeginUser;
   PetscCall(evaluate(U, nullptr, nullptr));
-  f = contact_.admissible ? cellTotals_.incrementalEnergy + contact_.energy + regEnergy_ : PETSC_INFINITY;
+  f = admissible() ? cellTotals_.incrementalEnergy + contact_.energy + pcontact_.energy + regEnergy_
+                   : PETSC_INFINITY;
   PetscFunctionReturn(0);
 }
 
@@ -249,6 +300,7 @@ PetscErrorCode Model<dim>::stepLimit(Vec U, Vec du, double tau, double &alpha)
   PetscCall(currentCoordinates(U, x_));
   PetscCall(VecGetArrayRead(du, &d));
   alpha = rigid_.stepLimit(x_.data(), d, time_, tau);
+  if (particles_.active()) alpha = std::min(alpha, particles_.stepLimit(x_.data(), d, tau));
   PetscCall(VecRestoreArrayRead(du, &d));
   PetscFunctionReturn(0);
 }
@@ -260,15 +312,20 @@ PetscErrorCode Model<dim>::commit(Vec U)
   // Re-evaluate at the converged state so the trial history, stresses and contact results are
   // those of U (the last evaluation may have been a line-search trial).
   PetscCall(evaluate(U, nullptr, nullptr));
-  PetscCheck(contact_.admissible, PETSC_COMM_SELF, PETSC_ERR_PLIB, "committing an inadmissible state");
+  PetscCheck(admissible(), PETSC_COMM_SELF, PETSC_ERR_PLIB, "committing an inadmissible state");
+  PetscCall(rigid_.commit(x_.data(), time_));
   for (size_t b = 0; b < bodies_.size(); ++b) {
     const BodyVec du = bodies_[b].displacement(time_) - bodies_[b].displacement(timeN_);
     workN_ += 0.5 * (forceN_[b] + contact_.bodyForce[b]).dot(du);
     forceN_[b] = contact_.bodyForce[b];
   }
   points_.histOld = points_.histNew;
+  if (particles_.active()) {
+    particles_.commit();
+    xn_ = x_;
+  }
   strainN_ = cellTotals_.strainEnergy;
-  contactEnergyN_ = contact_.energy;
+  contactEnergyN_ = contact_.energy + pcontact_.energy;
   timeN_ = time_;
   PetscCall(VecCopy(U, Un_));
   PetscFunctionReturn(0);

@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "contact/ParticleContact.hh"
 #include "contact/RigidContact.hh"
 #include "materials/Material.hh"
 #include "solver/CellKernels.hh"
@@ -46,15 +47,27 @@ class Model {
 
   // Results of the last residual evaluation.
   const typename RigidContact<dim>::Result &contactResult() const { return contact_; }
-  bool admissible() const { return contact_.admissible; }
-  std::uint64_t activeSignature() const { return contact_.signature; }
+  const typename ParticleContact<dim>::Result &particleContactResult() const { return pcontact_; }
+  bool admissible() const { return contact_.admissible && pcontact_.admissible; }
+  std::uint64_t activeSignature() const { return contact_.signature * 31u + pcontact_.signature; }
+  // Largest penetration ratio over rigid and particle contacts.
+  double maxPenetrationRatio() const
+  {
+    return std::max(contact_.maxPenetrationRatio, pcontact_.maxPenetrationRatio);
+  }
+  // Re-detect the face pairs that may touch (within a margin of the current geometry); `changed`
+  // when the tangent's sparsity must grow to hold them (the matrix must then be recreated).
+  PetscErrorCode updateContactPattern(Vec U, bool &changed);
   // Committed quantities for output.
   const std::vector<BodyVec> &bodyForce() const { return forceN_; }
   double externalWork() const { return workN_; }
   double strainEnergy() const { return strainN_; }
   double contactEnergy() const { return contactEnergyN_; }
   double plasticDissipation() const;
+  // Energy dissipated by friction against the rigid bodies since the start (N·mm/mm).
+  double frictionDissipation() const { return rigid_.frictionDissipation(); }
   const RigidContact<dim> &contact() const { return rigid_; }
+  const ParticleContact<dim> &particleContact() const { return particles_; }
   const std::vector<RigidBody<dim>> &bodies() const { return bodies_; }
   const Discretization<dim> &disc() const { return disc_; }
   const PointStorage &points() const { return points_; }
@@ -78,6 +91,11 @@ class Model {
   std::vector<RigidBody<dim>> bodies_;
   RigidContact<dim> rigid_;
   typename RigidContact<dim>::Result contact_;
+  ParticleContact<dim> particles_;
+  typename ParticleContact<dim>::Result pcontact_;
+  std::vector<std::pair<int, int>> pairs_;  // face pairs held in the tangent's sparsity
+  std::vector<double> xn_;                  // committed coordinates (friction slip)
+  double pairMargin_ = 0.0;
   PointStorage points_;
   CellTotals cellTotals_;
   std::vector<double> regSpring_;  // per node: regularising spring stiffness

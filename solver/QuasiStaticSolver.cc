@@ -142,6 +142,14 @@ PetscErrorCode QuasiStaticSolver<dim>::trySolve(double t, double dt, double dtPr
   PetscFunctionBeginUser;
   ok = false;
   shrink = 0.0;
+  // Contacts that may form in this step must have room in the tangent's sparsity.
+  bool changed;
+  PetscCall(model_->updateContactPattern(model_->committed(), changed));
+  if (changed) {
+    PetscCall(MatDestroy(&K_));
+    PetscCall(model_->createMatrix(&K_));
+    PetscCall(SNESSetJacobian(snes_, K_, K_, FormJacobian, this));
+  }
   model_->setTrialTime(t + dt);
   // Predictor: extrapolate the last accepted increment (the bodies move at a steady rate, so the
   // particles in contact move with them). Fall back to the last state if that is not admissible.
@@ -164,7 +172,7 @@ PetscErrorCode QuasiStaticSolver<dim>::trySolve(double t, double dt, double dtPr
   // flow it provokes). If the predicted penetration ratio jumps well above the committed one,
   // shorten the step in proportion before solving.
   {
-    const double rc = committedRatio_, rp = model_->contactResult().maxPenetrationRatio;
+    const double rc = committedRatio_, rp = model_->maxPenetrationRatio();
     const double limit = std::max(load_.entry_factor * rc, load_.entry_floor);
     if (load_.entry_factor > 0.0 && rp > limit && dt > load_.dt_min) {
       shrink = std::max(0.1, 0.9 * (limit - rc) / (rp - rc));
@@ -217,7 +225,7 @@ PetscErrorCode QuasiStaticSolver<dim>::equilibrate()
              "halo) and Newton could not equilibrate it (%s)",
              (double)norm, SNESConvergedReasons[reason]);
   PetscCall(model_->commit(U_));
-  committedRatio_ = model_->contactResult().maxPenetrationRatio;
+  committedRatio_ = model_->maxPenetrationRatio();
   PetscCall(PetscInfo(snes_, "initial state equilibrated from residual %g\n", (double)norm));
   PetscFunctionReturn(0);
 }
@@ -258,7 +266,7 @@ PetscErrorCode QuasiStaticSolver<dim>::run(const AcceptedFn &accepted)
     }
     PetscCall(VecWAXPY(dUprev_, -1.0, model_->committed(), U_));
     PetscCall(model_->commit(U_));
-    committedRatio_ = model_->contactResult().maxPenetrationRatio;
+    committedRatio_ = model_->maxPenetrationRatio();
     t += dt;
     dtPrev = dt;
     stats_.steps++;

@@ -43,6 +43,14 @@ PetscErrorCode Recorder<dim>::setup(const Scene &scene, const Model<dim> *model)
     columns_.push_back(b.name() + "_penetration");
     columns_.push_back(b.name() + "_peak_pressure");
   }
+  // Particle-particle contact, where particles can meet.
+  hasParticleContact_ = model->particleContact().active();
+  if (hasParticleContact_) columns_.push_back("particle_contact_width");
+  hasDie_ = !scene.die.walls.empty();
+  if (hasDie_) {
+    PetscCall(die_.setup(PETSC_COMM_WORLD, scene.die.walls, model->bodies(), model->committedTime()));
+    for (const std::string &c : DieMeasures<dim>::columns()) columns_.push_back(c);
+  }
   csv_.clear();
   for (size_t i = 0; i < columns_.size(); ++i) csv_ += (i ? "," : "") + columns_[i];
   csv_ += "\n";
@@ -75,7 +83,7 @@ PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
     row.push_back(Num(m.bodyForce()[b](1)));
     row.push_back(Num(width[b]));
   }
-  row.push_back(Num(cr.maxPenetrationRatio));
+  row.push_back(Num(m.maxPenetrationRatio()));
   row.push_back(Num(st.lastDt));
   row.push_back(std::to_string(st.lastLinearIts));
   row.push_back(Num(t0 - start_));
@@ -87,6 +95,14 @@ PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
   for (size_t b = 0; b < m.bodies().size(); ++b) {
     row.push_back(Num(cr.bodyPenetration[b]));
     row.push_back(Num(peak[b]));
+  }
+  if (hasParticleContact_)
+    row.push_back(Num(m.particleContact().contactWidth(x.data())));
+  if (hasDie_) {
+    PetscCall(die_.compute(m, U, dieValues_));
+    const auto &v = dieValues_;
+    for (double x : {v.relativeDensity, v.sigma[0], v.sigma[1], v.sigma[2], v.p, v.q, v.qPaper})
+      row.push_back(Num(x));
   }
   for (size_t i = 0; i < row.size(); ++i) csv_ += (i ? "," : "") + row[i];
   csv_ += "\n";
@@ -102,9 +118,12 @@ PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
   outputTime_ += t1 - t0;
   const double frac = t / scene_->load.t_end, elapsed = t1 - start_;
   const double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : 0.0;
+  char density[48] = "";
+  if (hasDie_) std::snprintf(density, sizeof(density), "  density %.4f", dieValues_.relativeDensity);
   PetscCall(PetscPrintf(PETSC_COMM_WORLD,
-                        "step %4d  t %.5g (%5.1f%%)  dt %.3g  newton %2d  elapsed %.1fs  ETA %.1fs\n",
-                        st.steps, t, 100.0 * frac, st.lastDt, st.lastNewtonIts, elapsed, eta));
+                        "step %4d  t %.5g (%5.1f%%)  dt %.3g  newton %2d  elapsed %.1fs  ETA %.1fs%s\n",
+                        st.steps, t, 100.0 * frac, st.lastDt, st.lastNewtonIts, elapsed, eta,
+                        density));
   PetscFunctionReturn(0);
 }
 
@@ -174,6 +193,7 @@ PetscErrorCode Recorder<dim>::writeFields(Vec U)
     for (int i = 0; i < dim; ++i) disp.data[(size_t)n * 3 + i] = x[(size_t)n * dim + i] - d.X()[(size_t)n * dim + i];
   }
   m.contact().nodalPressure(x.data(), m.committedTime(), pres.data);
+  if (hasParticleContact_) m.particleContact().nodalPressure(pres.data);
   PetscCall(xdmf_.writeStep(m.committedTime(), x, {disp, nVm, nStress, pres, nEps},
                             {cPart, cMat, cVm, cStress, cEps}));
   PetscFunctionReturn(0);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/DieMeasures.hh"
 #include "solver/Model.hh"
 #include "solver/QuasiStaticSolver.hh"
 #include "solver/XdmfWriter.hh"
@@ -26,6 +27,8 @@ class Recorder {
   double outputTime() const { return outputTime_; }
   // Column names of history.csv in order (documented in the README).
   const std::vector<std::string> &columns() const { return columns_; }
+  // Die quantities of the last recorded step; null when the scene defines no die (-die_walls).
+  const typename DieMeasures<dim>::Values *die() const { return hasDie_ ? &dieValues_ : nullptr; }
 
  private:
   PetscErrorCode writeFields(Vec U);
@@ -36,7 +39,10 @@ class Recorder {
   std::vector<std::string> columns_;
   std::string csv_;
   XdmfWriter xdmf_;
-  bool fieldsOpen_ = false, fieldsWrittenLast_ = false;
+  DieMeasures<dim> die_;
+  typename DieMeasures<dim>::Values dieValues_;
+  bool hasDie_ = false;
+  bool fieldsOpen_ = false, fieldsWrittenLast_ = false, hasParticleContact_ = false;
   int stepsSinceFields_ = 0;
   double outputTime_ = 0.0, start_ = 0.0;
 };

@@ -170,7 +170,8 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
   PetscInt kin = load.kinematics == Kinematics::Small ? 0 : 1;
   PetscInt order = mesh.order;
   PetscBool sym = mesh.symmetric ? PETSC_TRUE : PETSC_FALSE;
-  PetscBool elsFlag = PETSC_FALSE;
+  PetscBool elsFlag = PETSC_FALSE, selfFlag = contact.self ? PETSC_TRUE : PETSC_FALSE;
+  PetscReal muAll = 0.0;
   char dir[PETSC_MAX_PATH_LEN];
   PetscFunctionBeginUser;
   PetscCall(DefinedMaterials(materials));
@@ -205,8 +206,40 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
                              nullptr, contact.halo, &contact.halo, nullptr));
   PetscCall(PetscOptionsInt("-quadrature", "Gauss points per surface face (0: order + 1, exact for the contact mass-like products)", nullptr,
                             contact.quadrature, &contact.quadrature, nullptr));
+  PetscCall(PetscOptionsBool("-self", "Faces of one particle may touch each other (fragments)", nullptr,
+                             selfFlag, &selfFlag, nullptr));
+  PetscCall(PetscOptionsReal("-friction", "Coulomb friction coefficient between particles (all pairs)",
+                             nullptr, muAll, &muAll, nullptr));
+  PetscCall(PetscOptionsReal("-friction_penalty",
+                             "Tangential (stick) penalty of Coulomb friction relative to the normal "
+                             "penalty stiffness k/t",
+                             nullptr, contact.friction_penalty, &contact.friction_penalty, nullptr));
   PetscOptionsEnd();
+  PetscCheck(contact.friction_penalty > 0.0 && std::isfinite(contact.friction_penalty), comm,
+             PETSC_ERR_USER_INPUT, "-contact_friction_penalty = %s must be positive and finite",
+             Num(contact.friction_penalty).c_str());
   contact.law = law == 0 ? ContactLawType::Halo : ContactLawType::Linear;
+  contact.self = selfFlag;
+  PetscCheck(muAll >= 0.0 && std::isfinite(muAll), comm, PETSC_ERR_USER_INPUT,
+             "-contact_friction = %g must be non-negative", (double)muAll);
+  {
+    // Friction per material pair overrides the common value: -contact_friction_<a>_<b>.
+    const size_t nm = materials.size();
+    contact.particleFriction.assign(nm * nm, muAll);
+    PetscOptionsBegin(comm, "contact_friction_", "Friction between particle materials", "contact");
+    for (size_t a = 0; a < nm; ++a)
+      for (size_t b = a; b < nm; ++b) {
+        const std::string opt = "-" + materials[a] + "_" + materials[b];
+        PetscReal mu = muAll;
+        PetscBool set = PETSC_FALSE;
+        PetscCall(PetscOptionsReal(opt.c_str(), "Coulomb friction coefficient between the two materials",
+                                   nullptr, mu, &mu, &set));
+        PetscCheck(mu >= 0.0 && std::isfinite(mu), comm, PETSC_ERR_USER_INPUT,
+                   "-contact_friction%s = %g must be non-negative", opt.c_str(), (double)mu);
+        contact.particleFriction[a * nm + b] = contact.particleFriction[b * nm + a] = mu;
+      }
+    PetscOptionsEnd();
+  }
 
   PetscOptionsBegin(comm, "", "Load stepping and kinematics", "solver");
   PetscCall(PetscOptionsEList("-kinematics", "small strain, or finite strain (total Lagrangian)",
@@ -253,6 +286,17 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
   PetscOptionsEnd();
   load.kinematics = kin == 0 ? Kinematics::Small : Kinematics::Finite;
   output.dir = dir;
+
+  PetscOptionsBegin(comm, "", "Die: compaction quantities", "solver");
+  PetscCall(OptionsStringList(PetscOptionsObject, "-die_walls",
+                              "Rigid bodies bounding the die (the particle sides of their faces): adds "
+                              "relative density and die stresses to history.csv",
+                              nullptr, die.walls, nullptr));
+  PetscCall(PetscOptionsReal("-stop_relative_density",
+                             "End the run after the first step whose relative density reaches this "
+                             "(0: off; needs -die_walls)",
+                             nullptr, die.stop_relative_density, &die.stop_relative_density, nullptr));
+  PetscOptionsEnd();
 
   PetscCall(checkParticles(comm));
   PetscCheck(mesh.order == 1 || mesh.order == 2, comm, PETSC_ERR_USER_INPUT,
@@ -303,6 +347,18 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
   PetscCheck(load.regularization >= 0.0 && std::isfinite(load.regularization), comm,
              PETSC_ERR_USER_INPUT, "-solver_regularization = %s must be non-negative and finite",
              Num(load.regularization).c_str());
+  for (size_t w = 0; w < die.walls.size(); ++w) {
+    PetscCheck(std::find(rigidBodies.begin(), rigidBodies.end(), die.walls[w]) != rigidBodies.end(),
+               comm, PETSC_ERR_USER_INPUT, "-die_walls: '%s' is not a rigid body (-rigid_bodies: %s)",
+               die.walls[w].c_str(), Join(rigidBodies).c_str());
+    PetscCheck(std::find(die.walls.begin(), die.walls.begin() + w, die.walls[w]) == die.walls.begin() + w,
+               comm, PETSC_ERR_USER_INPUT, "-die_walls names '%s' twice", die.walls[w].c_str());
+  }
+  PetscCheck(die.stop_relative_density >= 0.0 && die.stop_relative_density <= 1.0, comm,
+             PETSC_ERR_USER_INPUT, "-stop_relative_density = %s must be in [0, 1] (0: off)",
+             Num(die.stop_relative_density).c_str());
+  PetscCheck(die.stop_relative_density == 0.0 || !die.walls.empty(), comm, PETSC_ERR_USER_INPUT,
+             "-stop_relative_density needs -die_walls (the rigid bodies that bound the die)");
   PetscCheck(!output.dir.empty(), comm, PETSC_ERR_USER_INPUT, "-output_dir must not be empty");
   PetscCheck(output.fields_every >= 1, comm, PETSC_ERR_USER_INPUT,
              "-output_fields_every = %d must be >= 1", output.fields_every);

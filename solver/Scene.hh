@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "contact/ContactLaw.hh"
+#include "contact/Friction.hh"
 #include "materials/Material.hh"
 
 namespace compax {
@@ -40,6 +41,13 @@ struct ContactSettings {
   double penalty = 1.0;  // k / E (E of the softer body in contact)
   double halo = 0.1;     // t / h_surface
   int quadrature = 0;    // Gauss points per face (0: order + 1)
+  // Tangential (stick) penalty of Coulomb friction relative to the normal stiffness k/t (see
+  // contact/Friction.hh for why 1).
+  double friction_penalty = kDefaultFrictionPenalty;
+  bool self = false;     // faces of one particle may touch each other
+  // Coulomb friction between particles per pair of materials (indices into Scene::materials),
+  // nmat x nmat, symmetric; all zero: no friction terms are assembled.
+  std::vector<double> particleFriction;
 };
 
 struct LoadSettings {
@@ -57,6 +65,12 @@ struct OutputSettings {
   int fields_every = 1;
 };
 
+// A die: the rigid bodies whose particle-side half-planes bound it (solver/DieMeasures.hh).
+struct DieSettings {
+  std::vector<std::string> walls;     // -die_walls (empty: no die, no die columns)
+  double stop_relative_density = 0.0;  // end the run when the relative density reaches it (0: off)
+};
+
 struct Scene {
   std::string name;
   int dim = 2;
@@ -67,6 +81,7 @@ struct Scene {
   ContactSettings contact;
   LoadSettings load;
   OutputSettings output;
+  DieSettings die;
 
   // Reads and validates everything except the material parameters and rigid-body details, which
   // their own components read.
