@@ -60,6 +60,8 @@ PetscErrorCode RigidContact<dim>::evaluate(const double *x, double t, double *R,
   res = Result();
   res.bodyForce.assign(nb, Vec::Zero());
   res.bodyPenetration.assign(nb, 0.0);
+  res.bodySticking.assign(nb, 0);
+  res.bodySlipping.assign(nb, 0);
   PetscInt idx[3];
   double Ke[3 * dim * 3 * dim];
   // Signature ids of slipping points are offset past every sticking or frictionless one, so a
@@ -103,8 +105,8 @@ PetscErrorCode RigidContact<dim>::evaluate(const double *x, double t, double *R,
           traction += T * fp.t;
           // ∂(T t)/∂x_q = T (∂t/∂Δs Tᵀ + ∂t/∂p ∂p/∂x_q): the Δs = Tᵀ(x_q − ...) and p terms.
           if (K) C -= T * fp.dt_ds * T.transpose() - dp * (T * fp.dt_dp) * n.transpose();
-          if (fp.slipping) res.slipping++, id += slipOffset;
-          else res.sticking++;
+          if (fp.slipping) res.slipping++, res.bodySlipping[b]++, id += slipOffset;
+          else res.sticking++, res.bodySticking[b]++;
           res.frictionDissipation += fp.dissipation * dS;
           res.frictionEnergy += fp.energy * dS;
         }

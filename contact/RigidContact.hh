@@ -44,6 +44,7 @@ class RigidContact {
     std::uint64_t signature = 0;    // hash of the active set (and of the stick/slip state)
     // Friction (zero without frictional bodies or before the first commit):
     int sticking = 0, slipping = 0;    // active points against frictional bodies, by state
+    std::vector<int> bodySticking, bodySlipping;  // the same per body (0 for frictionless ones)
     double frictionDissipation = 0.0;  // dissipated in the increment from the committed state
     double frictionEnergy = 0.0;       // elastic energy of the tangential penalty, Σ∫|t|²/(2ε_T)
   };
@@ -70,7 +71,9 @@ class RigidContact {
   bool frictional() const { return numFrictional_ > 0; }
 
   // Trial friction state of every active Gauss point against a frictional body at x, t (for
-  // post-processing and tests: slip state and how close each point is to switching).
+  // post-processing and tests: slip state and how close each point is to switching). Relative to
+  // the committed history: right after commit(x, t) every point reads as sticking with its
+  // committed traction (zero slip increment); Result says how the committed increment ended.
   struct FrictionSample {
     int face = 0, qp = 0, body = 0;
     double pressure = 0.0, dpdx = 0.0;  // normal law at the point: p and dp/dx

@@ -56,7 +56,10 @@ class DieMeasures {
   // Checks the names and that the walls bound a finite region at time t.
   PetscErrorCode setup(MPI_Comm comm, const std::vector<std::string> &walls,
                        const std::vector<RigidBody<dim>> &bodies, double t);
-  PetscErrorCode region(double t, Region &r) const;
+  PetscErrorCode region(double t, Region &r) const { return region(label_, walls_, t, r); }
+  // The region bounded by any walls at time t (label: how messages name the walls).
+  static PetscErrorCode region(const std::string &label, const std::vector<RigidBody<dim>> &walls,
+                               double t, Region &r);
   // The quantities of the committed state of the model (U: its displacement).
   PetscErrorCode compute(const Model<dim> &model, Vec U, Values &v) const;
 

@@ -81,14 +81,14 @@ PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
     laws[k].k = scene.contact.penalty * materials_[particleMaterial_[k]]->youngsModulus();
     laws[k].t = scene.contact.halo * scene.mesh.h_surface;
   }
-  rigid_.setup(&disc_.surface(), &bodies_, laws);
+  rigid_.setup(&disc_.surface(), &bodies_, laws, scene.contact.friction_penalty);
   // Particle–particle contact, when particles can meet: several particles, or self-contact.
   if (scene.particles.size() > 1 || scene.contact.self) {
     typename ParticleContact<dim>::Settings ps;
     ps.law = scene.contact.law;
     ps.penalty = scene.contact.penalty;
     ps.halo = scene.contact.halo * scene.mesh.h_surface;
-    ps.frictionPenalty = 1.0;
+    ps.frictionPenalty = scene.contact.friction_penalty;
     ps.selfContact = scene.contact.self;
     std::vector<double> pE(scene.particles.size());
     for (size_t k = 0; k < pE.size(); ++k) pE[k] = materials_[particleMaterial_[k]]->youngsModulus();

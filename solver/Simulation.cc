@@ -3,9 +3,11 @@
 #include <petsctime.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <map>
 
 #include "contact/RigidBody.hh"
+#include "solver/DieMeasures.hh"
 #include "solver/Model.hh"
 #include "solver/Options.hh"
 #include "solver/QuasiStaticSolver.hh"
@@ -51,6 +53,19 @@ PetscErrorCode CheckInitialPlacement(MPI_Comm comm, const Scene &scene)
   PetscFunctionReturn(0);
 }
 
+// Before meshing: the die walls must bound a finite region (the names were checked with the scene).
+template <int dim>
+PetscErrorCode CheckDie(MPI_Comm comm, const Scene &scene)
+{
+  PetscFunctionBeginUser;
+  if (scene.die.walls.empty()) PetscFunctionReturn(0);
+  std::vector<RigidBody<dim>> bodies(scene.rigidBodies.size());
+  for (size_t b = 0; b < bodies.size(); ++b) PetscCall(bodies[b].setFromOptions(comm, scene.rigidBodies[b]));
+  DieMeasures<dim> die;
+  PetscCall(die.setup(comm, scene.die.walls, bodies, 0.0));
+  PetscFunctionReturn(0);
+}
+
 template <int dim>
 PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
 {
@@ -60,6 +75,7 @@ PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
   PetscBool help = PETSC_FALSE;
   PetscFunctionBeginUser;
   PetscCall(CheckInitialPlacement<dim>(comm, scene));
+  PetscCall(CheckDie<dim>(comm, scene));
   PetscCall(model.setup(comm, scene));
   double tEnd = 0.0, E = 0.0, L = 0.0;
   for (const auto &b : model.bodies()) tEnd = std::max(tEnd, b.endTime());
@@ -85,8 +101,17 @@ PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
   PetscCall(PetscPrintf(comm, "compax: scene %s: %d particles, %d cells, %d dofs (P%d), output %s\n",
                         scene.name.c_str(), model.disc().numParticles(), model.disc().numCells(),
                         model.disc().numDofs(), model.disc().order(), scene.output.dir.c_str()));
+  const double target = scene.die.stop_relative_density;
   auto accepted = [&](const SolverStats &st, std::string &stop) -> PetscErrorCode {
-    return recorder.step(st, solver.solution(), model.committedTime() >= ld.t_end * (1 - 1e-12));
+    PetscFunctionBeginUser;
+    PetscCall(recorder.step(st, solver.solution(), model.committedTime() >= ld.t_end * (1 - 1e-12)));
+    if (target > 0.0 && recorder.die()->relativeDensity >= target) {
+      char why[128];
+      std::snprintf(why, sizeof(why), "relative density %.6g reached -stop_relative_density %s",
+                    recorder.die()->relativeDensity, FormatReals({target}).c_str());
+      stop = why;
+    }
+    PetscFunctionReturn(0);
   };
   // A failed run still writes its summary and the fields of its last accepted step.
   PetscErrorCode ierr = solver.run(accepted);

@@ -58,6 +58,15 @@ OPTIONS = [
     ("rigid_bodies", "Names of the rigid bodies", "none"),
     ("output_dir", "Directory for results", "out/hertz_disc"),
     ("output_fields_every", "Write fields every N accepted steps (and the last)", "1"),
+    ("contact_self", "Faces of one particle may touch each other (fragments)", "FALSE"),
+    ("contact_friction", "Coulomb friction coefficient between particles (all pairs)", "0"),
+    ("contact_friction_penalty", "Tangential (stick) penalty of Coulomb friction relative to the normal "
+     "penalty stiffness k/t", "1"),
+    ("contact_friction_{mat}_{mat2}", "Coulomb friction coefficient between the two materials", "0"),
+    ("die_walls", "Rigid bodies bounding the die (the particle sides of their faces): adds relative "
+     "density and die stresses to history.csv", "none"),
+    ("stop_relative_density", "End the run after the first step whose relative density reaches this "
+     "(0: off; needs -die_walls)", "0"),
     ("rigid_{body}_segment", "Face of the body in the reference configuration: x0,y0,x1,y1 (mm)", "none"),
     ("rigid_{body}_normal", "Unit normal of the face, pointing towards the particles", "none"),
     ("rigid_{body}_times", "Load times of the displacement history (increasing)", "0,1"),
@@ -93,6 +102,10 @@ def expected_options():
     for name, text, default in OPTIONS:
         if "{body}" in name:
             out += [(name.format(body=b), text, default) for b in BODIES]
+        elif "{mat2}" in name:
+            mats = defined_materials()
+            out += [(name.format(mat=a, mat2=b), text, default)
+                    for i, a in enumerate(mats) for b in mats[i:]]
         elif "{mat}" in name:
             out += [(name.format(mat=m), text, default) for m in defined_materials()]
         else:
@@ -171,7 +184,7 @@ def test_every_compax_option_is_in_the_list(help_run):
     """No compax option is listed by -help that this test does not know (the list stays complete)."""
     _, lines, _ = help_run
     prefixes = ("particles_", "mesh_", "contact_", "load_", "solver_", "rigid_", "mat_", "output_",
-                "kinematics", "materials_file", "compax_")
+                "kinematics", "materials_file", "compax_", "die_", "stop_")
     known = {name for name, _, _ in expected_options()}
     # mat_<package>_ options of PETSc's factorization packages are PETSc's, not compax's.
     listed = {n for n in lines if n.startswith(prefixes)
