@@ -431,7 +431,33 @@ TEST(FrictionBlock, SlidesAtMuNAndSticksBelow)
                 "stick %3d slip %3d | slip max %.3e mean %.3e (elastic %.3e)\n",
                 s.t, s.sideUx, s.sideFx, s.topFy, s.bottomFx, s.bottomFy, s.sticking, s.slipping,
                 s.slip, s.meanSlip, s.elasticSlip);
-  (void)kMu;
+
+  // Requirement: while the whole bottom slides, the push equals μN within 1% (the bound;
+  // Coulomb's law is enforced exactly at every slipping Gauss point, so the measured error is
+  // round-off), and no step transmits more than μN. 1e-6 relative: a body force is a sum of nodal
+  // residual entries, so it is balanced only to the solve's tolerance times √(number of nodes)
+  // (rtol 1e-9 on ~10³ nodes; measured imbalance 1.4e-8 of N).
+  int sliding = 0, stickingPushed = 0;
+  for (const BlockStep &s : steps) {
+    const double muN = kMu * s.bottomFy;
+    EXPECT_LE(s.sideFx, muN * (1 + 1e-6)) << "t = " << s.t;
+    EXPECT_NEAR(s.bottomFy, -s.topFy, 1e-6 * s.bottomFy) << "t = " << s.t;
+    if (s.slipping > 0 && s.sticking == 0) {
+      sliding++;
+      EXPECT_NEAR(s.sideFx, muN, 0.01 * muN) << "t = " << s.t;
+    }
+    // Sticking: the push is carried without sliding, the bottom moves only by the penalty's
+    // elastic slip μp/ε_T (the regularization of the stick condition; 1.25: the largest sum of
+    // |N_a| of the P2 face shape functions at a Gauss point).
+    if (s.sideFx > 0.0 && s.slipping == 0) {
+      stickingPushed++;
+      EXPECT_LE(s.slip, 1.25 * s.elasticSlip) << "t = " << s.t;
+    }
+  }
+  EXPECT_GE(sliding, 10) << "the block must slide for several steps";
+  // The last step moved the side by more than the elastic slip can absorb: it must be sliding.
+  EXPECT_EQ(steps.back().sticking, 0);
+  std::printf("  %d sliding steps, %d pushed steps with every point sticking\n", sliding, stickingPushed);
 }
 
 }  // namespace
