@@ -54,3 +54,4 @@ set_target_properties(compax PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_
 
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(bench)

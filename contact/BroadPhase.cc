@@ -71,9 +71,12 @@ int BroadPhase<dim>::cellIndex(const int *c) const
 template <int dim>
 void BroadPhase<dim>::cellRange(const double *lo, const double *hi, int *c0, int *c1) const
 {
+  // Clamp before converting: a box reaching more than INT_MAX cells beyond the grid must not
+  // overflow the int conversion (undefined; INT_MIN on x86, which clamped to cell 0).
   for (int d = 0; d < dim; ++d) {
-    c0[d] = std::clamp((int)std::floor((lo[d] - origin_[d]) / cell_), 0, n_[d] - 1);
-    c1[d] = std::clamp((int)std::floor((hi[d] - origin_[d]) / cell_), 0, n_[d] - 1);
+    const double top = n_[d] - 1;
+    c0[d] = (int)std::clamp(std::floor((lo[d] - origin_[d]) / cell_), 0.0, top);
+    c1[d] = (int)std::clamp(std::floor((hi[d] - origin_[d]) / cell_), 0.0, top);
   }
 }
 

@@ -138,6 +138,12 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
       res.signature = res.signature * 1000003u + (std::uint64_t)(gi * 7919u + best + 1);
       res.energy += pr.energy;
       res.frictionDissipation += pr.dissipation;
+      if (prm.mu > 0.0) {
+        // Stick/slip belongs to the active set, as for the rigid bodies: Newton's "active set
+        // unchanged" acceptance test must see a point switching between them.
+        if (pr.slipping) res.slipping++, res.signature = res.signature * 1000003u + 2;
+        else res.sticking++;
+      }
       res.maxPenetrationRatio = std::max(res.maxPenetrationRatio, law.penetrationRatio(pr.pen, surf_->h[f]));
       if (hasFriction_) tNew_[gi] = pr.tT, mNew_[gi] = pm;
       for (int a = 0; a < nfn; ++a) idx[a] = fs[a], idx[nfn + a] = fm[a];

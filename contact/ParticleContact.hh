@@ -37,7 +37,8 @@ class ParticleContact {
     double maxPenetrationRatio = 0.0;
     double energy = 0.0, frictionDissipation = 0.0;
     int active = 0;
-    std::uint64_t signature = 0;
+    int sticking = 0, slipping = 0;  // active points with friction, by state (cf. RigidContact)
+    std::uint64_t signature = 0;     // hash of the active set, master faces and stick/slip states
   };
 
   // particleE: Young's modulus per particle; particleMaterial: material index per particle;
