@@ -1,10 +1,11 @@
 // Normal contact laws: pressure as a function of the penetration x of a point past a surface.
 //
-// Halo law (the paper's eq. 1 without its damping term): p = k·x/(t − x). The halo is the layer of
-// thickness t behind the master surface that slave points may enter; the pressure grows without
-// bound as x → t, so t is the largest admissible penetration (a barrier). Linear penalty:
-// p = (k/t)·x, the halo law linearised at first touch, so both laws share k and t and agree at
-// small penetration. Pressures are per unit reference area of the slave surface.
+// Halo law (the paper's eq. 1 without its damping term; damping is AddDamping below):
+// p = k·x/(t − x). The halo is the layer of thickness t behind the master surface that slave
+// points may enter; the pressure grows without bound as x → t, so t is the largest admissible
+// penetration (a barrier). Linear penalty: p = (k/t)·x, the halo law linearised at first touch,
+// so both laws share k and t and agree at small penetration. Pressures are per unit reference
+// area of the slave surface.
 #pragma once
 
 namespace compax {
@@ -35,6 +36,12 @@ struct ContactLaw {
   // Energy density φ(x) = ∫0^x p: for energy accounting (recoverable contact energy).
   double energy(double x) const;
 
+  // Incremental potential of the damped traction max(0, p(s) + a·(s − xn)) (see AddDamping):
+  // Ψ(x) = ∫0^x max(0, p(s) + a·(s − xn)) ds, for a > 0 and a committed penetration xn >= 0.
+  // Its derivative is the traction the residual uses, so the energy line search keeps minimising
+  // a function whose gradient is R. For xn = 0 it is φ(x) + a x²/2.
+  double dampedEnergy(double x, double xn, double a) const;
+
   // Penetration ratio reported to users: x/t for the halo law; for the linear law x over the
   // surface element size h (the paper's stability measure).
   double penetrationRatio(double x, double h_surface) const
@@ -42,5 +49,29 @@ struct ContactLaw {
     return type == ContactLawType::Halo ? x / t : x / h_surface;
   }
 };
+
+// Normal damping (-contact_damping c): the traction p(x) of the law plus c·v_n, v_n the rate of
+// penetration, while in contact (x > 0). The paper (Ransing, Lewis & Gethin 2004, eq. 1) writes
+// c·v/x, which is unbounded at first touch (x → 0 with v > 0); c·v is the bounded form, zero at
+// rest, and it keeps the barrier of the halo law untouched. In the quasi-static solver v_n is the
+// backward difference (x − x_n)/Δt over the load step (x_n the committed penetration of the same
+// point, 0 if it was not in contact; Δt in load time), so the term is a viscous regularisation in
+// pseudo-time, like Abaqus' contact stabilisation, of stiffness a = c/Δt. The total is clamped at
+// zero: a point separating faster than its law pressure can follow carries no traction rather than
+// an adhesive pull.
+//
+// Adds a·dx (dx = x − x_n) to the law's p and a to its slope dp, or sets both to zero where the
+// clamp is active; returns true in that case.
+inline bool AddDamping(double a, double dx, double &p, double &dp)
+{
+  const double pt = p + a * dx;
+  if (pt <= 0.0) {
+    p = dp = 0.0;
+    return true;
+  }
+  p = pt;
+  dp += a;
+  return false;
+}
 
 }  // namespace compax

@@ -8,7 +8,9 @@
 // energy: f_s = −(p n + t_T τ) N_s w, f_m = +(p n + t_T τ) N_m(ξ) w. ξ depends on the node
 // positions through the closest-point condition; one Newton step of that condition in dual numbers,
 // started from the converged double-precision ξ, carries the exact implicit derivative, so the
-// tangent is exact (and unsymmetric with friction).
+// tangent is exact (and unsymmetric with friction). Normal damping (PairParams::damp > 0) adds
+// a·(x − x_n) to the law's pressure in the same dual numbers, so its tangent a·∂x/∂u comes out of
+// the same differentiation; friction's limit is μ times the damped total.
 #pragma once
 
 #include <Eigen/Core>
@@ -105,6 +107,10 @@ struct PairResult {
   Eigen::Matrix<double, n, n> K;     // ∂f/∂x
   double p = 0.0, pen = 0.0, tT = 0.0, energy = 0.0, dissipation = 0.0;
   bool admissible = true, slipping = false;
+  // Damping (only with PairParams::damp > 0): work of the damping traction over the increment,
+  // w·p_d·(x − x_n); the incremental potential beyond w·φ; whether the clamp p >= 0 acted.
+  double dampingDissipation = 0.0, dampingPotential = 0.0;
+  bool clamped = false;
 };
 
 struct PairParams {
@@ -113,6 +119,8 @@ struct PairParams {
   double mu = 0.0;    // friction coefficient (0: no friction terms at all)
   double epsT = 0.0;  // tangential penalty (MPa/mm)
   double tOld = 0.0;  // committed tangential traction on the slave (along τ)
+  double damp = 0.0;    // damping stiffness a = c/Δt (0: no damping terms at all)
+  double penOld = 0.0;  // committed penetration of the point (0 if it was not in contact)
 };
 
 // xs, xm: current node coordinates of slave and master faces; xsn, xmn: committed ones (read only
@@ -176,6 +184,15 @@ void EvaluatePair(const double *const *xs, const double *const *xm, const double
   else pT = (law.k / law.t) * pen;
   out.p = pv;
   out.energy = prm.w * law.energy(out.pen);
+  if (prm.damp > 0.0) {
+    // out.p stays the law's pressure (output); pv and pT become the damped total.
+    const double dx = out.pen - prm.penOld, pl = pv;
+    double dpd = dpv;
+    out.clamped = AddDamping(prm.damp, dx, pv, dpd);
+    pT = out.clamped ? T(0.0) : T(pT + prm.damp * (pen - prm.penOld));
+    out.dampingDissipation = prm.w * (pv - pl) * dx;
+    out.dampingPotential = prm.w * (law.dampedEnergy(out.pen, prm.penOld, prm.damp) - law.energy(out.pen));
+  }
   T F[2] = {pT * nrm[0], pT * nrm[1]};  // traction on the slave
   if (prm.mu > 0.0) {
     // Tangent τ with n its right normal; slip = τ·(Δx_s − Δx_m(ξ)), the slave point's motion

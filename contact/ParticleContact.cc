@@ -23,10 +23,9 @@ void ParticleContact<dim>::setup(const SurfaceMesh *surface, const Settings &s,
   for (double m : mu_) hasFriction_ = hasFriction_ || m > 0.0;
   const size_t npts = (size_t)surf_->numFaces() * surf_->nqp;
   gpPressure_.assign(npts, 0.0);
-  if (hasFriction_) {
-    tOld_.assign(npts, 0.0), tNew_.assign(npts, 0.0);
-    mOld_.assign(npts, -1), mNew_.assign(npts, -1);
-  }
+  if (hasFriction_) tOld_.assign(npts, 0.0), tNew_.assign(npts, 0.0);
+  if (hasFriction_ || set_.damping > 0.0) mOld_.assign(npts, -1), mNew_.assign(npts, -1);
+  if (set_.damping > 0.0) penOld_.assign(npts, 0.0), penNew_.assign(npts, 0.0);
 }
 
 template <int dim>
@@ -98,6 +97,14 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
     std::copy(tOld_.begin(), tOld_.end(), tNew_.begin());
     std::fill(mNew_.begin(), mNew_.end(), -1);
   }
+  // Damping: the trial penetrations are recorded whenever c > 0 (commit needs them even at Δt = 0),
+  // the term itself acts only with a rate.
+  const bool damped = set_.damping > 0.0;
+  const double dampRate = damped && stepTime_ > 0.0 ? set_.damping / stepTime_ : 0.0;
+  if (damped) {
+    std::fill(penNew_.begin(), penNew_.end(), 0.0);
+    if (!hasFriction_) std::fill(mNew_.begin(), mNew_.end(), -1);
+  }
   PairResult<nfn> pr;
   PetscInt idx[2 * nfn];
   const double *xs[nfn], *xm[nfn], *xsn[nfn], *xmn[nfn];
@@ -128,6 +135,10 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
         prm.epsT = set_.frictionPenalty * law.k / law.t;
         prm.tOld = mOld_[gi] == pm ? tOld_[gi] : 0.0;  // history is relative to one master body
       }
+      if (dampRate > 0.0) {
+        prm.damp = dampRate;
+        prm.penOld = mOld_[gi] == pm ? penOld_[gi] : 0.0;  // the rate of this contact only
+      }
       EvaluatePair<nfn>(xs, xm, xsn, xmn, N, bp, prm, K != nullptr, pr);
       if (!pr.admissible) {
         res.admissible = false;
@@ -146,6 +157,14 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
       }
       res.maxPenetrationRatio = std::max(res.maxPenetrationRatio, law.penetrationRatio(pr.pen, surf_->h[f]));
       if (hasFriction_) tNew_[gi] = pr.tT, mNew_[gi] = pm;
+      if (damped) {
+        penNew_[gi] = pr.pen, mNew_[gi] = pm;
+        if (dampRate > 0.0) {
+          res.dampingDissipation += pr.dampingDissipation;
+          res.dampingPotential += pr.dampingPotential;
+          if (pr.clamped) res.dampingClamped++, res.signature = res.signature * 1000003u + 1;
+        }
+      }
       for (int a = 0; a < nfn; ++a) idx[a] = fs[a], idx[nfn + a] = fm[a];
       if (R)
         for (int a = 0; a < 2 * nfn; ++a)
@@ -210,8 +229,9 @@ double ParticleContact<dim>::contactWidth(const double *x) const
 template <int dim>
 void ParticleContact<dim>::commit()
 {
-  if (!hasFriction_) return;
-  tOld_ = tNew_;
+  if (set_.damping > 0.0) penOld_ = penNew_;
+  if (!hasFriction_ && set_.damping <= 0.0) return;
+  if (hasFriction_) tOld_ = tNew_;
   mOld_ = mNew_;
 }
 

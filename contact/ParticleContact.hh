@@ -8,7 +8,9 @@
 // the nearest opposing one (contact across face ends falls back to the end node). Laws are those
 // of the rigid contact (halo or linear, k from the softer particle's E); Coulomb friction per
 // material pair with a tangential penalty; friction history per slave point, committed on
-// accepted steps only.
+// accepted steps only. Normal damping (Settings::damping c > 0, contact/ContactLaw.hh AddDamping)
+// uses the same mechanism: the penetration of each slave point and its master particle at the last
+// accepted state, x_n = 0 if it was not in contact then or touched another particle.
 #pragma once
 
 #include <petscmat.h>
@@ -31,6 +33,7 @@ class ParticleContact {
     double halo = 0.0;             // t (mm)
     double frictionPenalty = 0.0;  // ε_T / (k/t)
     bool selfContact = false;      // faces of one particle may touch (not adjacent ones)
+    double damping = 0.0;          // normal damping c (MPa·s/mm; 0: no damping storage or terms)
   };
   struct Result {
     bool admissible = true;
@@ -39,6 +42,10 @@ class ParticleContact {
     int active = 0;
     int sticking = 0, slipping = 0;  // active points with friction, by state (cf. RigidContact)
     std::uint64_t signature = 0;     // hash of the active set, master faces and stick/slip states
+    // Damping (cf. RigidContact::Result): work over the increment, potential beyond Σ∫φ, clamped
+    // points.
+    double dampingDissipation = 0.0, dampingPotential = 0.0;
+    int dampingClamped = 0;
   };
 
   // particleE: Young's modulus per particle; particleMaterial: material index per particle;
@@ -50,7 +57,10 @@ class ParticleContact {
 
   // x: current, xn: committed node coordinates (dim per node). Adds to R and K when given.
   PetscErrorCode evaluate(const double *x, const double *xn, double *R, Mat K, Result &res);
+  // Accepts the state of the last evaluate (friction tractions, damping penetrations).
   void commit();
+  // Load time since the committed state, Δt of the damping rate (x − x_n)/Δt; Δt <= 0: no damping.
+  void setStepTime(double dt) { stepTime_ = dt; }
 
   // Face pairs (slave, master) that may come into contact within `margin` of their current
   // positions: the couplings the tangent's sparsity must hold.
@@ -89,7 +99,10 @@ class ParticleContact {
   mutable std::vector<int> cand_;
   // Per slave point (face × Gauss point): committed and trial friction traction, master particle.
   std::vector<double> tOld_, tNew_;
-  std::vector<int> mOld_, mNew_;
+  std::vector<int> mOld_, mNew_;  // also with damping alone
+  // Damping: committed and trial penetration per slave point (empty with c = 0), and Δt.
+  std::vector<double> penOld_, penNew_;
+  double stepTime_ = 0.0;
   std::vector<double> gpPressure_;  // trial pressure per slave point (output)
 };
 

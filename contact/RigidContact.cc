@@ -7,7 +7,7 @@ namespace compax {
 
 template <int dim>
 void RigidContact<dim>::setup(const SurfaceMesh *surface, const std::vector<RigidBody<dim>> *bodies,
-                              std::vector<ContactLaw> laws, double frictionPenalty)
+                              std::vector<ContactLaw> laws, double frictionPenalty, double damping)
 {
   surf_ = surface;
   bodies_ = bodies;
@@ -21,6 +21,10 @@ void RigidContact<dim>::setup(const SurfaceMesh *surface, const std::vector<Rigi
   slots_.clear();
   historyStarted_ = false;
   dissipation_ = lastDissipation_ = 0.0;
+  // Damping: committed penetrations start at zero (nothing in contact) until commitDamping.
+  damping_ = damping;
+  tN_ = 0.0;
+  penN_.assign(damping_ > 0.0 ? (size_t)bodies_->size() * surf_->numFaces() * surf_->nqp : 0, 0.0);
 }
 
 template <int dim>
@@ -67,6 +71,8 @@ PetscErrorCode RigidContact<dim>::evaluate(const double *x, double t, double *R,
   // Signature ids of slipping points are offset past every sticking or frictionless one, so a
   // stick/slip switch changes the active set like a contact entering or leaving.
   const std::uint64_t slipOffset = (std::uint64_t)surf_->numFaces() * nqp * nb;
+  // Damping stiffness c/Δt of this evaluation; 0 (no damping code runs) with c = 0 or Δt <= 0.
+  const double a = dampingRate(t);
   for (int f = 0; f < surf_->numFaces(); ++f) {
     const int *fn = &surf_->faceNodes[(size_t)f * nfn];
     const ContactLaw &law = laws_[surf_->faceParticle[f]];
@@ -97,6 +103,14 @@ PetscErrorCode RigidContact<dim>::evaluate(const double *x, double t, double *R,
         res.energy += law.energy(pen) * dS;
         res.maxPenetrationRatio = std::max(res.maxPenetrationRatio, law.penetrationRatio(pen, surf_->h[f]));
         res.bodyPenetration[b] = std::max(res.bodyPenetration[b], pen);
+        if (a > 0.0) {
+          // p, dp become the damped total (friction's limit included); a point where the clamp
+          // acts changes the tangent like a contact switching, so it marks the active set too.
+          const double pl = p, xn = committedPenetration(b, f, q), dx = pen - xn;
+          if (AddDamping(a, dx, p, dp)) res.dampingClamped++, id += 2 * slipOffset;
+          res.dampingDissipation += (p - pl) * dx * dS;
+          res.dampingPotential += (law.dampedEnergy(pen, xn, a) - law.energy(pen)) * dS;
+        }
         // Traction on the particle and its derivative C = −∂traction/∂x_q (∂p/∂x_q = −dp n).
         Vec traction = p * n;
         DMat C = dp * n * n.transpose();
@@ -136,7 +150,13 @@ PetscErrorCode RigidContact<dim>::commit(const double *x, double t)
 {
   const int nfn = surf_->nfn, nqp = surf_->nqp, nb = (int)bodies_->size(), nf = surf_->numFaces();
   PetscFunctionBeginUser;
-  if (numFrictional_ == 0) PetscFunctionReturn(0);
+  if (numFrictional_ == 0) {
+    PetscCall(commitDamping(x, t));
+    PetscFunctionReturn(0);
+  }
+  // The friction trial uses the damped normal traction of the converged state, as evaluate did,
+  // so it needs the damping history before commitDamping replaces it (at the end).
+  const double a = dampingRate(t);
   // New history computed from the old one (the trial states of x), then swapped in.
   std::vector<FrictionSlot> next((size_t)numFrictional_ * nf * nqp);
   double D = 0.0;
@@ -161,6 +181,7 @@ PetscErrorCode RigidContact<dim>::commit(const double *x, double t)
                    "committing a contact state past the halo barrier (face %d, Gauss point %d, body "
                    "'%s': penetration %g >= halo %g)",
                    f, q, body.name().c_str(), -g, law.t);
+        if (a > 0.0) AddDamping(a, -g - committedPenetration(b, f, q), p, dp);
         const FrictionPoint<dim - 1> fp = frictionTrial(m, f, q, b, xq, t, p);
         s.t = fp.t;
         D += fp.dissipation * surf_->dS[(size_t)f * nqp + q];
@@ -171,6 +192,34 @@ PetscErrorCode RigidContact<dim>::commit(const double *x, double t)
   historyStarted_ = true;
   lastDissipation_ = D;
   dissipation_ += D;
+  PetscCall(commitDamping(x, t));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode RigidContact<dim>::commitDamping(const double *x, double t)
+{
+  const int nfn = surf_->nfn, nqp = surf_->nqp, nb = (int)bodies_->size(), nf = surf_->numFaces();
+  PetscFunctionBeginUser;
+  if (damping_ <= 0.0) PetscFunctionReturn(0);
+  // Same detection as evaluate (broad phase, then the gap): a point it skips was not in contact
+  // and has x_n = 0, so entering contact counts the whole penetration as the increment.
+  std::fill(penN_.begin(), penN_.end(), 0.0);
+  for (int b = 0; b < nb; ++b) {
+    const RigidBody<dim> &body = (*bodies_)[b];
+    for (int f = 0; f < nf; ++f) {
+      if (!nearBody(x, f, b, t)) continue;
+      const int *fn = &surf_->faceNodes[(size_t)f * nfn];
+      for (int q = 0; q < nqp; ++q) {
+        const double *N = &surf_->N[(size_t)q * nfn];
+        Vec xq = Vec::Zero();
+        for (int a = 0; a < nfn; ++a) xq += N[a] * Eigen::Map<const Vec>(&x[(size_t)fn[a] * dim]);
+        double g;
+        if (body.gap(xq, t, g) && g < 0.0) penN_[((size_t)b * nf + f) * nqp + q] = -g;
+      }
+    }
+  }
+  tN_ = t;
   PetscFunctionReturn(0);
 }
 
@@ -180,6 +229,7 @@ void RigidContact<dim>::frictionStates(const double *x, double t, std::vector<Fr
   const int nfn = surf_->nfn, nqp = surf_->nqp, nb = (int)bodies_->size();
   out.clear();
   if (!historyStarted_) return;
+  const double a = dampingRate(t);
   for (int f = 0; f < surf_->numFaces(); ++f) {
     const int *fn = &surf_->faceNodes[(size_t)f * nfn];
     const ContactLaw &law = laws_[surf_->faceParticle[f]];
@@ -194,6 +244,7 @@ void RigidContact<dim>::frictionStates(const double *x, double t, std::vector<Fr
         double g;
         FrictionSample s;
         if (!body.gap(xq, t, g) || g >= 0.0 || !law.pressure(-g, s.pressure, s.dpdx)) continue;
+        if (a > 0.0) AddDamping(a, -g - committedPenetration(b, f, q), s.pressure, s.dpdx);
         const FrictionPoint<dim - 1> fp = frictionTrial(m, f, q, b, xq, t, s.pressure);
         s.face = f, s.qp = q, s.body = b;
         s.limit = body.friction() * s.pressure;

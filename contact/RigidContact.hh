@@ -14,6 +14,14 @@
 // body's motion subtracted), so every evaluation starts from the committed history and a rejected
 // step is rolled back simply by not committing it. The tangent is the exact derivative, including
 // ∂t/∂p·∂p/∂gap, and therefore unsymmetric.
+//
+// Normal damping (-contact_damping c > 0, contact/ContactLaw.hh AddDamping): the normal traction
+// of a point in contact is max(0, p(x) + c (x − x_n)/Δt), x_n its penetration at the last accepted
+// state (0 if it was not in contact then), Δt = t − t_n. The committed penetrations are stored per
+// (body, face, Gauss point) by commit(), so, like the friction history, a rejected step is rolled
+// back by not committing it. Coulomb's limit is μ times that total normal traction. The tangent
+// gains c/Δt in the normal direction (exact, symmetric). At Δt <= 0 (the initial equilibration at
+// the start time) there is no rate and the term is off.
 #pragma once
 
 #include <petscmat.h>
@@ -47,13 +55,20 @@ class RigidContact {
     std::vector<int> bodySticking, bodySlipping;  // the same per body (0 for frictionless ones)
     double frictionDissipation = 0.0;  // dissipated in the increment from the committed state
     double frictionEnergy = 0.0;       // elastic energy of the tangential penalty, Σ∫|t|²/(2ε_T)
+    // Damping (zero with c = 0): work of the damping traction over the increment from the committed
+    // state, Σ∫ p_d (x − x_n) dS (c v_n² Δt where not clamped; >= 0 always); the part of the
+    // incremental potential it adds beyond Σ∫φ (objective only); points where the clamp acts.
+    double dampingDissipation = 0.0, dampingPotential = 0.0;
+    int dampingClamped = 0;
   };
 
   // laws[k]: contact law of particle k against rigid bodies (k from that particle's E).
   // frictionPenalty: tangential penalty ε_T of friction relative to the normal stiffness k/t of
-  // each particle's law (-contact_friction_penalty).
+  // each particle's law (-contact_friction_penalty). damping: normal damping c (MPa·s/mm, >= 0;
+  // 0: no damping storage or terms).
   void setup(const SurfaceMesh *surface, const std::vector<RigidBody<dim>> *bodies,
-             std::vector<ContactLaw> laws, double frictionPenalty = kDefaultFrictionPenalty);
+             std::vector<ContactLaw> laws, double frictionPenalty = kDefaultFrictionPenalty,
+             double damping = 0.0);
 
   // x: current node coordinates (dim per node). Adds to R (length dim*nodes) and K when given.
   // Friction is evaluated from the committed history; nothing is stored.
@@ -63,7 +78,13 @@ class RigidContact {
   // the increment is added to the total. The first call also starts the history: before it there
   // is no accepted state to measure slip from, and friction is inactive. Call it with the initial
   // state (after setup) and after every accepted step. Without frictional bodies it does nothing.
+  // With damping it also records the penetrations of x at t (commitDamping).
   PetscErrorCode commit(const double *x, double t);
+  // Records the penetration of every face Gauss point against every body at x, t, and t, as the
+  // committed state the damping rate is measured from. commit() calls it; call it alone for the
+  // initial state (so friction history is not started). Without damping it does nothing.
+  PetscErrorCode commitDamping(const double *x, double t);
+  bool damped() const { return damping_ > 0.0; }
   // Frictional dissipation accumulated over the committed increments (N·mm per mm in 2D), and that
   // of the last committed increment.
   double frictionDissipation() const { return dissipation_; }
@@ -76,7 +97,7 @@ class RigidContact {
   // committed traction (zero slip increment); Result says how the committed increment ended.
   struct FrictionSample {
     int face = 0, qp = 0, body = 0;
-    double pressure = 0.0, dpdx = 0.0;  // normal law at the point: p and dp/dx
+    double pressure = 0.0, dpdx = 0.0;  // normal traction at the point (law + damping) and its slope
     double limit = 0.0;                 // μ·p
     double trialNorm = 0.0;             // |t_tr|: sticking iff ≤ limit
     TVec traction = TVec::Zero();       // in the body's in-plane axes
@@ -128,6 +149,16 @@ class RigidContact {
   std::vector<FrictionSlot> slots_;  // frictional body major, then face, then Gauss point
   bool historyStarted_ = false;      // false until the first commit
   double dissipation_ = 0.0, lastDissipation_ = 0.0;
+  // Damping: c, and the committed penetrations (body major, then face, then Gauss point; empty
+  // with c = 0) at time tN_.
+  double damping_ = 0.0, tN_ = 0.0;
+  std::vector<double> penN_;
+  double committedPenetration(int b, int f, int q) const
+  {
+    return penN_[((size_t)b * surf_->numFaces() + f) * surf_->nqp + q];
+  }
+  // a = c/Δt at time t, or 0 (no damping terms) without damping or rate.
+  double dampingRate(double t) const { return damping_ > 0.0 && t > tN_ ? damping_ / (t - tN_) : 0.0; }
 };
 
 }  // namespace compax

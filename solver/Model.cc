@@ -81,7 +81,7 @@ PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
     laws[k].k = scene.contact.penalty * materials_[particleMaterial_[k]]->youngsModulus();
     laws[k].t = scene.contact.halo * scene.mesh.h_surface;
   }
-  rigid_.setup(&disc_.surface(), &bodies_, laws, scene.contact.friction_penalty);
+  rigid_.setup(&disc_.surface(), &bodies_, laws, scene.contact.friction_penalty, scene.contact.damping);
   // Particle–particle contact, when particles can meet: several particles, or self-contact.
   if (scene.particles.size() > 1 || scene.contact.self) {
     typename ParticleContact<dim>::Settings ps;
@@ -90,6 +90,7 @@ PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
     ps.halo = scene.contact.halo * scene.mesh.h_surface;
     ps.frictionPenalty = scene.contact.friction_penalty;
     ps.selfContact = scene.contact.self;
+    ps.damping = scene.contact.damping;
     std::vector<double> pE(scene.particles.size());
     for (size_t k = 0; k < pE.size(); ++k) pE[k] = materials_[particleMaterial_[k]]->youngsModulus();
     particles_.setup(&disc_.surface(), ps, pE, particleMaterial_, scene.contact.particleFriction,
@@ -123,7 +124,11 @@ PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
     PetscCall(particles_.evaluate(x_.data(), xn_.data(), nullptr, nullptr, pcontact_));
     PetscCheck(pcontact_.admissible, comm, PETSC_ERR_USER_INPUT,
                "initial state: two particles overlap by more than the halo thickness");
+    // Damping measures rates from the initial state (a particle placed inside a halo has not
+    // moved into it); friction's history is left alone, as before.
+    if (scene.contact.damping > 0.0) particles_.commit();
   }
+  PetscCall(rigid_.commitDamping(x_.data(), 0.0));
   PetscCheck(r.admissible, comm, PETSC_ERR_USER_INPUT,
              "initial state: a particle penetrates a rigid body by more than the halo thickness "
              "(move the body or the particle)");
@@ -237,8 +242,10 @@ PetscErrorCode Model<dim>::evaluate(Vec U, double *R, Mat K)
   PetscCall(PetscTime(&t1));
   PetscCall(PetscLogEventBegin(evContact, 0, 0, 0, 0));
   PetscCall(rigid_.evaluate(x_.data(), time_, R, K, contact_));
-  if (particles_.active())
+  if (particles_.active()) {
+    particles_.setStepTime(time_ - timeN_);
     PetscCall(particles_.evaluate(x_.data(), particles_.friction() ? xn_.data() : nullptr, R, K, pcontact_));
+  }
   PetscCall(PetscLogEventEnd(evContact, 0, 0, 0, 0));
   PetscCall(PetscTime(&t2));
   assemblyTime += t1 - t0;
@@ -279,7 +286,9 @@ PetscErrorCode Model<dim>::objective(Vec U, double &f)
 {
   PetscFunctionBeginUser;
   PetscCall(evaluate(U, nullptr, nullptr));
-  f = admissible() ? cellTotals_.incrementalEnergy + contact_.energy + pcontact_.energy + regEnergy_
+  // With damping, its incremental potential (0 without) keeps R the gradient of f.
+  f = admissible() ? cellTotals_.incrementalEnergy + contact_.energy + pcontact_.energy + regEnergy_ +
+                       contact_.dampingPotential + pcontact_.dampingPotential
                    : PETSC_INFINITY;
   PetscFunctionReturn(0);
 }
@@ -313,6 +322,7 @@ PetscErrorCode Model<dim>::commit(Vec U)
   // those of U (the last evaluation may have been a line-search trial).
   PetscCall(evaluate(U, nullptr, nullptr));
   PetscCheck(admissible(), PETSC_COMM_SELF, PETSC_ERR_PLIB, "committing an inadmissible state");
+  dampingN_ += contact_.dampingDissipation + pcontact_.dampingDissipation;
   PetscCall(rigid_.commit(x_.data(), time_));
   for (size_t b = 0; b < bodies_.size(); ++b) {
     const BodyVec du = bodies_[b].displacement(time_) - bodies_[b].displacement(timeN_);

@@ -66,6 +66,9 @@ class Model {
   double plasticDissipation() const;
   // Energy dissipated by friction against the rigid bodies since the start (N·mm/mm).
   double frictionDissipation() const { return rigid_.frictionDissipation(); }
+  // Energy dissipated by normal contact damping (rigid and particle contact) since the start:
+  // Σ over accepted steps of Σ∫ p_d (x − x_n) dS (N·mm/mm; 0 without -contact_damping).
+  double dampingDissipation() const { return dampingN_; }
   const RigidContact<dim> &contact() const { return rigid_; }
   const ParticleContact<dim> &particleContact() const { return particles_; }
   const std::vector<RigidBody<dim>> &bodies() const { return bodies_; }
@@ -105,7 +108,7 @@ class Model {
   Vec Un_ = nullptr;
   double time_ = 0.0, timeN_ = 0.0;
   std::vector<BodyVec> forceN_;
-  double workN_ = 0.0, strainN_ = 0.0, contactEnergyN_ = 0.0;
+  double workN_ = 0.0, strainN_ = 0.0, contactEnergyN_ = 0.0, dampingN_ = 0.0;
 };
 
 }  // namespace compax

@@ -214,10 +214,16 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
                              "Tangential (stick) penalty of Coulomb friction relative to the normal "
                              "penalty stiffness k/t",
                              nullptr, contact.friction_penalty, &contact.friction_penalty, nullptr));
+  PetscCall(PetscOptionsReal("-damping",
+                             "Normal damping c: traction c*v added while in contact, v the penetration "
+                             "rate over the load step (MPa s/mm; 0: off)",
+                             nullptr, contact.damping, &contact.damping, nullptr));
   PetscOptionsEnd();
   PetscCheck(contact.friction_penalty > 0.0 && std::isfinite(contact.friction_penalty), comm,
              PETSC_ERR_USER_INPUT, "-contact_friction_penalty = %s must be positive and finite",
              Num(contact.friction_penalty).c_str());
+  PetscCheck(contact.damping >= 0.0 && std::isfinite(contact.damping), comm, PETSC_ERR_USER_INPUT,
+             "-contact_damping = %s must be non-negative and finite", Num(contact.damping).c_str());
   contact.law = law == 0 ? ContactLawType::Halo : ContactLawType::Linear;
   contact.self = selfFlag;
   PetscCheck(muAll >= 0.0 && std::isfinite(muAll), comm, PETSC_ERR_USER_INPUT,

@@ -44,6 +44,9 @@ struct ContactSettings {
   // Tangential (stick) penalty of Coulomb friction relative to the normal stiffness k/t (see
   // contact/Friction.hh for why 1).
   double friction_penalty = kDefaultFrictionPenalty;
+  // Normal damping c (MPa·s/mm): traction c·v_n added to the law while in contact, v_n the rate of
+  // penetration over the load step (contact/ContactLaw.hh AddDamping); 0: no damping terms.
+  double damping = 0.0;
   bool self = false;     // faces of one particle may touch each other
   // Coulomb friction between particles per pair of materials (indices into Scene::materials),
   // nmat x nmat, symmetric; all zero: no friction terms are assembled.

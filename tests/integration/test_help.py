@@ -63,6 +63,8 @@ OPTIONS = [
     ("contact_friction_penalty", "Tangential (stick) penalty of Coulomb friction relative to the normal "
      "penalty stiffness k/t", "1"),
     ("contact_friction_{mat}_{mat2}", "Coulomb friction coefficient between the two materials", "0"),
+    ("contact_damping", "Normal damping c: traction c*v added while in contact, v the penetration rate "
+     "over the load step (MPa s/mm; 0: off)", "0"),
     ("die_walls", "Rigid bodies bounding the die (the particle sides of their faces): adds relative "
      "density and die stresses to history.csv", "none"),
     ("stop_relative_density", "End the run after the first step whose relative density reaches this "
