@@ -17,6 +17,13 @@ struct ContactLaw {
   double k = 0.0;  // MPa: halo modulus (proportional to Young's modulus, as the paper found)
   double t = 0.0;  // mm: halo thickness (about 10% of the surface element size)
 
+  // The law's pressure in any scalar type (double or dual numbers), for x in its admissible range.
+  template <class S>
+  S lawPressure(const S &x) const
+  {
+    return type == ContactLawType::Linear ? S((k / t) * x) : S(k * x / (t - x));
+  }
+
   // Pressure p(x) and slope dp/dx for penetration x > 0. Returns false when x is not admissible
   // (halo law: x >= t), in which case p and dp are left untouched.
   bool pressure(double x, double &p, double &dpdx) const
@@ -41,6 +48,13 @@ struct ContactLaw {
   // Its derivative is the traction the residual uses, so the energy line search keeps minimising
   // a function whose gradient is R. For xn = 0 it is φ(x) + a x²/2.
   double dampedEnergy(double x, double xn, double a) const;
+
+  // Whether a point's contact state counts in the active-set signature that Newton's convergence
+  // test compares between iterations. A point at the contact boundary (measured: gaps of 1e-13 to
+  // 1e-9 mm on case2_hard_soft) may enter and leave contact at every iteration while carrying a
+  // force of k·(x/t)·w ≈ 1e-9·E·h, below the residual tolerance 1e-11·E·L for h ≤ L/100: such flips
+  // cannot change whether the state is balanced, but they would keep the signature from settling.
+  bool significant(double x) const { return x > 1e-9 * t; }
 
   // Penetration ratio reported to users: x/t for the halo law; for the linear law x over the
   // surface element size h (the paper's stability measure).

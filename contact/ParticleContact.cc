@@ -73,6 +73,15 @@ void ParticleContact<dim>::buildBoxes(const double *x, double margin) const
 }
 
 template <int dim>
+void ParticleContact<dim>::beginSolve()
+{
+  const size_t n = (size_t)surf_->numFaces() * surf_->nqp;
+  lastIn_.assign(n, -1);
+  flips_.assign(n, 0);
+  held_.assign(n, 0);
+}
+
+template <int dim>
 PetscErrorCode ParticleContact<dim>::evaluate(const double *x, const double *xn, double *R, Mat K,
                                               Result &res)
 {
@@ -106,9 +115,12 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
     if (!hasFriction_) std::fill(mNew_.begin(), mNew_.end(), -1);
   }
   PairResult<nfn> pr;
-  PetscInt idx[2 * nfn];
-  const double *xs[nfn], *xm[nfn], *xsn[nfn], *xmn[nfn];
-  Eigen::Matrix<double, 4 * nfn, 4 * nfn, Eigen::RowMajor> Kr;
+  constexpr int nodes = PairResult<nfn>::nodes;
+  PetscInt idx[nodes];
+  const double *xs[nfn], *xm[nfn], *xe[2 * (nfn - 1)], *xsn[nfn], *xmn[nfn];
+  // Rows of the slave and master nodes only (the neighbour nodes' rows are zero).
+  Eigen::Matrix<double, 4 * nfn, PairResult<nfn>::n, Eigen::RowMajor> Kr;
+  const int rows = set_.unbiased ? nfn : 2 * nfn;  // nodes that receive force: slave (and master)
   for (int f = 0; f < nf; ++f) {
     const int *fs = &surf_->faceNodes[(size_t)f * nfn];
     const int ps = surf_->faceParticle[f];
@@ -121,14 +133,22 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
       const double nsx = tq[1], nsy = -tq[0];  // slave outward normal (unnormalised)
       Projection bp;
       const int best = findMaster<nfn>(f, xq, nsx, nsy, x, bp);
-      if (best < 0 || bp.gap >= 0.0) continue;
+      const size_t gq = (size_t)f * nqp + q;
+      const bool in = best >= 0 && bp.gap < 0.0;
+      if (R && !lastIn_.empty()) {
+        if (lastIn_[gq] >= 0 && (lastIn_[gq] != 0) != in && ++flips_[gq] >= kChatterFlips) held_[gq] = 1;
+        lastIn_[gq] = in;
+      }
+      const bool held = !in && best >= 0 && !held_.empty() && held_[gq] && bp.gap < set_.halo;
+      if (!in && !held) continue;
+      if (held) res.frozen++;
       const int pm = surf_->faceParticle[best];
       const int *fm = &surf_->faceNodes[(size_t)best * nfn];
       for (int b = 0; b < nfn; ++b) xm[b] = &x[(size_t)fm[b] * dim], xmn[b] = xn ? &xn[(size_t)fm[b] * dim] : xm[b];
       const ContactLaw law = pairLaw(ps, pm);
       PairParams prm;
       prm.law = &law;
-      prm.w = 0.5 * surf_->dS[(size_t)f * nqp + q];  // two half-passes
+      prm.w = (set_.unbiased ? 1.0 : 0.5) * surf_->dS[(size_t)f * nqp + q];
       const size_t gi = (size_t)f * nqp + q;
       if (hasFriction_) {
         prm.mu = mu_[(size_t)mat_[ps] * nmat_ + mat_[pm]];
@@ -139,14 +159,18 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
         prm.damp = dampRate;
         prm.penOld = mOld_[gi] == pm ? penOld_[gi] : 0.0;  // the rate of this contact only
       }
-      EvaluatePair<nfn>(xs, xm, xsn, xmn, N, bp, prm, K != nullptr, pr);
+      if (held) prm.mu = 0.0, prm.damp = 0.0;  // an open held point carries no tangential force
+      int ie[2 * (nfn - 1)];
+      neighbourNodes<nfn>(best, ie);
+      for (int k = 0; k < 2 * (nfn - 1); ++k) xe[k] = ie[k] >= 0 ? &x[(size_t)ie[k] * dim] : nullptr;
+      EvaluatePair<nfn>(xs, xm, xe, xsn, xmn, N, bp, prm, K != nullptr, pr);
       if (!pr.admissible) {
         res.admissible = false;
         continue;
       }
       gpPressure_[gi] = pr.p;
       res.active++;
-      res.signature = res.signature * 1000003u + (std::uint64_t)(gi * 7919u + best + 1);
+      if (law.significant(pr.pen)) res.signature = res.signature * 1000003u + (std::uint64_t)(gi * 7919u + best + 1);
       res.energy += pr.energy;
       res.frictionDissipation += pr.dissipation;
       if (prm.mu > 0.0) {
@@ -166,16 +190,43 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
         }
       }
       for (int a = 0; a < nfn; ++a) idx[a] = fs[a], idx[nfn + a] = fm[a];
+      for (int k = 0; k < 2 * (nfn - 1); ++k) idx[2 * nfn + k] = ie[k];  // -1: ignored by PETSc
       if (R)
-        for (int a = 0; a < 2 * nfn; ++a)
+        for (int a = 0; a < rows; ++a)
           for (int d = 0; d < 2; ++d) R[(size_t)idx[a] * dim + d] += pr.f(2 * a + d);
       if (K) {
-        Kr = pr.K;
-        PetscCall(MatSetValuesBlocked(K, 2 * nfn, idx, 2 * nfn, idx, Kr.data(), ADD_VALUES));
+        Kr = pr.K.template topRows<4 * nfn>();
+        PetscCall(MatSetValuesBlocked(K, rows, idx, nodes, idx, Kr.data(), ADD_VALUES));
       }
     }
   }
   PetscFunctionReturn(0);
+}
+
+template <int dim>
+template <int nfn>
+void ParticleContact<dim>::neighbourNodes(int g, int *ie) const
+{
+  const int fp = surf_->facePrev[g], fq = surf_->faceNext[g];
+  for (int k = 0; k < nfn - 1; ++k) {
+    ie[k] = fp >= 0 ? surf_->faceNodes[(size_t)fp * nfn + (k == 0 ? 0 : 2)] : -1;
+    ie[nfn - 1 + k] = fq >= 0 ? surf_->faceNodes[(size_t)fq * nfn + k + 1] : -1;
+  }
+}
+
+template <int dim>
+template <int nfn>
+void ParticleContact<dim>::masterFace(int g, const double *x, MasterFace<double, nfn> &mf) const
+{
+  double xf[nfn][2], xp[nfn][2], xq[nfn][2];
+  const int fp = surf_->facePrev[g], fq = surf_->faceNext[g];
+  for (int b = 0; b < nfn; ++b)
+    for (int d = 0; d < 2; ++d) {
+      xf[b][d] = x[(size_t)surf_->faceNodes[(size_t)g * nfn + b] * dim + d];
+      if (fp >= 0) xp[b][d] = x[(size_t)surf_->faceNodes[(size_t)fp * nfn + b] * dim + d];
+      if (fq >= 0) xq[b][d] = x[(size_t)surf_->faceNodes[(size_t)fq * nfn + b] * dim + d];
+    }
+  BuildMasterFace<double, nfn>(xf, fp >= 0 ? xp : nullptr, fq >= 0 ? xq : nullptr, mf);
 }
 
 template <int dim>
@@ -187,13 +238,12 @@ int ParticleContact<dim>::findMaster(int f, const double *xq, double nsx, double
   int best = -1;
   for (int g : cand_) {
     if (!allowed(f, g)) continue;
-    const int *fm = &surf_->faceNodes[(size_t)g * nfn];
-    const double *xmg[nfn];
-    for (int b = 0; b < nfn; ++b) xmg[b] = &x[(size_t)fm[b] * dim];
-    const Projection p = ProjectOnFace<nfn>(xq, xmg);
+    MasterFace<double, nfn> mf;
+    masterFace<nfn>(g, x, mf);
+    const Projection p = ProjectOnFace<nfn>(xq, mf);
     if (!p.valid || p.n[0] * nsx + p.n[1] * nsy >= 0.0) continue;  // faces must oppose
-    // Prefer a projection inside a face over an end node, then the nearer.
-    if (best < 0 || (bp.endpoint && !p.endpoint) || (bp.endpoint == p.endpoint && p.dist < bp.dist)) {
+    // The nearer projection (at a shared node both faces give the same point and normal).
+    if (best < 0 || p.dist < bp.dist) {
       best = g;
       bp = p;
     }

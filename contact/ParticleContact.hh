@@ -24,6 +24,9 @@
 
 namespace compax {
 
+template <class U, int nfn>
+struct MasterFace;
+
 template <int dim>
 class ParticleContact {
  public:
@@ -33,6 +36,15 @@ class ParticleContact {
     double halo = 0.0;             // t (mm)
     double frictionPenalty = 0.0;  // ε_T / (k/t)
     bool selfContact = false;      // faces of one particle may touch (not adjacent ones)
+    // Two half-passes, each surface slave once. Balanced (false): each pass puts the slave point's
+    // force on the slave and its reaction on the master at the projection, with half weight, so
+    // action equals reaction exactly (global equilibrium to round-off); but the master's share is
+    // integrated with the slave's Gauss points, which straddle the master's faces, so a uniform
+    // pressure across non-matching meshes comes out non-uniform (measured 2% in σyy with P2).
+    // Unbiased (true; Sauer & De Lorenzis 2013): each pass loads only its slave surface, with full
+    // weight, so each surface integrates its own traction exactly: the patch test is passed to
+    // round-off on non-matching meshes, and action = reaction holds to discretisation error.
+    bool unbiased = false;
     double damping = 0.0;          // normal damping c (MPa·s/mm; 0: no damping storage or terms)
   };
   struct Result {
@@ -46,6 +58,7 @@ class ParticleContact {
     // points.
     double dampingDissipation = 0.0, dampingPotential = 0.0;
     int dampingClamped = 0;
+    int frozen = 0;  // points held in contact by the chatter guard (beginSolve) though open
   };
 
   // particleE: Young's modulus per particle; particleMaterial: material index per particle;
@@ -59,6 +72,16 @@ class ParticleContact {
   PetscErrorCode evaluate(const double *x, const double *xn, double *R, Mat K, Result &res);
   // Accepts the state of the last evaluate (friction tractions, damping penetrations).
   void commit();
+  // Starts the Newton solve of a load step: clears the chatter guard. A point whose contact state
+  // flips kChatterFlips times between the residual evaluations of one solve is then held in
+  // contact for the rest of it, its penalty law extended smoothly to small openings (g < halo).
+  // Why: a point whose equilibrium lies at the contact boundary sees stiffness k/t when in and 0
+  // when out, so Newton sends it out from in and in from out, forever (measured on
+  // case2_hard_soft: two points alternating between gaps −1.7e-7 and +1e-12 mm for 30 iterations,
+  // the residual stuck at 1.5e-3). Held, the point's law is smooth, Newton converges, and the
+  // point ends at the boundary with a force of the order of the residual tolerance.
+  void beginSolve();
+  static constexpr int kChatterFlips = 3;
   // Load time since the committed state, Δt of the damping rate (x − x_n)/Δt; Δt <= 0: no damping.
   void setStepTime(double dt) { stepTime_ = dt; }
 
@@ -77,6 +100,12 @@ class ParticleContact {
   // Nearest admissible opposing master face for a point of face f with outward normal (nsx, nsy).
   template <int nfn>
   int findMaster(int f, const double *xq, double nsx, double nsy, const double *x, struct Projection &bp) const;
+  // The nodes of master face g's neighbours that shape its smoothed normal (ContactPair.hh order;
+  // -1 at an open end), and the face itself with that normal field at coordinates x.
+  template <int nfn>
+  void neighbourNodes(int g, int *ie) const;
+  template <int nfn>
+  void masterFace(int g, const double *x, MasterFace<double, nfn> &mf) const;
   template <int nfn>
   double stepLimitT(const double *x, const double *du, double tau);
   template <int nfn>
@@ -97,6 +126,10 @@ class ParticleContact {
   mutable BroadPhase<dim> broad_;
   mutable std::vector<double> lo_, hi_;
   mutable std::vector<int> cand_;
+  // Chatter guard, per slave Gauss point: state at the last residual evaluation (-1: none yet),
+  // flips in this solve, held in contact.
+  std::vector<signed char> lastIn_;
+  std::vector<unsigned char> flips_, held_;
   // Per slave point (face × Gauss point): committed and trial friction traction, master particle.
   std::vector<double> tOld_, tNew_;
   std::vector<int> mOld_, mNew_;  // also with damping alone

@@ -124,7 +124,7 @@ PetscErrorCode RigidContact<dim>::evaluate(const double *x, double t, double *R,
           res.frictionDissipation += fp.dissipation * dS;
           res.frictionEnergy += fp.energy * dS;
         }
-        res.signature = res.signature * 1000003u + id;
+        if (law.significant(pen)) res.signature = res.signature * 1000003u + id;
         res.bodyForce[b] += traction * dS;
         if (R)
           for (int a = 0; a < nfn; ++a)

@@ -15,6 +15,9 @@ struct SurfaceMesh {
   std::vector<double> dN;         // nqp x nfn parameter derivatives of the shape values
   std::vector<double> dS;         // faces x nqp: Gauss weight times reference length element
   std::vector<double> h;          // reference size of each face (for penetration ratios)
+  // Neighbours along the boundary loop: facePrev[f] ends at f's first node, faceNext[f] starts at
+  // its second (-1 at an open end). They carry the smoothed master normals of the contact.
+  std::vector<int> facePrev, faceNext;
 
   int numFaces() const { return static_cast<int>(faceParticle.size()); }
 };

@@ -175,6 +175,20 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene)
     }
   }
   surface_.nfn = order_ == 1 ? 2 : 3;
+  {
+    // Faces are oriented with the body on the left, so a loop's next face starts where one ends.
+    const int nf = surface_.numFaces(), nfn = surface_.nfn;
+    std::map<int, int> startsAt;
+    for (int f = 0; f < nf; ++f) startsAt[surface_.faceNodes[(size_t)f * nfn]] = f;
+    surface_.facePrev.assign(nf, -1);
+    surface_.faceNext.assign(nf, -1);
+    for (int f = 0; f < nf; ++f) {
+      const auto it = startsAt.find(surface_.faceNodes[(size_t)f * nfn + 1]);
+      if (it == startsAt.end()) continue;
+      surface_.faceNext[f] = it->second;
+      surface_.facePrev[it->second] = f;
+    }
+  }
   int fq = scene.contact.quadrature > 0 ? scene.contact.quadrature : order_ + 1;
   if (order_ == 1) computeGeometry<Triangle<3>, Line<2>>(fq);
   else computeGeometry<Triangle<6>, Line<3>>(fq);

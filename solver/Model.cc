@@ -90,6 +90,7 @@ PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
     ps.halo = scene.contact.halo * scene.mesh.h_surface;
     ps.frictionPenalty = scene.contact.friction_penalty;
     ps.selfContact = scene.contact.self;
+    ps.unbiased = scene.contact.unbiased;
     ps.damping = scene.contact.damping;
     std::vector<double> pE(scene.particles.size());
     for (size_t k = 0; k < pE.size(); ++k) pE[k] = materials_[particleMaterial_[k]]->youngsModulus();
@@ -173,13 +174,18 @@ PetscErrorCode Model<dim>::createMatrix(Mat *K) const
     for (int a = 0; a < nen; ++a)
       for (int b = 0; b < nen; ++b) adj[cn[c * nen + a]].push_back(cn[c * nen + b]);
   const SurfaceMesh &surf = disc_.surface();
+  // A pair couples the slave face's nodes with the master face's and with its neighbours' (they
+  // shape the master's smoothed normal).
   for (const auto &[fa, fb] : pairs_)
-    for (int a = 0; a < surf.nfn; ++a)
-      for (int b = 0; b < surf.nfn; ++b) {
-        const int na = surf.faceNodes[(size_t)fa * surf.nfn + a], nb = surf.faceNodes[(size_t)fb * surf.nfn + b];
-        adj[na].push_back(nb);
-        adj[nb].push_back(na);
-      }
+    for (int g : {fb, surf.facePrev[fb], surf.faceNext[fb]}) {
+      if (g < 0) continue;
+      for (int a = 0; a < surf.nfn; ++a)
+        for (int b = 0; b < surf.nfn; ++b) {
+          const int na = surf.faceNodes[(size_t)fa * surf.nfn + a], nb = surf.faceNodes[(size_t)g * surf.nfn + b];
+          adj[na].push_back(nb);
+          adj[nb].push_back(na);
+        }
+    }
   std::vector<PetscInt> nnz(nn), onnz(nn, 0);
   for (int n = 0; n < nn; ++n) {
     std::sort(adj[n].begin(), adj[n].end());
@@ -207,7 +213,9 @@ bool Model<dim>::symmetricTangent() const
     if (!m->symmetricTangent(kin_)) return false;
   for (const auto &b : bodies_)
     if (b.friction() > 0.0) return false;
-  return !particles_.friction();
+  // Particle contact projects along smoothed normals: its force is not an energy gradient
+  // (contact/ContactPair.hh), so its tangent is unsymmetric even without friction.
+  return !particles_.active();
 }
 
 template <int dim>

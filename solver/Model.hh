@@ -35,7 +35,12 @@ class Model {
   PetscErrorCode createMatrix(Mat *K) const;
   PetscErrorCode createVector(Vec *U) const;
 
-  void setTrialTime(double t) { time_ = t; }
+  // Sets the load time of the next solve (and starts its contact chatter guard).
+  void setTrialTime(double t)
+  {
+    time_ = t;
+    if (particles_.active()) particles_.beginSolve();
+  }
   double trialTime() const { return time_; }
   // Accept the trial state (after a converged step at the trial time): history, U_n, work.
   PetscErrorCode commit(Vec U);

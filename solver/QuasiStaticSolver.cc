@@ -113,11 +113,13 @@ PetscErrorCode QuasiStaticSolver<dim>::setup(Model<dim> *model, const LoadSettin
   PetscCall(SNESSetType(snes_, SNESNEWTONLS));
   // Defaults owned by the formulation (any -snes_/-ksp_/-pc_ option overrides them):
   // absolute force tolerance ~1e-11 of the force scale E·L, relative 1e-9, direct solver, and at
-  // most 10 iterations: a step not converged by then is stuck at a kink of the non-smooth residual
+  // most 8 iterations: a step not converged by then is stuck at a kink of the non-smooth residual
   // (a contact or plastic point switching right next to the iterate, where the line search can only
   // take vanishing steps), and cutting the step back is far cheaper than iterating on (measured on
-  // plastic_disc_hard: a 23-iteration stall, gone with the cut-back).
-  PetscCall(SNESSetTolerances(snes_, 1e-11 * forceScale, 1e-9, 0.0, 10, 100000));
+  // plastic_disc_hard: a 23-iteration stall, gone with the cut-back). Steps that converge need 3-6
+  // iterations; the rare 9th and 10th (plastic_disc_soft at h 0.01: one step of 515) cost more
+  // than the cut-back that replaces them.
+  PetscCall(SNESSetTolerances(snes_, 1e-11 * forceScale, 1e-9, 0.0, 8, 100000));
   PetscCall(SNESGetKSP(snes_, &ksp));
   PetscCall(KSPSetType(ksp, KSPPREONLY));
   PetscCall(KSPGetPC(ksp, &pc));

@@ -208,6 +208,13 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
                             contact.quadrature, &contact.quadrature, nullptr));
   PetscCall(PetscOptionsBool("-self", "Faces of one particle may touch each other (fragments)", nullptr,
                              selfFlag, &selfFlag, nullptr));
+  const char *weightings[] = {"balanced", "unbiased"};
+  PetscInt weighting = contact.unbiased ? 1 : 0;
+  PetscCall(PetscOptionsEList("-weighting",
+                              "Particle-particle half-passes: balanced (each loads both surfaces, "
+                              "action = reaction) or unbiased (each loads its slave, patch-test exact)",
+                              nullptr, weightings, 2, weightings[weighting], &weighting, nullptr));
+  contact.unbiased = weighting == 1;
   PetscCall(PetscOptionsReal("-friction", "Coulomb friction coefficient between particles (all pairs)",
                              nullptr, muAll, &muAll, nullptr));
   PetscCall(PetscOptionsReal("-friction_penalty",

@@ -48,6 +48,9 @@ struct ContactSettings {
   // penetration over the load step (contact/ContactLaw.hh AddDamping); 0: no damping terms.
   double damping = 0.0;
   bool self = false;     // faces of one particle may touch each other
+  // Particle–particle weighting of the two half-passes (contact/ParticleContact.hh): false
+  // "balanced" (each pass loads both surfaces with half weight), true "unbiased".
+  bool unbiased = false;
   // Coulomb friction between particles per pair of materials (indices into Scene::materials),
   // nmat x nmat, symmetric; all zero: no friction terms are assembled.
   std::vector<double> particleFriction;

@@ -1,5 +1,9 @@
-// Contact patch test for particle-particle contact (contact/ParticleContact: two-half-pass
-// Gauss-point-to-segment).
+// Contact patch test for particle-particle contact (contact/ParticleContact: two half-passes of
+// Gauss-point-to-segment, with the unbiased weighting -contact_weighting unbiased: each surface
+// integrates its own traction). The balanced weighting (the default, exact action = reaction)
+// integrates the master's reaction at the slave's points and does not pass this test on
+// non-matching meshes (measured 2.1 % in σyy and 6.6 % in the nodal pressure with P2, 1.4 % and
+// 10 % with P1); see the Settings comment in contact/ParticleContact.hh.
 //
 // Two equal elastic blocks 1 x 0.5 mm (RectangleMesher, unstructured) are stacked with a flat
 // interface at y = 0 and squeezed between two frictionless rigid platens (top moving down by
@@ -46,9 +50,7 @@ using namespace compax::test;
 namespace {
 
 constexpr double kA = 1.0, kB = 0.5;             // block width and height (mm)
-// Element sizes, ratio 1.7: 20 faces along the interface above, 12 below. (With h = 0.08 or
-// 0.075 below, 13 or 14 faces, Newton stalls in P2 at |R| ~ 1e-6..1e-3 above its tolerance, a
-// separate defect; the sizes here let the solve finish so the pressure itself is measured.)
+// Element sizes, ratio 1.7: 20 faces along the interface above, 12 below.
 constexpr double kHUpper = 0.05, kHLower = 0.085;
 constexpr double kSqueeze = 0.002;                // top platen travel: 0.2 % of the stack height
 
@@ -79,7 +81,7 @@ std::string PatchOptions(const PatchCase &c)
     << " -rigid_top_segment " << W << "," << kB << "," << -W << "," << kB
     << " -rigid_top_normal 0,-1 -rigid_top_times 0,1 -rigid_top_uy 0," << -kSqueeze
     << " -rigid_bottom_segment " << -W << "," << -kB << "," << W << "," << -kB
-    << " -rigid_bottom_normal 0,1 -load_t_end 1";
+    << " -rigid_bottom_normal 0,1 -load_t_end 1 -contact_weighting unbiased";
   return o.str();
 }
 

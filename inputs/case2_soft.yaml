@@ -1,0 +1,32 @@
+# Case study 2, reference (Fig. 8): 16 soft ductile discs, otherwise as case2_hard_soft.yaml.
+particles_layout: rect
+particles_nx: 4
+particles_ny: 4
+particles_radius: 0.25
+particles_material: soft_ductile
+
+# Fine surface, coarse interior (the paper's recommendation, case 1 "fine").
+mesh_h_surface: 0.02
+mesh_h_interior: 0.08
+mesh_order: 2
+
+kinematics: finite
+
+rigid_bodies: left,right,bottom,punch
+rigid_left_segment: 0,2.4,0,-0.2
+rigid_left_normal: 1,0
+rigid_right_segment: 2,-0.2,2,2.4
+rigid_right_normal: -1,0
+rigid_bottom_segment: -0.2,0,2.2,0
+rigid_bottom_normal: 0,1
+rigid_punch_segment: 2.2,2,-0.2,2
+rigid_punch_normal: 0,-1
+rigid_punch_times: 0,1
+# Travel beyond what density 0.92 needs (about 0.3 mm if the particles kept their area): the run
+# ends at the density.
+rigid_punch_uy: 0,-0.5
+
+die_walls: left,right,bottom,punch
+stop_relative_density: 0.92
+
+output_fields_every: 10
