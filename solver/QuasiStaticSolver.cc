@@ -196,7 +196,30 @@ PetscErrorCode QuasiStaticSolver<dim>::trySolve(double t, double dt, double dtPr
   stats_.newtonIts += (int)its;
   stats_.linearIts += (int)lits;
   ok = reason > 0;
-  if (!ok) why = SNESConvergedReasons[reason];
+  if (!ok) {
+    // The diagnosis: how far Newton got, and how its last correction compares with the motion the
+    // step prescribes. A correction far beyond it, which the line search cannot use, means the
+    // tangent is nearly singular: the quasi-static path is lost (measured on case1/case2 hard-soft
+    // mixtures: corrections of 3e-4..2e-2 mm against 1e-6 mm of prescribed motion).
+    PetscReal fnorm, dnorm, mnorm = 0.0, atol, rtol, stol;
+    PetscInt maxit, maxf;
+    Vec dU;
+    PetscCall(SNESGetFunctionNorm(snes_, &fnorm));
+    PetscCall(SNESGetSolutionUpdate(snes_, &dU));
+    PetscCall(VecNorm(dU, NORM_INFINITY, &dnorm));
+    if (dtPrev > 0.0) PetscCall(VecNorm(dUprev_, NORM_INFINITY, &mnorm));
+    mnorm *= dtPrev > 0.0 ? dt / dtPrev : 0.0;
+    PetscCall(SNESGetTolerances(snes_, &atol, &rtol, &stol, &maxit, &maxf));
+    std::ostringstream s;
+    s.precision(3);
+    s << SNESConvergedReasons[reason] << ": |R| " << fnorm << " N/mm after " << its
+      << " iterations (tolerance " << std::max(atol, rtol * fnorm0_) << "), last Newton correction "
+      << dnorm << " mm";
+    if (mnorm > 0.0 && dnorm > 100.0 * mnorm)
+      s << ", " << dnorm / mnorm << " times the step's motion: the tangent is nearly singular and "
+        << "the quasi-static path is lost (an instability or particle rearrangement)";
+    why = s.str();
+  }
   PetscFunctionReturn(0);
 }
 
