@@ -199,6 +199,7 @@ struct PairParams {
   double epsT = 0.0;  // tangential penalty (MPa/mm)
   double tOld = 0.0;  // committed tangential traction on the slave (along τ)
   double damp = 0.0;    // damping stiffness a = c/Δt (0: no damping terms at all)
+  double epsReg = 0.0;  // tangential regularisation stiffness (MPa/mm; 0: no such term)
   double penOld = 0.0;  // committed penetration of the point (0 if it was not in contact)
 };
 
@@ -267,16 +268,25 @@ void EvaluatePair(const double *const *xs, const double *const *xm, const double
     out.dampingPotential = prm.w * (law.dampedEnergy(out.pen, prm.penOld, prm.damp) - law.energy(out.pen));
   }
   T F[2] = {pT * nrm[0], pT * nrm[1]};  // traction on the slave
-  if (prm.mu > 0.0) {
-    // Tangent τ with n its right normal; slip = τ·(Δx_s − Δx_m(ξ)), the slave point's motion
-    // relative to the master material point under it since the last accepted step.
-    const T tau[2] = {-nrm[1], nrm[0]};
+  // Tangent τ with n its right normal; slip = τ·(Δx_s − Δx_m(ξ)), the slave point's motion
+  // relative to the master material point under it since the last accepted step.
+  const T tau[2] = {-nrm[1], nrm[0]};
+  auto slipOf = [&]() {
     T slip(0.0);
     for (int d = 0; d < 2; ++d) {
       T rel = x[d] - p[d];
       for (int a = 0; a < nfn; ++a) rel -= Ns[a] * xsn[a][d] - N[a] * xmn[a][d];
       slip += tau[d] * rel;
     }
+    return slip;
+  };
+  if (prm.epsReg > 0.0) {
+    // Tangential regularisation (Settings::tangentRegularization): a spring on the slip of the step.
+    const T tR = -prm.epsReg * slipOf();
+    F[0] += tR * tau[0], F[1] += tR * tau[1];
+  }
+  if (prm.mu > 0.0) {
+    const T slip = slipOf();
     const T tr = prm.tOld - prm.epsT * slip;
     const double limit = prm.mu * pv;
     T tT = tr;

@@ -159,7 +159,8 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
         prm.damp = dampRate;
         prm.penOld = mOld_[gi] == pm ? penOld_[gi] : 0.0;  // the rate of this contact only
       }
-      if (held) prm.mu = 0.0, prm.damp = 0.0;  // an open held point carries no tangential force
+      if (set_.tangentRegularization > 0.0) prm.epsReg = set_.tangentRegularization * law.k / law.t;
+      if (held) prm.mu = 0.0, prm.damp = 0.0, prm.epsReg = 0.0;  // an open held point: no tangential force
       int ie[2 * (nfn - 1)];
       neighbourNodes<nfn>(best, ie);
       for (int k = 0; k < 2 * (nfn - 1); ++k) xe[k] = ie[k] >= 0 ? &x[(size_t)ie[k] * dim] : nullptr;

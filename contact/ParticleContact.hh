@@ -45,6 +45,15 @@ class ParticleContact {
     // weight, so each surface integrates its own traction exactly: the patch test is passed to
     // round-off on non-matching meshes, and action = reaction holds to discretisation error.
     bool unbiased = false;
+    // Tangential regularisation, relative to the normal stiffness k/t: a spring on each contact
+    // point's tangential slip over the load step, ε = β k/t. Why: a frictionless round particle
+    // has no rotational stiffness, and the small torques of a discretised boundary then make the
+    // tangent singular in its rotation (measured on the case-1 mixture: the failing Newton
+    // correction is the rotation of four hard discs, 1.7e-4 mm at their rim, against 1e-7 mm of
+    // translation). Like the node springs of Model it acts on increments, so its force at a
+    // converged step is β k/t times the step's slip, a relative β·(slip/penetration) of the
+    // normal force.
+    double tangentRegularization = 0.0;
     double damping = 0.0;          // normal damping c (MPa·s/mm; 0: no damping storage or terms)
   };
   struct Result {
@@ -67,6 +76,8 @@ class ParticleContact {
              std::vector<int> particleMaterial, std::vector<double> mu, int nmat);
   bool active() const { return surf_ != nullptr; }
   bool friction() const { return hasFriction_; }
+  // Whether evaluate needs the committed coordinates (slip measures: friction, tangential springs).
+  bool usesCommitted() const { return hasFriction_ || set_.tangentRegularization > 0.0; }
 
   // x: current, xn: committed node coordinates (dim per node). Adds to R and K when given.
   PetscErrorCode evaluate(const double *x, const double *xn, double *R, Mat K, Result &res);

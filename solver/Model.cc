@@ -91,6 +91,7 @@ PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
     ps.frictionPenalty = scene.contact.friction_penalty;
     ps.selfContact = scene.contact.self;
     ps.unbiased = scene.contact.unbiased;
+    ps.tangentRegularization = scene.contact.tangent_regularization;
     ps.damping = scene.contact.damping;
     std::vector<double> pE(scene.particles.size());
     for (size_t k = 0; k < pE.size(); ++k) pE[k] = materials_[particleMaterial_[k]]->youngsModulus();
@@ -252,7 +253,7 @@ PetscErrorCode Model<dim>::evaluate(Vec U, double *R, Mat K)
   PetscCall(rigid_.evaluate(x_.data(), time_, R, K, contact_));
   if (particles_.active()) {
     particles_.setStepTime(time_ - timeN_);
-    PetscCall(particles_.evaluate(x_.data(), particles_.friction() ? xn_.data() : nullptr, R, K, pcontact_));
+    PetscCall(particles_.evaluate(x_.data(), particles_.usesCommitted() ? xn_.data() : nullptr, R, K, pcontact_));
   }
   PetscCall(PetscLogEventEnd(evContact, 0, 0, 0, 0));
   PetscCall(PetscTime(&t2));

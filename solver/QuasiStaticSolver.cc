@@ -80,10 +80,17 @@ PetscErrorCode QuasiStaticSolver<dim>::Converged(SNES snes, PetscInt it, PetscRe
   if (it == 0) self->fnorm0_ = fnorm;
   if (PetscIsInfOrNanReal(fnorm)) {
     *reason = SNES_DIVERGED_FNORM_NAN;
-  } else if (fnorm <= atol || fnorm <= rtol * self->fnorm0_) {
-    // At it == 0 there is no previous iterate: accept only an already-balanced prediction.
-    if (it == 0 || sig == self->lastSignature_)
-      *reason = fnorm <= atol ? SNES_CONVERGED_FNORM_ABS : SNES_CONVERGED_FNORM_RELATIVE;
+  } else if (fnorm <= atol) {
+    // Balanced to the absolute tolerance: converged whatever the active set did in the last
+    // iteration. Asking for an unchanged set here too made Newton reject balanced iterates whose
+    // last correction had moved a contact point in or out, and the next correction, undoing it,
+    // could not get back below atol: steps failed with |R| at 1.03-1.07 atol whatever atol was
+    // (measured on the case-1 mixture with atol 1e-6 and 1e-5).
+    *reason = SNES_CONVERGED_FNORM_ABS;
+  } else if (fnorm <= rtol * self->fnorm0_) {
+    // A relative decrease can be reached while contacts are still entering or leaving: accept it
+    // only with the active set unchanged since the previous iterate (at it == 0 there is none).
+    if (it == 0 || sig == self->lastSignature_) *reason = SNES_CONVERGED_FNORM_RELATIVE;
   }
   self->lastSignature_ = sig;
   PetscFunctionReturn(0);

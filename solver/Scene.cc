@@ -215,6 +215,11 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
                               "action = reaction) or unbiased (each loads its slave, patch-test exact)",
                               nullptr, weightings, 2, weightings[weighting], &weighting, nullptr));
   contact.unbiased = weighting == 1;
+  PetscCall(PetscOptionsReal("-tangent_regularization",
+                             "Spring on the tangential slip of each particle-particle contact point "
+                             "over a load step, relative to k/t (holds frictionless rotations)",
+                             nullptr, contact.tangent_regularization, &contact.tangent_regularization,
+                             nullptr));
   PetscCall(PetscOptionsReal("-friction", "Coulomb friction coefficient between particles (all pairs)",
                              nullptr, muAll, &muAll, nullptr));
   PetscCall(PetscOptionsReal("-friction_penalty",
@@ -226,6 +231,10 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
                              "rate over the load step (MPa s/mm; 0: off)",
                              nullptr, contact.damping, &contact.damping, nullptr));
   PetscOptionsEnd();
+  PetscCheck(contact.tangent_regularization >= 0.0 && std::isfinite(contact.tangent_regularization),
+             comm, PETSC_ERR_USER_INPUT,
+             "-contact_tangent_regularization = %s must be non-negative and finite",
+             Num(contact.tangent_regularization).c_str());
   PetscCheck(contact.friction_penalty > 0.0 && std::isfinite(contact.friction_penalty), comm,
              PETSC_ERR_USER_INPUT, "-contact_friction_penalty = %s must be positive and finite",
              Num(contact.friction_penalty).c_str());

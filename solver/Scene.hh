@@ -51,6 +51,8 @@ struct ContactSettings {
   // Particle–particle weighting of the two half-passes (contact/ParticleContact.hh): false
   // "balanced" (each pass loads both surfaces with half weight), true "unbiased".
   bool unbiased = false;
+  // Tangential regularisation of particle-particle contact relative to k/t (ParticleContact).
+  double tangent_regularization = 1e-6;
   // Coulomb friction between particles per pair of materials (indices into Scene::materials),
   // nmat x nmat, symmetric; all zero: no friction terms are assembled.
   std::vector<double> particleFriction;

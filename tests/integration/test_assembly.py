@@ -43,14 +43,16 @@ def test_penetration_ratio_stays_below_a_tenth(run):
 
 def test_global_equilibrium_every_step(run):
     """The rigid-body forces sum to zero at every accepted step (no body forces; the balanced
-    weighting makes particle-particle action equal reaction). Bound 1e-5 of the punch force: the
-    Newton tolerance (1e-9 of the step's initial residual, at least 1e-11 E L) on each of ~1e4
-    residual entries, summed, plus the regularizing springs (relative 1e-8); measured 4e-7."""
+    weighting makes particle-particle action equal reaction). Bound 1e-5 of the punch force plus
+    1e-4 N/mm: the Newton tolerance (1e-9 of the step's initial residual, or 1e-11 E L = 1e-6 N/mm
+    absolute) on each of ~1e4 residual entries sums to at most sqrt(1e4) times it, plus the
+    regularizing springs (relative 1e-8); measured 4e-7 of the punch force, 1.2e-6 N/mm before
+    the punch touches."""
     h, _ = run
     for i in range(len(h["step"])):
         fx = sum(h[f"{w}_fx"][i] for w in WALLS)
         fy = sum(h[f"{w}_fy"][i] for w in WALLS)
-        assert math.hypot(fx, fy) <= 1e-5 * abs(h["punch_fy"][i]) + 1e-6, h["step"][i]
+        assert math.hypot(fx, fy) <= 1e-5 * abs(h["punch_fy"][i]) + 1e-4, h["step"][i]
 
 
 def test_density_follows_plastic_incompressibility(run):

@@ -235,9 +235,11 @@ def test_sub_solver_options_are_accepted(tmp_path, materials):
     (["-output_dir", ""], "-output_dir must not be empty"),
     (["-contact_damping", "-1"], "-contact_damping = -1 must be non-negative and finite"),
     (["-contact_damping", "inf"], "-contact_damping = inf must be non-negative and finite"),
+    (["-contact_tangent_regularization", "-1e-3"],
+     "-contact_tangent_regularization = -0.001 must be non-negative and finite"),
 ], ids=["not_a_number", "not_an_integer", "not_a_boolean", "array_item", "nan_in_array", "infinite_time",
         "negative_time", "no_steps", "quadrature", "grading", "order", "elist", "empty_output_dir",
-        "negative_damping", "infinite_damping"])
+        "negative_damping", "infinite_damping", "negative_tangent_regularization"])
 def test_bad_values(outdir, materials, args, message):
     """A value that does not parse or is out of range is refused with the option named, never run
     (an infinite -load_t_end used to hang, nan displacements to run to a garbage result)."""

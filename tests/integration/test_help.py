@@ -60,6 +60,8 @@ OPTIONS = [
     ("output_fields_every", "Write fields every N accepted steps (and the last)", "1"),
     ("contact_weighting", "Particle-particle half-passes: balanced (each loads both surfaces, "
      "action = reaction) or unbiased (each loads its slave, patch-test exact)", "balanced"),
+    ("contact_tangent_regularization", "Spring on the tangential slip of each particle-particle "
+     "contact point over a load step, relative to k/t (holds frictionless rotations)", "1e-06"),
     ("contact_self", "Faces of one particle may touch each other (fragments)", "FALSE"),
     ("contact_friction", "Coulomb friction coefficient between particles (all pairs)", "0"),
     ("contact_friction_penalty", "Tangential (stick) penalty of Coulomb friction relative to the normal "
