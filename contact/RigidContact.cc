@@ -1,5 +1,7 @@
 #include "contact/RigidContact.hh"
 
+#include "contact/ContactGeometry.hh"
+
 #include <algorithm>
 #include <cmath>
 
@@ -311,36 +313,7 @@ void RigidContact<dim>::widths(const double *x, double t, std::vector<double> &w
         tau[a] = body.tangential(xa, t);
       }
       if (!onFace) continue;
-      // Coefficients c0 + c1 s + c2 s² of a nodal quantity on [-1, 1].
-      auto coeffs = [&](const double *v, double c[3]) {
-        if (nfn == 2) c[0] = 0.5 * (v[0] + v[1]), c[1] = 0.5 * (v[1] - v[0]), c[2] = 0.0;
-        else c[0] = v[2], c[1] = 0.5 * (v[1] - v[0]), c[2] = 0.5 * (v[0] + v[1]) - v[2];
-      };
-      double cg[3], ct[3];
-      coeffs(g, cg);
-      coeffs(tau, ct);
-      // Break points of [-1, 1]: the gap's roots inside it, sorted.
-      double cuts[4] = {-1.0, 1.0, 1.0, 1.0};
-      int ncut = 1;
-      auto addRoot = [&](double r) {
-        if (r > -1.0 && r < 1.0) cuts[ncut++] = r;
-      };
-      if (std::abs(cg[2]) > 1e-14 * (std::abs(cg[0]) + std::abs(cg[1]))) {
-        const double disc = cg[1] * cg[1] - 4 * cg[2] * cg[0];
-        if (disc > 0) {
-          const double r = std::sqrt(disc);
-          addRoot((-cg[1] - r) / (2 * cg[2]));
-          addRoot((-cg[1] + r) / (2 * cg[2]));
-        }
-      } else if (cg[1] != 0.0) {
-        addRoot(-cg[0] / cg[1]);
-      }
-      if (ncut == 3 && cuts[1] > cuts[2]) std::swap(cuts[1], cuts[2]);
-      cuts[ncut++] = 1.0;
-      auto eval = [](const double c[3], double s) { return c[0] + s * (c[1] + s * c[2]); };
-      for (int k = 0; k + 1 < ncut; ++k)
-        if (eval(cg, 0.5 * (cuts[k] + cuts[k + 1])) < 0.0)
-          width[b] += std::abs(eval(ct, cuts[k + 1]) - eval(ct, cuts[k]));
+      width[b] += NegativeSpan(nfn, g, tau);
     }
   }
 }

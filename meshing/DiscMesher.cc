@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "meshing/GmshSession.hh"
+#include "meshing/TriangleAssembly.hh"
 
 namespace compax {
 
@@ -227,107 +228,10 @@ RawMesh mirrorQuarter(const RawMesh &q) {
   return full;
 }
 
-double signedArea(const std::vector<double> &X, const std::int32_t *n) {
-  const double ax = X[2 * n[1]] - X[2 * n[0]], ay = X[2 * n[1] + 1] - X[2 * n[0] + 1];
-  const double bx = X[2 * n[2]] - X[2 * n[0]], by = X[2 * n[2] + 1] - X[2 * n[0] + 1];
-  return 0.5 * (ax * by - ay * bx);
-}
-
-// Orients the cells, numbers corners before edge nodes and extracts the boundary loop.
 bool assemble(RawMesh raw, const DiscMeshParams &p, TemplateMesh &out, std::string &error) {
-  const int npc = raw.nodesPerCell;
-  for (int c = 0; c < raw.numCells(); ++c) {
-    std::int32_t *n = &raw.cells[npc * c];
-    const double a = signedArea(raw.X, n);
-    if (!(std::abs(a) > 1e-14 * p.radius * p.radius)) {
-      error = "degenerate triangle in the mesh";
-      return false;
-    }
-    if (a < 0) flipCell(n, npc);
-  }
-
-  // Renumber: corners in order of first use, then edge nodes in order of first use.
-  std::vector<std::int32_t> newId(raw.numNodes(), -1);
-  int next = 0;
-  for (int pass = 0; pass < (npc == 6 ? 2 : 1); ++pass) {
-    for (int c = 0; c < raw.numCells(); ++c) {
-      for (int j = pass * 3; j < pass * 3 + 3; ++j) {
-        std::int32_t &id = newId[raw.cells[npc * c + j]];
-        if (id < 0) id = next++;
-      }
-    }
-    if (pass == 0) out.numVertices = next;
-  }
-  for (int c = 0; c < raw.numCells() && npc == 6; ++c) {
-    for (int j = 0; j < 6; ++j) {
-      if ((newId[raw.cells[npc * c + j]] < out.numVertices) != (j < 3)) {
-        error = "a node is used both as a corner and as an edge node";
-        return false;
-      }
-    }
-  }
-  out.dim = 2;
-  out.order = p.order;
-  out.nodesPerCell = npc;
-  out.nodesPerFace = npc == 6 ? 3 : 2;
-  out.X.assign(2 * static_cast<std::size_t>(next), 0.0);
-  for (int i = 0; i < raw.numNodes(); ++i) {
-    if (newId[i] < 0) continue;
-    out.X[2 * newId[i]] = raw.X[2 * i];
-    out.X[2 * newId[i] + 1] = raw.X[2 * i + 1];
-  }
-  out.cells.resize(raw.cells.size());
-  for (std::size_t i = 0; i < raw.cells.size(); ++i) out.cells[i] = newId[raw.cells[i]];
-
-  // Two nodes at the same place would split the body: refuse rather than hand it out.
-  std::vector<std::pair<double, double>> pts(next);
-  for (int i = 0; i < next; ++i) pts[i] = {out.X[2 * i], out.X[2 * i + 1]};
-  std::sort(pts.begin(), pts.end());
-  if (std::adjacent_find(pts.begin(), pts.end()) != pts.end()) {
-    error = "duplicate nodes in the mesh";
-    return false;
-  }
-
-  // Boundary edges are the edges of exactly one cell; taken from that cell they run
-  // counter-clockwise with the body on the left.
-  struct Edge {
-    std::int32_t lo, hi, cell, local;
-  };
-  std::vector<Edge> edges;
-  edges.reserve(3 * out.numCells());
-  for (int c = 0; c < out.numCells(); ++c) {
-    const std::int32_t *n = &out.cells[npc * c];
-    for (int e = 0; e < 3; ++e) {
-      const std::int32_t a = n[e], b = n[(e + 1) % 3];
-      edges.push_back({std::min(a, b), std::max(a, b), c, e});
-    }
-  }
-  std::sort(edges.begin(), edges.end(), [](const Edge &a, const Edge &b) {
-    return std::tie(a.lo, a.hi, a.cell) < std::tie(b.lo, b.hi, b.cell);
-  });
-  std::vector<std::int32_t> faceFrom(out.numVertices, -1);  // start vertex -> face
-  std::vector<std::int32_t> faces;
-  for (std::size_t i = 0; i < edges.size();) {
-    std::size_t j = i;
-    while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi) ++j;
-    if (j - i > 2) {
-      error = "an edge is shared by more than two cells";
-      return false;
-    }
-    if (j - i == 1) {
-      const std::int32_t *n = &out.cells[npc * edges[i].cell];
-      const int e = edges[i].local;
-      if (faceFrom[n[e]] >= 0) {
-        error = "the boundary is not a simple closed curve";
-        return false;
-      }
-      faceFrom[n[e]] = static_cast<std::int32_t>(faces.size() / out.nodesPerFace);
-      faces.push_back(n[e]);
-      faces.push_back(n[(e + 1) % 3]);
-      if (npc == 6) faces.push_back(n[3 + e]);
-    }
-    i = j;
-  }
+  if (!AssembleTriangles(p.order, raw.X, std::move(raw.cells), p.radius, out, error)) return false;
+  std::vector<std::int32_t> faces, faceFrom;
+  if (!BoundaryFaces(out, faces, faceFrom, error)) return false;
 
   // Order the faces as one loop starting at the node of smallest polar angle in
   // [0, 2 pi), i.e. (R, 0): a reproducible, easily described start.

@@ -271,22 +271,10 @@ TEST_P(FrictionTangentFD, MatchesFiniteDifferencesColumnByColumn)
   Eigen::MatrixXd Kd, K0d;
   ASSERT_EQ(ToDense(K_, Kd), 0);
   ASSERT_EQ(ToDense(K0_, K0d), 0);
-  double worst = 0.0, worstFriction = 0.0;
-  int worstCol = -1, frictionCols = 0;
-  for (int j = 0; j < n; ++j) {
-    Eigen::VectorXd e = Eigen::VectorXd::Zero(n);
-    e(j) = 1.0;
-    const Eigen::VectorXd fd = centralDifference(e, delta), col = Kd.col(j);
-    const double rel = (col - fd).norm() / col.norm();
-    if (rel > worst) worst = rel, worstCol = j;
-    // Columns where friction is at least a tenth of K: the error relative to the friction part
-    // itself (FD noise ~1e-7 of the column is then ≤ 1e-6 of it).
-    const double fric = (col - K0d.col(j)).norm();
-    if (fric > 0.1 * col.norm()) {
-      worstFriction = std::max(worstFriction, (col - fd).norm() / fric);
-      frictionCols++;
-    }
-  }
+  // Friction columns: FD noise ~1e-7 of the column is then ≤ 1e-6 of the friction part.
+  const ColumnCheck c = CompareColumns(Kd, K0d, [&](const Eigen::VectorXd &e) { return centralDifference(e, delta); });
+  const double worst = c.worst, worstFriction = c.worstPart;
+  const int worstCol = c.worstCol, frictionCols = c.partCols;
   std::printf("%s P%d %s, %d dofs: %d sticking + %d slipping points, worst column %d: %.3e; in the %d "
               "columns where friction is > 10%%, worst relative to the friction part: %.3e\n",
               GetParam().kinematics, GetParam().order, GetParam().law, n, state_.sticking,

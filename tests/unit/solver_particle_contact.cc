@@ -354,21 +354,10 @@ TEST_P(ParticleTangentFD, MatchesFiniteDifferencesColumnByColumn)
   Eigen::MatrixXd Kd, Kf;
   ASSERT_EQ(ToDense(K_, Kd), 0);
   ASSERT_EQ(ToDense(Kfar_, Kf), 0);
-  double worst = 0.0, worstContact = 0.0;
-  int worstCol = -1, contactCols = 0;
-  for (int j = 0; j < n; ++j) {
-    Eigen::VectorXd e = Eigen::VectorXd::Zero(n);
-    e(j) = 1.0;
-    const Eigen::VectorXd fd = centralDifference(e, delta), col = Kd.col(j);
-    const double rel = (col - fd).norm() / col.norm();
-    if (rel > worst) worst = rel, worstCol = j;
-    // FD noise ~1e-8 of the column is ≤ 1e-7 of a part that is ≥ 10 % of it.
-    const double part = (col - Kf.col(j)).norm();
-    if (part > 0.1 * col.norm()) {
-      worstContact = std::max(worstContact, (col - fd).norm() / part);
-      contactCols++;
-    }
-  }
+  // Contact columns: FD noise ~1e-8 of the column is ≤ 1e-7 of a part that is ≥ 10 % of it.
+  const ColumnCheck c = CompareColumns(Kd, Kf, [&](const Eigen::VectorXd &e) { return centralDifference(e, delta); });
+  const double worst = c.worst, worstContact = c.worstPart;
+  const int worstCol = c.worstCol, contactCols = c.partCols;
   std::printf("%s P%d %s%s, %d dofs: worst column %d: %.3e; in the %d columns where particle contact is "
               "> 10%%, worst relative to the contact part: %.3e\n",
               GetParam().kinematics, GetParam().order, GetParam().law, GetParam().friction ? " friction" : "", n,

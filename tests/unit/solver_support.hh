@@ -9,6 +9,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -85,6 +86,37 @@ struct DiscModel {
   Model<2> model;
   PetscErrorCode ierr = 0;
 };
+
+// Column-by-column comparison of a dense tangent K with central differences, fd(e_j) for the unit
+// vector e_j. K0 is the same tangent without the term under test (friction, particle contact):
+// in the columns where that term is at least a tenth of K, the error is also measured relative to
+// the term alone, so the term cannot hide under the bulk stiffness.
+struct ColumnCheck {
+  double worst = 0.0;      // largest |K e_j − fd| / |K e_j|
+  int worstCol = -1;
+  double worstPart = 0.0;  // largest |K e_j − fd| / |(K − K0) e_j| where the term is ≥ 10 %
+  int partCols = 0;        // columns where it is
+};
+
+inline ColumnCheck CompareColumns(const Eigen::MatrixXd &K, const Eigen::MatrixXd &K0,
+                                  const std::function<Eigen::VectorXd(const Eigen::VectorXd &)> &fd)
+{
+  ColumnCheck r;
+  const int n = (int)K.cols();
+  for (int j = 0; j < n; ++j) {
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(n);
+    e(j) = 1.0;
+    const Eigen::VectorXd d = fd(e), col = K.col(j);
+    const double rel = (col - d).norm() / col.norm();
+    if (rel > r.worst) r.worst = rel, r.worstCol = j;
+    const double part = (col - K0.col(j)).norm();
+    if (part > 0.1 * col.norm()) {
+      r.worstPart = std::max(r.worstPart, (col - d).norm() / part);
+      r.partCols++;
+    }
+  }
+  return r;
+}
 
 inline PetscErrorCode ToDense(Mat A, Eigen::MatrixXd &D)
 {
