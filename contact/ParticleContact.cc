@@ -139,7 +139,9 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
         if (lastIn_[gq] >= 0 && (lastIn_[gq] != 0) != in && ++flips_[gq] >= kChatterFlips) held_[gq] = 1;
         lastIn_[gq] = in;
       }
-      const bool held = !in && best >= 0 && !held_.empty() && held_[gq] && bp.gap < set_.halo;
+      // Held by the chatter guard, or probed (a contact about to form, for the stiffness probe).
+      const bool held = !in && best >= 0 && bp.gap < set_.halo &&
+                        ((probe_ && K) || (!held_.empty() && held_[gq]));
       if (!in && !held) continue;
       if (held) res.frozen++;
       const int pm = surf_->faceParticle[best];

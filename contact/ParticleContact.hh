@@ -92,6 +92,9 @@ class ParticleContact {
   // the residual stuck at 1.5e-3). Held, the point's law is smooth, Newton converges, and the
   // point ends at the boundary with a force of the order of the residual tolerance.
   void beginSolve();
+  // Stiffness probe (cf. RigidContact::setProbe): while on, an evaluate with K treats every point
+  // open by less than the halo as held, so K has the stiffness of the contacts about to form.
+  void setProbe(bool on) { probe_ = on; }
   static constexpr int kChatterFlips = 3;
   // Load time since the committed state, Δt of the damping rate (x − x_n)/Δt; Δt <= 0: no damping.
   void setStepTime(double dt) { stepTime_ = dt; }
@@ -147,6 +150,7 @@ class ParticleContact {
   // Damping: committed and trial penetration per slave point (empty with c = 0), and Δt.
   std::vector<double> penOld_, penNew_;
   double stepTime_ = 0.0;
+  bool probe_ = false;
   std::vector<double> gpPressure_;  // trial pressure per slave point (output)
 };
 

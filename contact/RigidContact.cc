@@ -92,7 +92,25 @@ PetscErrorCode RigidContact<dim>::evaluate(const double *x, double t, double *R,
         Vec xq = Vec::Zero();
         for (int a = 0; a < nfn; ++a) xq += N[a] * Eigen::Map<const Vec>(&x[(size_t)fn[a] * dim]);
         double g;
-        if (!body.gap(xq, t, g) || g >= 0.0) continue;
+        if (!body.gap(xq, t, g)) continue;
+        if (g >= 0.0) {
+          // Stiffness probe (explicit time-step estimates): a point open by less than the halo
+          // may close within the next steps; it contributes the law's slope at first touch, k/t,
+          // to K only (the slope of the law continued to openings is smaller, and an estimate
+          // with it let the next impact of a bouncing disc run at 1.1x its stable step).
+          if (probe_ && K && g < law.t) {
+            double p, dp;
+            law.pressure(0.0, p, dp);
+            const double dS = surf_->dS[(size_t)f * nqp + q];
+            touched = true;
+            for (int a = 0; a < nfn; ++a)
+              for (int c = 0; c < nfn; ++c)
+                for (int i = 0; i < dim; ++i)
+                  for (int j = 0; j < dim; ++j)
+                    Ke[(a * dim + i) * nfn * dim + c * dim + j] += dS * N[a] * N[c] * dp * n(i) * n(j);
+          }
+          continue;
+        }
         const double pen = -g, dS = surf_->dS[(size_t)f * nqp + q];
         double p, dp;
         if (!law.pressure(pen, p, dp)) {

@@ -66,6 +66,9 @@ class RigidContact {
   // frictionPenalty: tangential penalty ε_T of friction relative to the normal stiffness k/t of
   // each particle's law (-contact_friction_penalty). damping: normal damping c (MPa·s/mm, >= 0;
   // 0: no damping storage or terms).
+  // Stiffness probe: while on, evaluate adds to K (not to R or the result) the law's slope at
+  // points open by less than the halo (solver/StableTimeStep.hh: contacts about to form).
+  void setProbe(bool on) { probe_ = on; }
   void setup(const SurfaceMesh *surface, const std::vector<RigidBody<dim>> *bodies,
              std::vector<ContactLaw> laws, double frictionPenalty = kDefaultFrictionPenalty,
              double damping = 0.0);
@@ -159,6 +162,7 @@ class RigidContact {
   }
   // a = c/Δt at time t, or 0 (no damping terms) without damping or rate.
   double dampingRate(double t) const { return damping_ > 0.0 && t > tN_ ? damping_ / (t - tN_) : 0.0; }
+  bool probe_ = false;
 };
 
 }  // namespace compax

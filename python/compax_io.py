@@ -11,6 +11,9 @@ import xml.etree.ElementTree as ET
 import numpy as np
 
 
+TEXT_COLUMNS = ("stage",)
+
+
 class OutputError(Exception):
     """A missing or unreadable output file; the scripts turn it into a one-line error."""
 
@@ -32,15 +35,20 @@ def read_history(path):
     if not rows:
         raise OutputError(f"'{path}' is empty")
     header = [h.strip() for h in rows[0]]
+    if any(len(r) != len(header) for r in rows[1:]):
+        raise OutputError(f"'{path}': rows do not have the {len(header)} columns of the header")
+    # Every column is numeric except `stage` (implicit/explicit), returned as an array of text.
+    text = [i for i, h in enumerate(header) if h in TEXT_COLUMNS]
     try:
-        values = np.array([[float(v) for v in r] for r in rows[1:]], dtype=float)
+        values = np.array([[0.0 if i in text else float(v) for i, v in enumerate(r)] for r in rows[1:]], dtype=float)
     except ValueError as e:
         raise OutputError(f"'{path}': {e}") from None
     if values.size == 0:
         values = values.reshape(0, len(header))
-    if values.shape[1] != len(header):
-        raise OutputError(f"'{path}': rows do not have the {len(header)} columns of the header")
-    return {name: values[:, i] for i, name in enumerate(header)}
+    out = {name: values[:, i] for i, name in enumerate(header)}
+    for i in text:
+        out[header[i]] = np.array([r[i] for r in rows[1:]], dtype=str)
+    return out
 
 
 def rigid_bodies(columns):

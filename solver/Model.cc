@@ -265,6 +265,7 @@ PetscErrorCode Model<dim>::evaluate(Vec U, double *R, Mat K)
     for (int i = 0; i < dim; ++i) {
       const PetscInt row = n * dim + i;
       const double d = u[row] - un[row];
+      if (!regularize_) continue;
       regEnergy_ += 0.5 * regSpring_[n] * d * d;
       if (R) R[row] += regSpring_[n] * d;
       if (K && regSpring_[n] > 0.0) PetscCall(MatSetValue(K, row, row, regSpring_[n], ADD_VALUES));
@@ -311,6 +312,19 @@ PetscErrorCode Model<dim>::jacobian(Vec U, Mat K)
 }
 
 template <int dim>
+PetscErrorCode Model<dim>::probeStiffness(Vec U, Mat K)
+{
+  PetscFunctionBeginUser;
+  rigid_.setProbe(true);
+  particles_.setProbe(true);
+  const PetscErrorCode ierr = evaluate(U, nullptr, K);
+  rigid_.setProbe(false);
+  particles_.setProbe(false);
+  PetscCall(ierr);
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
 PetscErrorCode Model<dim>::stepLimit(Vec U, Vec du, double tau, double &alpha)
 {
   const PetscScalar *d;
@@ -324,14 +338,15 @@ PetscErrorCode Model<dim>::stepLimit(Vec U, Vec du, double tau, double &alpha)
 }
 
 template <int dim>
-PetscErrorCode Model<dim>::commit(Vec U)
+PetscErrorCode Model<dim>::commit(Vec U, bool reevaluate)
 {
   PetscFunctionBeginUser;
   // Re-evaluate at the converged state so the trial history, stresses and contact results are
   // those of U (the last evaluation may have been a line-search trial).
-  PetscCall(evaluate(U, nullptr, nullptr));
+  if (reevaluate) PetscCall(evaluate(U, nullptr, nullptr));
   PetscCheck(admissible(), PETSC_COMM_SELF, PETSC_ERR_PLIB, "committing an inadmissible state");
   dampingN_ += contact_.dampingDissipation + pcontact_.dampingDissipation;
+  particleFrictionN_ += pcontact_.frictionDissipation;
   PetscCall(rigid_.commit(x_.data(), time_));
   for (size_t b = 0; b < bodies_.size(); ++b) {
     const BodyVec du = bodies_[b].displacement(time_) - bodies_[b].displacement(timeN_);
@@ -348,6 +363,16 @@ PetscErrorCode Model<dim>::commit(Vec U)
   timeN_ = time_;
   PetscCall(VecCopy(U, Un_));
   PetscFunctionReturn(0);
+}
+
+template <int dim>
+void Model<dim>::lumpedMass(std::vector<double> &m) const
+{
+  // nodeVolume is the HRZ lumping (row sum for P1, scaled diagonal for P2: positive, and exact
+  // total volume per cell), so ρ·nodeVolume is the lumped mass of a cell of uniform density.
+  m.resize(disc_.numNodes());
+  for (int n = 0; n < disc_.numNodes(); ++n)
+    m[n] = materials_[particleMaterial_[disc_.nodeParticle()[n]]]->density() * disc_.nodeVolume()[n];
 }
 
 template <int dim>

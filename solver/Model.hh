@@ -32,6 +32,10 @@ class Model {
   // springs. R is its gradient, so it is the merit function of an energy line search.
   PetscErrorCode objective(Vec U, double &f);
   PetscErrorCode jacobian(Vec U, Mat K);
+  // The tangent with the stiffness of contacts about to form (points open by less than the halo):
+  // what an explicit step must be stable for. Leaves the evaluation results of a probe: evaluate
+  // the residual again before using them.
+  PetscErrorCode probeStiffness(Vec U, Mat K);
   PetscErrorCode createMatrix(Mat *K) const;
   PetscErrorCode createVector(Vec *U) const;
 
@@ -43,7 +47,14 @@ class Model {
   }
   double trialTime() const { return time_; }
   // Accept the trial state (after a converged step at the trial time): history, U_n, work.
-  PetscErrorCode commit(Vec U);
+  // reevaluate = false when the last evaluation was the residual at U itself (explicit steps: it
+  // saves one evaluation per step).
+  PetscErrorCode commit(Vec U, bool reevaluate = true);
+  // The node springs that remove the rigid-body modes of a static solve (off in explicit stages:
+  // mass does that there, and the springs would be an external drag on the particles).
+  void setRegularization(bool on) { regularize_ = on; }
+  // Lumped (HRZ, positive) nodal mass per unit thickness: ρ times the node's lumped volume (t/mm).
+  void lumpedMass(std::vector<double> &m) const;
   Vec committed() const { return Un_; }
   double committedTime() const { return timeN_; }
 
@@ -74,6 +85,9 @@ class Model {
   // Energy dissipated by normal contact damping (rigid and particle contact) since the start:
   // Σ over accepted steps of Σ∫ p_d (x − x_n) dS (N·mm/mm; 0 without -contact_damping).
   double dampingDissipation() const { return dampingN_; }
+  // Everything contact has dissipated since the start: friction against rigid bodies and between
+  // particles, and normal damping (N·mm/mm).
+  double contactDissipation() const { return frictionDissipation() + particleFrictionN_ + dampingN_; }
   const RigidContact<dim> &contact() const { return rigid_; }
   const ParticleContact<dim> &particleContact() const { return particles_; }
   const std::vector<RigidBody<dim>> &bodies() const { return bodies_; }
@@ -113,7 +127,8 @@ class Model {
   Vec Un_ = nullptr;
   double time_ = 0.0, timeN_ = 0.0;
   std::vector<BodyVec> forceN_;
-  double workN_ = 0.0, strainN_ = 0.0, contactEnergyN_ = 0.0, dampingN_ = 0.0;
+  double workN_ = 0.0, strainN_ = 0.0, contactEnergyN_ = 0.0, dampingN_ = 0.0, particleFrictionN_ = 0.0;
+  bool regularize_ = true;
 };
 
 }  // namespace compax

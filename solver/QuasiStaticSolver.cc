@@ -151,6 +151,7 @@ PetscErrorCode QuasiStaticSolver<dim>::trySolve(double t, double dt, double dtPr
   PetscFunctionBeginUser;
   ok = false;
   shrink = 0.0;
+  singular_ = false;
   // Contacts that may form in this step must have room in the tangent's sparsity.
   bool changed;
   PetscCall(model_->updateContactPattern(model_->committed(), changed));
@@ -222,7 +223,8 @@ PetscErrorCode QuasiStaticSolver<dim>::trySolve(double t, double dt, double dtPr
     s << SNESConvergedReasons[reason] << ": |R| " << fnorm << " N/mm after " << its
       << " iterations (tolerance " << std::max(atol, rtol * fnorm0_) << "), last Newton correction "
       << dnorm << " mm";
-    if (mnorm > 0.0 && dnorm > 100.0 * mnorm)
+    singular_ = mnorm > 0.0 && dnorm > 100.0 * mnorm;
+    if (singular_)
       s << ", " << dnorm / mnorm << " times the step's motion: the tangent is nearly singular and "
         << "the quasi-static path is lost (an instability or particle rearrangement)";
     why = s.str();
@@ -231,34 +233,64 @@ PetscErrorCode QuasiStaticSolver<dim>::trySolve(double t, double dt, double dtPr
 }
 
 template <int dim>
-PetscErrorCode QuasiStaticSolver<dim>::equilibrate()
+PetscErrorCode QuasiStaticSolver<dim>::solveAtCommittedTime(int itFactor, bool &ok, double &norm,
+                                                            SNESConvergedReason &reason)
 {
   Vec R;
-  PetscReal norm, atol, rtol, stol;
-  PetscInt maxit, maxf;
+  PetscReal atol, rtol, stol, fn;
+  PetscInt maxit, maxf, its;
+  PetscFunctionBeginUser;
+  model_->setTrialTime(model_->committedTime());
+  PetscCall(VecCopy(model_->committed(), U_));
+  PetscCall(SNESGetFunction(snes_, &R, nullptr, nullptr));
+  PetscCall(model_->residual(U_, R));
+  PetscCall(VecNorm(R, NORM_2, &fn));
+  norm = fn;
+  ok = true;
+  reason = SNES_CONVERGED_FNORM_ABS;
+  PetscCall(SNESGetTolerances(snes_, &atol, &rtol, &stol, &maxit, &maxf));
+  if (norm <= atol) PetscFunctionReturn(0);
+  PetscCall(SNESSetTolerances(snes_, atol, rtol, stol, itFactor * maxit, maxf));
+  PetscCall(SNESSolve(snes_, nullptr, U_));
+  PetscCall(SNESSetTolerances(snes_, atol, rtol, stol, maxit, maxf));
+  PetscCall(SNESGetConvergedReason(snes_, &reason));
+  PetscCall(SNESGetIterationNumber(snes_, &its));
+  stats_.lastNewtonIts = (int)its;
+  stats_.newtonIts += (int)its;
+  ok = reason > 0;
+  if (ok) {
+    PetscCall(model_->commit(U_));
+    committedRatio_ = model_->maxPenetrationRatio();
+  }
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::equilibrate()
+{
+  bool ok;
+  double norm;
   SNESConvergedReason reason;
   PetscFunctionBeginUser;
   // A scene may start out of balance (a particle placed inside a halo, pressed by it). That is
   // not a load increment: shortening the step cannot make it easier, so it is resolved once, at the
   // start time, with a larger iteration budget, before the load steps begin.
-  model_->setTrialTime(model_->committedTime());
-  PetscCall(VecCopy(model_->committed(), U_));
-  PetscCall(SNESGetFunction(snes_, &R, nullptr, nullptr));
-  PetscCall(model_->residual(U_, R));
-  PetscCall(VecNorm(R, NORM_2, &norm));
-  PetscCall(SNESGetTolerances(snes_, &atol, &rtol, &stol, &maxit, &maxf));
-  if (norm <= atol) PetscFunctionReturn(0);
-  PetscCall(SNESSetTolerances(snes_, atol, rtol, stol, 10 * maxit, maxf));
-  PetscCall(SNESSolve(snes_, nullptr, U_));
-  PetscCall(SNESSetTolerances(snes_, atol, rtol, stol, maxit, maxf));
-  PetscCall(SNESGetConvergedReason(snes_, &reason));
-  PetscCheck(reason > 0, PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED,
+  PetscCall(solveAtCommittedTime(10, ok, norm, reason));
+  PetscCheck(ok, PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED,
              "the initial state is out of balance (residual %g N/mm, e.g. a particle starting inside a "
              "halo) and Newton could not equilibrate it (%s)",
-             (double)norm, SNESConvergedReasons[reason]);
-  PetscCall(model_->commit(U_));
-  committedRatio_ = model_->maxPenetrationRatio();
-  PetscCall(PetscInfo(snes_, "initial state equilibrated from residual %g\n", (double)norm));
+             norm, SNESConvergedReasons[reason]);
+  PetscCall(PetscInfo(snes_, "initial state equilibrated from residual %g\n", norm));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::resume(bool &ok)
+{
+  double norm;
+  SNESConvergedReason reason;
+  PetscFunctionBeginUser;
+  PetscCall(solveAtCommittedTime(2, ok, norm, reason));
   PetscFunctionReturn(0);
 }
 
@@ -270,8 +302,10 @@ PetscErrorCode QuasiStaticSolver<dim>::run(const AcceptedFn &accepted)
   double t = model_->committedTime(), dt = load_.dt, dtPrev = 0.0;
   PetscCall(VecZeroEntries(dUprev_));
   PetscCall(equilibrate());
+  int fails = 0;          // consecutive failed attempts of the current step
+  double dtGood = dt;     // the step before the failures began (restart size after an explicit stage)
   while (t < tEnd * (1.0 - 1e-12)) {
-    PetscCheck(stats_.steps < load_.max_steps, PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED,
+    PetscCheck(stats_.steps - stats_.explicitSteps < load_.max_steps, PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED,
                "stopped after -load_max_steps = %d accepted steps at t = %g", load_.max_steps, t);
     dt = std::min(dt, tEnd - t);
     bool ok;
@@ -285,7 +319,26 @@ PetscErrorCode QuasiStaticSolver<dim>::run(const AcceptedFn &accepted)
     }
     if (!ok) {
       stats_.cutbacks++;
+      if (fails++ == 0) dtGood = dt;
       const double next = dt * load_.cutback;
+      // A nearly singular tangent on a second attempt: the path is lost, cutting on cannot help.
+      if (lost_ && (fails > lostCutbacks_ || next < load_.dt_min || (singular_ && fails >= 2))) {
+        std::ostringstream s;
+        s << "load step at t = " << t << " failed " << fails << " times (" << why << ")";
+        std::string stop;
+        PetscCall(lost_(s.str(), dtGood, stop));
+        if (!stop.empty()) {
+          stats_.stopReason = "completed: " + stop;
+          PetscFunctionReturn(0);
+        }
+        t = model_->committedTime();
+        dtPrev = 0.0;
+        PetscCall(VecZeroEntries(dUprev_));
+        committedRatio_ = model_->maxPenetrationRatio();
+        dt = dtGood;
+        fails = 0;
+        continue;
+      }
       if (next < load_.dt_min) {
         std::ostringstream s;
         s << "load step at t = " << t << " failed (" << why << ") and the step " << next
@@ -296,6 +349,7 @@ PetscErrorCode QuasiStaticSolver<dim>::run(const AcceptedFn &accepted)
       dt = next;
       continue;
     }
+    fails = 0;
     PetscCall(VecWAXPY(dUprev_, -1.0, model_->committed(), U_));
     PetscCall(model_->commit(U_));
     committedRatio_ = model_->maxPenetrationRatio();

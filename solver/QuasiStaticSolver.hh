@@ -23,6 +23,15 @@ struct SolverStats {
   double lastDt = 0.0;
   double solveTime = 0.0;  // seconds in linear solves (factorisation + triangular solves)
   std::string stopReason;
+  // Stages (solver/StageController.hh): the current one, and what the explicit stages did.
+  std::string stage = "implicit";
+  int explicitSteps = 0, stageSwitches = 0, explicitRejections = 0;
+  double kineticEnergy = 0.0;        // ½ vᵀMv of the last recorded state (0 in implicit stages)
+  double initialKinetic = 0.0;       // ½ vᵀMv of the initial velocities (explicit runs)
+  double momentum[3] = {0.0, 0.0, 0.0};  // Σ m v of the particles (explicit stages; t·mm/s per mm)
+  double dampingDissipation = 0.0;   // energy removed by explicit-stage damping so far (N·mm/mm)
+  double addedMassPercent = 0.0;     // mass scaling: added mass over the physical mass, in %
+  double explicitTime = 0.0;         // seconds in explicit stages
 };
 
 template <int dim>
@@ -36,7 +45,22 @@ class QuasiStaticSolver {
   // Runs to t_end or until `accepted` asks to stop. Returns an error (after the last accepted step
   // was recorded) if the load step falls below its minimum.
   PetscErrorCode run(const AcceptedFn &accepted);
+  // Where the static path is lost: instead of stopping when a step fails `maxCutbacks` times in a
+  // row (or would fall below -load_dt_min), run() calls this handler (the hybrid controller's
+  // explicit stage), which must leave the model committed at a later, settled state; a non-empty
+  // `stop` ends the run there as a completion. dt: the load step that was tried before the
+  // failures began (the interval the static path was lost on).
+  using LostFn = std::function<PetscErrorCode(const std::string &why, double dt, std::string &stop)>;
+  void setLostPathHandler(LostFn fn, int maxCutbacks)
+  {
+    lost_ = std::move(fn);
+    lostCutbacks_ = maxCutbacks;
+  }
+  // Newton at the committed time from the committed state (a hand-back from an explicit stage):
+  // commits the balanced state when it converges.
+  PetscErrorCode resume(bool &ok);
   const SolverStats &stats() const { return stats_; }
+  SolverStats &stats() { return stats_; }
   SNES snes() const { return snes_; }
   Vec solution() const { return U_; }
 
@@ -48,6 +72,7 @@ class QuasiStaticSolver {
   static PetscErrorCode Converged(SNES, PetscInt, PetscReal, PetscReal, PetscReal,
                                   SNESConvergedReason *, void *);
   PetscErrorCode equilibrate();
+  PetscErrorCode solveAtCommittedTime(int itFactor, bool &ok, double &norm, SNESConvergedReason &reason);
   PetscErrorCode trySolve(double t, double dt, double dtPrev, bool &ok, double &shrink, std::string &why);
 
   Model<dim> *model_ = nullptr;
@@ -59,6 +84,9 @@ class QuasiStaticSolver {
   std::uint64_t lastSignature_ = 0;
   double fnorm0_ = 0.0;
   double committedRatio_ = 0.0;  // max penetration ratio of the last accepted state
+  LostFn lost_;
+  bool singular_ = false;  // the last failed solve's correction dwarfed the step's motion
+  int lostCutbacks_ = 0;
 };
 
 }  // namespace compax

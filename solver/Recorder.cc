@@ -22,6 +22,15 @@ std::string Num(double v)
   std::snprintf(buf, sizeof(buf), "%.10g", v);
   return buf;
 }
+// "newton  4" in implicit stages, "explicit E_kin 1.2e-05" in explicit ones.
+std::string StageText(const SolverStats &st)
+{
+  char b[64];
+  if (st.stage == "explicit") std::snprintf(b, sizeof(b), "explicit E_kin %.3g", st.kineticEnergy);
+  else std::snprintf(b, sizeof(b), "newton %2d", st.lastNewtonIts);
+  return b;
+}
+
 }  // namespace
 
 template <int dim>
@@ -37,7 +46,7 @@ PetscErrorCode Recorder<dim>::setup(const Scene &scene, const Model<dim> *model)
     for (const char *s : {"_ux", "_uy", "_fx", "_fy", "_contact_width"}) columns_.push_back(b.name() + s);
   columns_.push_back("max_penetration_ratio");
   for (const char *s : {"load_dt", "linear_its", "wall_time", "E_strain", "E_contact", "W_ext",
-                        "D_plastic", "yielded_points"})
+                        "D_plastic", "yielded_points", "E_kin", "D_contact", "D_damping", "energy_error", "momentum_x", "momentum_y", "stage"})
     columns_.push_back(s);
   for (const auto &b : model->bodies()) {
     columns_.push_back(b.name() + "_penetration");
@@ -92,6 +101,21 @@ PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
   row.push_back(Num(m.externalWork()));
   row.push_back(Num(m.plasticDissipation()));
   row.push_back(std::to_string(yielded));
+  {
+    // Energy balance: E_kin(0) + W_ext = E_kin + E_strain + E_contact + D_plastic + D_contact +
+    // D_damping, its defect relative to the larger of the two sides (so it is bounded and defined
+    // at the start).
+    const double Ek = st.kineticEnergy, Dp = m.plasticDissipation(), Dc = m.contactDissipation();
+    const double Dd = st.dampingDissipation, W = st.initialKinetic + m.externalWork();
+    const double stored = Ek + m.strainEnergy() + m.contactEnergy() + Dp + Dc + Dd;
+    const double scale = std::max({std::abs(W), stored, 1e-300});
+    row.push_back(Num(Ek));
+    row.push_back(Num(Dc));
+    row.push_back(Num(Dd));
+    row.push_back(Num(std::abs(W - stored) / scale));
+    for (int d = 0; d < 2; ++d) row.push_back(Num(st.stage == "explicit" ? st.momentum[d] : 0.0));
+    row.push_back(st.stage);  // the one text column
+  }
   for (size_t b = 0; b < m.bodies().size(); ++b) {
     row.push_back(Num(cr.bodyPenetration[b]));
     row.push_back(Num(peak[b]));
@@ -121,9 +145,8 @@ PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
   char density[48] = "";
   if (hasDie_) std::snprintf(density, sizeof(density), "  density %.4f", dieValues_.relativeDensity);
   PetscCall(PetscPrintf(PETSC_COMM_WORLD,
-                        "step %4d  t %.5g (%5.1f%%)  dt %.3g  newton %2d  elapsed %.1fs  ETA %.1fs%s\n",
-                        st.steps, t, 100.0 * frac, st.lastDt, st.lastNewtonIts, elapsed, eta,
-                        density));
+                        "step %4d  t %.5g (%5.1f%%)  dt %.3g  %s  elapsed %.1fs  ETA %.1fs%s\n",
+                        st.steps, t, 100.0 * frac, st.lastDt, StageText(st).c_str(), elapsed, eta, density));
   PetscFunctionReturn(0);
 }
 
@@ -220,6 +243,10 @@ PetscErrorCode Recorder<dim>::finish(const SolverStats &st, Vec U,
   j << "  \"dofs\": " << m.disc().numDofs() << ",\n  \"nodes\": " << m.disc().numNodes() << ",\n";
   j << "  \"cells\": " << m.disc().numCells() << ",\n  \"particles\": " << m.disc().numParticles() << ",\n";
   j << "  \"element_order\": " << m.disc().order() << ",\n";
+  j << "  \"explicit_steps\": " << st.explicitSteps << ",\n  \"stage_switches\": " << st.stageSwitches << ",\n";
+  j << "  \"explicit_rejections\": " << st.explicitRejections << ",\n";
+  j << "  \"added_mass_percent\": " << Num(st.addedMassPercent) << ",\n";
+  j << "  \"explicit_time\": " << Num(st.explicitTime) << ",\n";
   j << "  \"final_time\": " << Num(m.committedTime()) << ",\n";
   j << "  \"time_split\": {";
   bool first = true;

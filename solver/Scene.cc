@@ -40,7 +40,7 @@ PetscErrorCode Scene::readParticles(MPI_Comm comm)
   const char *layouts[] = {"list", "rect", "hex"};
   PetscInt layout = 0, nx = 0, ny = 0;
   PetscReal radius = 0.0, gap = 0.0;
-  std::vector<double> centers, radii, origin = {0.0, 0.0};
+  std::vector<double> centers, radii, origin = {0.0, 0.0}, velocity;
   std::vector<std::string> mats, pattern;
   PetscBool hasMats = PETSC_FALSE, hasPattern = PETSC_FALSE, hasCenters = PETSC_FALSE;
   PetscFunctionBeginUser;
@@ -65,6 +65,9 @@ PetscErrorCode Scene::readParticles(MPI_Comm comm)
   PetscCall(OptionsStringList(PetscOptionsObject, "-material",
                               "Material of each particle, or one material for all", nullptr, mats,
                               &hasMats));
+  PetscCall(OptionsRealArray(PetscOptionsObject, "-velocity",
+                             "Initial velocity vx,vy of each particle, or one for all (mm/s; used by "
+                             "explicit runs)", nullptr, velocity, nullptr));
   PetscCall(OptionsStringList(PetscOptionsObject, "-material_pattern",
                               "Materials assigned cyclically in particle order", nullptr, pattern,
                               &hasPattern));
@@ -113,6 +116,17 @@ PetscErrorCode Scene::readParticles(MPI_Comm comm)
       }
   }
   const size_t n = particles.size();
+  PetscCheck(velocity.empty() || velocity.size() == (size_t)dim || velocity.size() == dim * n, comm,
+             PETSC_ERR_USER_INPUT,
+             "-particles_velocity has %d numbers for %d particles (give %d, or %d per particle)",
+             (int)velocity.size(), (int)n, dim, dim);
+  for (size_t i = 0; i < n && !velocity.empty(); ++i)
+    for (int d = 0; d < dim; ++d) {
+      const double v = velocity.size() == (size_t)dim ? velocity[d] : velocity[dim * i + d];
+      PetscCheck(std::isfinite(v), comm, PETSC_ERR_USER_INPUT, "-particles_velocity: %s is not finite",
+                 Num(v).c_str());
+      particles[i].velocity[d] = v;
+    }
   PetscCheck(!(hasMats && hasPattern), comm, PETSC_ERR_USER_INPUT,
              "give either -particles_material or -particles_material_pattern, not both");
   if (hasPattern) {
@@ -303,7 +317,7 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
   PetscCall(PetscStrncpy(dir, defDir.c_str(), sizeof(dir)));
   PetscCall(PetscOptionsString("-output_dir", "Directory for results", nullptr, defDir.c_str(), dir,
                                sizeof(dir), nullptr));
-  PetscCall(PetscOptionsInt("-output_fields_every", "Write fields every N accepted steps (and the last)",
+  PetscCall(PetscOptionsInt("-output_fields_every", "Write fields every N recorded steps (history rows) and at the last",
                             nullptr, output.fields_every, &output.fields_every, nullptr));
   PetscOptionsEnd();
   load.kinematics = kin == 0 ? Kinematics::Small : Kinematics::Finite;

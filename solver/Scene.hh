@@ -19,6 +19,7 @@ struct TemplateMesh;
 struct ParticleDesc {
   std::array<double, 3> center{0.0, 0.0, 0.0};
   double radius = 0.0;
+  std::array<double, 3> velocity{0.0, 0.0, 0.0};  // initial velocity (mm/s; explicit stages)
   std::string material;
   // Hook for non-disc particle shapes: when set, the particle is this prebuilt mesh (in particle
   // coordinates, translated by center; its order must equal mesh.order) instead of a gmsh disc of

@@ -10,7 +10,7 @@
 #include "solver/DieMeasures.hh"
 #include "solver/Model.hh"
 #include "solver/Options.hh"
-#include "solver/QuasiStaticSolver.hh"
+#include "solver/StageController.hh"
 #include "solver/Recorder.hh"
 #include "solver/Scene.hh"
 
@@ -66,11 +66,26 @@ PetscErrorCode CheckDie(MPI_Comm comm, const Scene &scene)
   PetscFunctionReturn(0);
 }
 
+// Per-dof initial velocity from each particle's -particles_velocity (explicit stages start there).
+template <int dim>
+PetscErrorCode InitialVelocity(const Model<dim> &model, const Scene &scene, Vec &V)
+{
+  PetscScalar *v;
+  PetscFunctionBeginUser;
+  PetscCall(model.createVector(&V));
+  PetscCall(VecGetArray(V, &v));
+  const std::vector<int> &np = model.disc().nodeParticle();
+  for (size_t n = 0; n < np.size(); ++n)
+    for (int i = 0; i < dim; ++i) v[n * dim + i] = scene.particles[np[n]].velocity[i];
+  PetscCall(VecRestoreArray(V, &v));
+  PetscFunctionReturn(0);
+}
+
 template <int dim>
 PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
 {
   Model<dim> model;
-  QuasiStaticSolver<dim> solver;
+  StageController<dim> solver;
   Recorder<dim> recorder;
   PetscBool help = PETSC_FALSE;
   PetscFunctionBeginUser;
@@ -91,7 +106,12 @@ PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
   ld.dt = std::min(ld.dt, ld.dt_max);
   for (int c = 0; c < model.disc().numCells(); ++c) E = std::max(E, model.cellMaterial(c).youngsModulus());
   for (const auto &p : scene.particles) L = std::max(L, 2 * p.radius);
-  PetscCall(solver.setup(&model, ld, E * L));
+  PetscCall(solver.setFromOptions(comm));
+  Vec V0;
+  PetscCall(InitialVelocity(model, scene, V0));
+  PetscErrorCode verr = solver.setup(&model, ld, E * L, V0);
+  PetscCall(VecDestroy(&V0));
+  PetscCall(verr);
   // Everything has now read its options: whatever is left is misspelt or unknown.
   PetscCall(CheckUnknownOptions(comm, scene.materials));
   PetscCall(PetscOptionsHasName(nullptr, nullptr, "-help", &help));
@@ -130,8 +150,8 @@ PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
   split["other"] = other;
   PetscCall(recorder.finish(st, model.committed(), split, wall));
   PetscCall(ierr);
-  PetscCall(PetscPrintf(comm, "compax: done in %.2f s: %d steps, %d Newton iterations\n", wall,
-                        st.steps, st.newtonIts));
+  PetscCall(PetscPrintf(comm, "compax: done in %.2f s: %d steps (%d explicit, %d stage switches), %d Newton iterations\n",
+                        wall, st.steps, st.explicitSteps, st.stageSwitches, st.newtonIts));
   PetscCall(ReportUnusedOptions(comm));
   PetscFunctionReturn(0);
 }

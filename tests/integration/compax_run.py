@@ -25,7 +25,8 @@ def run(scene_file, outdir, *options, check=True, timeout=1800):
 def history(outdir):
     with open(pathlib.Path(outdir) / "history.csv") as f:
         rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0].keys()}
+    # Every column is numeric except `stage` (implicit/explicit), kept as text.
+    return {k: [r[k] if k == "stage" else float(r[k]) for r in rows] for k in rows[0].keys()}
 
 
 def summary(outdir):

@@ -237,9 +237,18 @@ def test_sub_solver_options_are_accepted(tmp_path, materials):
     (["-contact_damping", "inf"], "-contact_damping = inf must be non-negative and finite"),
     (["-contact_tangent_regularization", "-1e-3"],
      "-contact_tangent_regularization = -0.001 must be non-negative and finite"),
+    (["-solver_mode", "dynamic"],
+     "Unknown option dynamic for -solver_mode. Available options: implicit explicit hybrid"),
+    (["-explicit_dt_safety", "3"], "-explicit_dt_safety = 3 must be in (0, 2]"),
+    (["-explicit_dt", "-1e-9"], "-explicit_dt = -1e-09 must be non-negative"),
+    (["-explicit_damping_local", "1.5"], "-explicit_damping_local = 1.5 must be below 1"),
+    (["-hybrid_advance_steps", "0"], "-hybrid_advance_steps = 0 must be at least 1"),
+    (["-particles_velocity", "1,2,3"],
+     "-particles_velocity has 3 numbers for 1 particles (give 2, or 2 per particle)"),
 ], ids=["not_a_number", "not_an_integer", "not_a_boolean", "array_item", "nan_in_array", "infinite_time",
         "negative_time", "no_steps", "quadrature", "grading", "order", "elist", "empty_output_dir",
-        "negative_damping", "infinite_damping", "negative_tangent_regularization"])
+        "negative_damping", "infinite_damping", "negative_tangent_regularization", "solver_mode",
+        "explicit_safety", "explicit_dt", "local_damping", "advance_steps", "velocity_count"])
 def test_bad_values(outdir, materials, args, message):
     """A value that does not parse or is out of range is refused with the option named, never run
     (an infinite -load_t_end used to hang, nan displacements to run to a garbage result)."""

@@ -56,8 +56,32 @@ OPTIONS = [
     ("solver_regularization", "Spring to the last accepted state, relative to E/L^2 per unit volume: "
      "removes the rigid modes of floating particles", "1e-8"),
     ("rigid_bodies", "Names of the rigid bodies", "none"),
+    ("particles_velocity", "Initial velocity vx,vy of each particle, or one for all (mm/s; used by "
+     "explicit runs)", "none"),
+    ("solver_mode", "implicit (quasi-static Newton only), explicit (central differences only) or hybrid "
+     "(Newton, explicit where the static path is lost)", "hybrid"),
+    ("hybrid_max_cutbacks", "Failed attempts of one load step before the hybrid controller switches to "
+     "the explicit stage", "3"),
+    ("hybrid_kinetic_tol", "Hand back to Newton when E_kin is below this fraction of the stored energy",
+     "0.0001"),
+    ("hybrid_residual_tol", "... and the static residual below this fraction of the rigid-body forces",
+     "0.01"),
+    ("hybrid_advance_steps", "Explicit steps over which a hybrid stage advances the load across the failed "
+     "step (sets its mass scaling)", "500"),
+    ("hybrid_min_explicit_steps", "Settling steps at fixed load before a hand-back to Newton is tried", "50"),
+    ("hybrid_retry_every", "Try Newton every N settling steps even when the motion has not decayed", "2000"),
+    ("hybrid_max_explicit_steps", "Settling steps of one stage before the run stops", "200000"),
+    ("explicit_dt_safety", "Time step as a fraction of the stable 2/omega_max", "0.8"),
+    ("explicit_dt", "Fixed explicit time increment (s; 0: the stable estimate)", "0"),
+    ("explicit_mass_scaling_dt", "Scale all masses so the stable increment is at least this (s; 0: off)",
+     "0"),
+    ("explicit_damping_mass", "Mass-proportional damping alpha: force -alpha M v (1/s)", "0"),
+    ("explicit_damping_local", "Local non-viscous damping beta in [0,1): force -beta |f| sign(v) per dof "
+     "(default 0 with -solver_mode explicit, 0.3 in hybrid explicit stages)", "-1"),
+    ("explicit_dt_every", "Re-estimate the stable increment at least every N steps", "10"),
+    ("explicit_output_every", "Record every N explicit steps (and each stage's last)", "100"),
     ("output_dir", "Directory for results", "out/hertz_disc"),
-    ("output_fields_every", "Write fields every N accepted steps (and the last)", "1"),
+    ("output_fields_every", "Write fields every N recorded steps (history rows) and at the last", "1"),
     ("contact_weighting", "Particle-particle half-passes: balanced (each loads both surfaces, "
      "action = reaction) or unbiased (each loads its slave, patch-test exact)", "balanced"),
     ("contact_tangent_regularization", "Spring on the tangential slip of each particle-particle "

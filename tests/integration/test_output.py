@@ -35,7 +35,8 @@ def expected_columns(bodies):
     cols = ["step", "time", "newton_its"]
     cols += [f"{b}_{s}" for b in bodies for s in ("ux", "uy", "fx", "fy", "contact_width")]
     cols += ["max_penetration_ratio", "load_dt", "linear_its", "wall_time", "E_strain", "E_contact",
-             "W_ext", "D_plastic", "yielded_points"]
+             "W_ext", "D_plastic", "yielded_points", "E_kin", "D_contact", "D_damping", "energy_error",
+             "momentum_x", "momentum_y", "stage"]
     cols += [f"{b}_{s}" for b in bodies for s in ("penetration", "peak_pressure")]
     return cols
 
@@ -53,8 +54,10 @@ def run(tmp_path_factory):
 def history(run):
     with open(run / "history.csv", newline="") as f:
         rows = list(csv.reader(f))
-    header, values = rows[0], np.array(rows[1:], dtype=float)
-    return header, {name: values[:, i] for i, name in enumerate(header)}
+    header = rows[0]
+    # `stage` is the one text column (implicit/explicit); every other column is a number.
+    cols = {name: [r[i] for r in rows[1:]] for i, name in enumerate(header)}
+    return header, {name: np.array(v, dtype=str if name == "stage" else float) for name, v in cols.items()}
 
 
 @pytest.fixture(scope="module")
@@ -162,8 +165,14 @@ def test_history_bookkeeping(history):
     _, h = history
     np.testing.assert_array_equal(h["step"], np.arange(1, len(h["step"]) + 1))
     np.testing.assert_allclose(np.diff(np.concatenate([[0.0], h["time"]])), h["load_dt"], rtol=1e-6)
-    for name in ("E_strain", "E_contact", "W_ext", "D_plastic"):
+    for name in ("E_strain", "E_contact", "W_ext", "D_plastic", "E_kin", "D_contact", "D_damping", "energy_error"):
         assert np.isfinite(h[name]).all()
+    # A quasi-static elastic run: no kinetic energy, nothing dissipated, implicit throughout.
+    assert (h["E_kin"] == 0).all() and (h["D_contact"] == 0).all() and (h["D_damping"] == 0).all()
+    assert (h["stage"] == "implicit").all()
+    # The balance W_ext = E_strain + E_contact holds to the trapezoidal rule's error in the work
+    # (second order in the step, ~1e-3 of W over ~30 steps of a convex force curve).
+    assert h["energy_error"][-1] < 0.01
     assert (h["yielded_points"] == 0).all() and (h["D_plastic"] == 0).all()
     assert h["W_ext"][-1] > 0
     assert h["W_ext"][-1] == pytest.approx(h["E_strain"][-1] + h["E_contact"][-1] + h["D_plastic"][-1],

@@ -1,0 +1,66 @@
+// Which integrator advances the model, and when it switches (the hybrid controller).
+//
+// implicit: quasi-static Newton only (a lost static path stops the run with a diagnosis).
+// explicit: central differences from t = 0 to the end (solver/ExplicitSolver.hh).
+// hybrid (default): quasi-static Newton; when a load step fails -hybrid_max_cutbacks times in a
+// row, or would fall below -load_dt_min, or fails twice with a Newton correction more than 100
+// times the step's motion (a nearly singular tangent), the static path is lost (an instability, a particle
+// rearrangement, a fracture): the model continues explicitly from its last balanced state, at rest.
+// First the rigid bodies move on at their prescribed rate across the step Newton could not take
+// (mass-scaled so this takes -hybrid_advance_steps steps); then they are held while the damped
+// motion settles, until the kinetic energy has decayed below -hybrid_kinetic_tol of the stored
+// energy and the static residual is below -hybrid_residual_tol of the rigid-body forces; then
+// Newton takes over from that state. A hand-back whose Newton solve fails goes on explicitly over
+// twice the interval. Every stage change is logged.
+#pragma once
+
+#include <petscvec.h>
+
+#include "solver/ExplicitSolver.hh"
+#include "solver/QuasiStaticSolver.hh"
+
+namespace compax {
+
+enum class SolverMode { Implicit, Explicit, Hybrid };
+
+struct HybridSettings {
+  int maxCutbacks = 3;        // failed attempts of one step before switching
+  double kineticTol = 1e-4;   // E_kin / (E_strain + E_contact) to hand back
+  double residualTol = 1e-2;  // |R| / Σ|rigid-body force| to hand back
+  int advanceSteps = 500;     // explicit steps to carry the load across the failed step
+  int minSteps = 50;          // settling steps at fixed load before a hand-back is tried
+  int retryEvery = 2000;      // settling steps between Newton attempts when the motion persists
+  int maxSteps = 200000;      // settling steps before giving up
+};
+
+template <int dim>
+class StageController {
+ public:
+  ~StageController();
+  PetscErrorCode setFromOptions(MPI_Comm comm);
+  // V0: initial velocity per dof (explicit mode; null: at rest).
+  PetscErrorCode setup(Model<dim> *model, const LoadSettings &load, double forceScale, Vec V0);
+  using AcceptedFn = typename QuasiStaticSolver<dim>::AcceptedFn;
+  // Records through `accepted` after every implicit step, every -explicit_output_every explicit
+  // steps and at the end of each explicit stage.
+  PetscErrorCode run(const AcceptedFn &accepted);
+  const SolverStats &stats() const { return qs_.stats(); }
+  Vec solution() const { return model_->committed(); }
+  SolverMode mode() const { return mode_; }
+
+ private:
+  PetscErrorCode explicitRun(const AcceptedFn &accepted);
+  PetscErrorCode explicitStage(const std::string &why, double span, const AcceptedFn &accepted, std::string &stop);
+  PetscErrorCode settled(bool &yes);
+
+  Model<dim> *model_ = nullptr;
+  QuasiStaticSolver<dim> qs_;
+  ExplicitSolver<dim> ex_;
+  ExplicitSettings exSet_;
+  HybridSettings hy_;
+  SolverMode mode_ = SolverMode::Hybrid;
+  LoadSettings load_;
+  Vec V0_ = nullptr;
+};
+
+}  // namespace compax
