@@ -363,6 +363,14 @@ PetscErrorCode QuasiStaticSolver<dim>::run(const AcceptedFn &accepted)
       stats_.stopReason = "completed: " + stop;
       PetscFunctionReturn(0);
     }
+    if (model_->committedTime() != t) {
+      // The callback ran an explicit stage (a requested switch): go on from where it left the model.
+      t = model_->committedTime();
+      dtPrev = 0.0;
+      PetscCall(VecZeroEntries(dUprev_));
+      committedRatio_ = model_->maxPenetrationRatio();
+      continue;
+    }
     // Grow fast after trivial steps, moderately after easy ones; shrink after hard ones, so the
     // iteration count stays near the easy target instead of drifting up to failures.
     const int its = stats_.lastNewtonIts;

@@ -98,8 +98,9 @@ PetscErrorCode StageController<dim>::explicitStage(const std::string &why, doubl
   MPI_Comm comm = PetscObjectComm((PetscObject)model_->committed());
   PetscFunctionBeginUser;
   st.stageSwitches++;
-  PetscCall(PetscPrintf(comm, "compax: t = %.6g: %s: the static path is lost, switching to the explicit stage\n",
-                        model_->committedTime(), why.c_str()));
+  const bool requested = why.rfind("requested", 0) == 0;
+  PetscCall(PetscPrintf(comm, "compax: t = %.6g: %s%s, switching to the explicit stage\n",
+                        model_->committedTime(), why.c_str(), requested ? "" : ": the static path is lost"));
   const double tEnd = load_.t_end;
   int total = 0;
   auto record = [&](bool force) -> PetscErrorCode {
@@ -193,13 +194,26 @@ PetscErrorCode StageController<dim>::run(const AcceptedFn &accepted)
     PetscCall(explicitRun(accepted));
     PetscFunctionReturn(0);
   }
-  if (mode_ == SolverMode::Hybrid)
-    qs_.setLostPathHandler(
-      [this, &accepted](const std::string &why, double dt, std::string &stop) {
-        return explicitStage(why, dt, accepted, stop);
-      },
-      hy_.maxCutbacks);
-  PetscCall(qs_.run(accepted));
+  if (mode_ == SolverMode::Implicit) {
+    PetscCall(qs_.run(accepted));
+    PetscFunctionReturn(0);
+  }
+  qs_.setLostPathHandler(
+    [this, &accepted](const std::string &why, double dt, std::string &stop) {
+      return explicitStage(why, dt, accepted, stop);
+    },
+    hy_.maxCutbacks);
+  // After each implicit step: a requested switch runs its explicit stage over the next step.
+  auto acceptedThenSwitch = [this, &accepted](const SolverStats &st, std::string &stop) -> PetscErrorCode {
+    PetscFunctionBeginUser;
+    PetscCall(accepted(st, stop));
+    if (!stop.empty() || pending_.empty() || st.stage != "implicit") PetscFunctionReturn(0);
+    const std::string why = "requested: " + pending_;
+    pending_.clear();
+    PetscCall(explicitStage(why, st.lastDt, accepted, stop));
+    PetscFunctionReturn(0);
+  };
+  PetscCall(qs_.run(acceptedThenSwitch));
   PetscFunctionReturn(0);
 }
 

@@ -44,6 +44,13 @@ class StageController {
   // Records through `accepted` after every implicit step, every -explicit_output_every explicit
   // steps and at the end of each explicit stage.
   PetscErrorCode run(const AcceptedFn &accepted);
+  // Hook for events that release energy (fracture, issue 6): after the current implicit step is
+  // accepted, the run switches to an explicit stage over the next load step as if Newton had lost
+  // the path there (`why` is logged). Ignored outside hybrid mode and during explicit stages.
+  void requestExplicitStage(const std::string &why)
+  {
+    if (mode_ == SolverMode::Hybrid) pending_ = why;
+  }
   const SolverStats &stats() const { return qs_.stats(); }
   Vec solution() const { return model_->committed(); }
   SolverMode mode() const { return mode_; }
@@ -61,6 +68,7 @@ class StageController {
   SolverMode mode_ = SolverMode::Hybrid;
   LoadSettings load_;
   Vec V0_ = nullptr;
+  std::string pending_;  // a requested switch (requestExplicitStage), empty: none
 };
 
 }  // namespace compax
