@@ -196,7 +196,7 @@ PetscErrorCode ExplicitSolver<dim>::step(double tEnd)
   if (!hold_) dt = std::min(dt, tEnd - t);
   PetscCheck(dt > 0.0, PETSC_COMM_SELF, PETSC_ERR_PLIB, "explicit step of zero length at t = %g", t);
   PetscCall(VecCopy(V_, Usave_));  // V_{n-1/2}
-  const double alpha = set_.dampingMass;
+  const double alpha = set_.dampingMass + (hold_ ? holdDamping_ * 2.0 * set_.safety / dtStable_ : 0.0);
   double h = 0.0;
   PetscScalar *u, *v;
   const PetscScalar *a, *vo, *un;

@@ -55,7 +55,13 @@ class ExplicitSolver {
   PetscErrorCode begin(Vec V0, double massScalingDt = 0.0);
   // Hold the rigid bodies where they are (the load time stops; the dynamic clock goes on): the
   // settling phase of a hybrid stage, a dynamic relaxation at fixed load.
-  void holdLoad(bool on) { hold_ = on; }
+  // extraDamping: mass-proportional damping added while held, as a fraction of ω_max (a
+  // dimensionless rate: 0.01 damps a mode of ω_max/100 critically).
+  void holdLoad(bool on, double extraDamping = 0.0)
+  {
+    hold_ = on;
+    holdDamping_ = on ? extraDamping : 0.0;
+  }
   // One accepted step, committed; tEnd caps the increment. Fails with a diagnosis when the state
   // diverges (energy out of bounds, NaN) or a barrier cannot be respected.
   PetscErrorCode step(double tEnd);
@@ -92,6 +98,7 @@ class ExplicitSolver {
   double lastRatio_ = 0.0;
   int sinceEstimate_ = 0, sinceShrink_ = 0;
   bool hold_ = false;
+  double holdDamping_ = 0.0;
   std::uint64_t lastSignature_ = 0;
 };
 

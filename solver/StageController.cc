@@ -38,6 +38,9 @@ PetscErrorCode StageController<dim>::setFromOptions(MPI_Comm comm)
   PetscCall(PetscOptionsInt("-hybrid_min_explicit_steps",
                             "Settling steps at fixed load before a hand-back to Newton is tried", nullptr,
                             hy_.minSteps, &hy_.minSteps, nullptr));
+  PetscCall(PetscOptionsReal("-hybrid_settle_damping",
+                             "Mass-proportional damping of the settling phase, as a fraction of omega_max",
+                             nullptr, hy_.settleDamping, &hy_.settleDamping, nullptr));
   PetscCall(PetscOptionsInt("-hybrid_retry_every",
                             "Try Newton every N settling steps even when the motion has not decayed",
                             nullptr, hy_.retryEvery, &hy_.retryEvery, nullptr));
@@ -52,6 +55,8 @@ PetscErrorCode StageController<dim>::setFromOptions(MPI_Comm comm)
              "-hybrid_kinetic_tol and -hybrid_residual_tol must be positive");
   PetscCheck(hy_.minSteps >= 1 && hy_.maxSteps >= hy_.minSteps, comm, PETSC_ERR_USER_INPUT,
              "need 1 <= -hybrid_min_explicit_steps <= -hybrid_max_explicit_steps");
+  PetscCheck(hy_.settleDamping >= 0.0 && std::isfinite(hy_.settleDamping), comm, PETSC_ERR_USER_INPUT,
+             "-hybrid_settle_damping must be non-negative and finite");
   PetscCheck(hy_.retryEvery >= 1, comm, PETSC_ERR_USER_INPUT, "-hybrid_retry_every = %d must be at least 1",
              hy_.retryEvery);
   PetscCheck(hy_.advanceSteps >= 1, comm, PETSC_ERR_USER_INPUT, "-hybrid_advance_steps = %d must be at least 1",
@@ -125,7 +130,7 @@ PetscErrorCode StageController<dim>::explicitStage(const std::string &why, doubl
       if (!stop.empty()) PetscFunctionReturn(0);
     }
     // Settle at the load reached (dynamic relaxation, damped), then hand back to Newton.
-    ex_.holdLoad(true);
+    ex_.holdLoad(true, hy_.settleDamping);
     for (int n = 1;; ++n) {
       PetscCall(ex_.step(tEnd));
       ++total;

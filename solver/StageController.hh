@@ -29,6 +29,7 @@ struct HybridSettings {
   double residualTol = 1e-2;  // |R| / Σ|rigid-body force| to hand back
   int advanceSteps = 500;     // explicit steps to carry the load across the failed step
   int minSteps = 50;          // settling steps at fixed load before a hand-back is tried
+  double settleDamping = 0.0; // mass damping while settling, relative to omega_max
   int retryEvery = 2000;      // settling steps between Newton attempts when the motion persists
   int maxSteps = 200000;      // settling steps before giving up
 };

@@ -69,6 +69,7 @@ OPTIONS = [
     ("hybrid_advance_steps", "Explicit steps over which a hybrid stage advances the load across the failed "
      "step (sets its mass scaling)", "500"),
     ("hybrid_min_explicit_steps", "Settling steps at fixed load before a hand-back to Newton is tried", "50"),
+    ("hybrid_settle_damping", "Mass-proportional damping of the settling phase, as a fraction of omega_max", "0"),
     ("hybrid_retry_every", "Try Newton every N settling steps even when the motion has not decayed", "2000"),
     ("hybrid_max_explicit_steps", "Settling steps of one stage before the run stops", "200000"),
     ("explicit_dt_safety", "Time step as a fraction of the stable 2/omega_max", "0.8"),
