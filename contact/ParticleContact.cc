@@ -139,11 +139,14 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
         if (lastIn_[gq] >= 0 && (lastIn_[gq] != 0) != in && ++flips_[gq] >= kChatterFlips) held_[gq] = 1;
         lastIn_[gq] = in;
       }
-      // Held by the chatter guard, or probed (a contact about to form, for the stiffness probe).
-      const bool held = !in && best >= 0 && bp.gap < set_.halo &&
-                        ((probe_ && K) || (!held_.empty() && held_[gq]));
+      // Held by the chatter guard, or probed (a contact about to form, for the stiffness probe:
+      // it adds to K only, so the probe's residual and results are those of the plain state).
+      const bool near = !in && best >= 0 && bp.gap < set_.halo;
+      const bool guarded = near && !held_.empty() && held_[gq];
+      const bool probed = near && !guarded && probe_ && K;
+      const bool held = guarded || probed;
       if (!in && !held) continue;
-      if (held) res.frozen++;
+      if (guarded) res.frozen++;
       const int pm = surf_->faceParticle[best];
       const int *fm = &surf_->faceNodes[(size_t)best * nfn];
       for (int b = 0; b < nfn; ++b) xm[b] = &x[(size_t)fm[b] * dim], xmn[b] = xn ? &xn[(size_t)fm[b] * dim] : xm[b];
@@ -171,32 +174,34 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
         res.admissible = false;
         continue;
       }
-      gpPressure_[gi] = pr.p;
-      res.active++;
-      if (law.significant(pr.pen)) res.signature = res.signature * 1000003u + (std::uint64_t)(gi * 7919u + best + 1);
-      res.energy += pr.energy;
-      res.frictionDissipation += pr.dissipation;
-      if (prm.mu > 0.0) {
-        // Stick/slip belongs to the active set, as for the rigid bodies: Newton's "active set
-        // unchanged" acceptance test must see a point switching between them.
-        if (pr.slipping) res.slipping++, res.signature = res.signature * 1000003u + 2;
-        else res.sticking++;
-      }
-      res.maxPenetrationRatio = std::max(res.maxPenetrationRatio, law.penetrationRatio(pr.pen, surf_->h[f]));
-      if (hasFriction_) tNew_[gi] = pr.tT, mNew_[gi] = pm;
-      if (damped) {
-        penNew_[gi] = pr.pen, mNew_[gi] = pm;
-        if (dampRate > 0.0) {
-          res.dampingDissipation += pr.dampingDissipation;
-          res.dampingPotential += pr.dampingPotential;
-          if (pr.clamped) res.dampingClamped++, res.signature = res.signature * 1000003u + 1;
-        }
-      }
       for (int a = 0; a < nfn; ++a) idx[a] = fs[a], idx[nfn + a] = fm[a];
       for (int k = 0; k < 2 * (nfn - 1); ++k) idx[2 * nfn + k] = ie[k];  // -1: ignored by PETSc
-      if (R)
-        for (int a = 0; a < rows; ++a)
-          for (int d = 0; d < 2; ++d) R[(size_t)idx[a] * dim + d] += pr.f(2 * a + d);
+      if (!probed) {
+        gpPressure_[gi] = pr.p;
+        res.active++;
+        if (law.significant(pr.pen)) res.signature = res.signature * 1000003u + (std::uint64_t)(gi * 7919u + best + 1);
+        res.energy += pr.energy;
+        res.frictionDissipation += pr.dissipation;
+        if (prm.mu > 0.0) {
+          // Stick/slip belongs to the active set, as for the rigid bodies: Newton's "active set
+          // unchanged" acceptance test must see a point switching between them.
+          if (pr.slipping) res.slipping++, res.signature = res.signature * 1000003u + 2;
+          else res.sticking++;
+        }
+        res.maxPenetrationRatio = std::max(res.maxPenetrationRatio, law.penetrationRatio(pr.pen, surf_->h[f]));
+        if (hasFriction_) tNew_[gi] = pr.tT, mNew_[gi] = pm;
+        if (damped) {
+          penNew_[gi] = pr.pen, mNew_[gi] = pm;
+          if (dampRate > 0.0) {
+            res.dampingDissipation += pr.dampingDissipation;
+            res.dampingPotential += pr.dampingPotential;
+            if (pr.clamped) res.dampingClamped++, res.signature = res.signature * 1000003u + 1;
+          }
+        }
+        if (R)
+          for (int a = 0; a < rows; ++a)
+            for (int d = 0; d < 2; ++d) R[(size_t)idx[a] * dim + d] += pr.f(2 * a + d);
+      }
       if (K) {
         Kr = pr.K.template topRows<4 * nfn>();
         PetscCall(MatSetValuesBlocked(K, rows, idx, nodes, idx, Kr.data(), ADD_VALUES));

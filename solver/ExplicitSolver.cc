@@ -9,6 +9,15 @@
 
 namespace compax {
 
+namespace {
+// A changed contact state triggers a new estimate at most every this many steps. Measured (case-1
+// mixture, explicit, 2072 steps): at every change 557 estimates and 7.4 s, at most every 3 steps
+// 356 and 5.5 s, never 207 and 4.1 s; but never let the bouncing disc diverge at 0.9 of the
+// estimate (the probe sees contacts within a halo, and an impact crosses that in a few steps),
+// while every 3 steps it keeps the energy within 0.41%.
+constexpr int kSignatureEvery = 3;
+}  // namespace
+
 template <int dim>
 ExplicitSolver<dim>::~ExplicitSolver()
 {
@@ -187,10 +196,11 @@ PetscErrorCode ExplicitSolver<dim>::step(double tEnd)
   const double r = model_->maxPenetrationRatio();
   const bool stiffer = (1.0 - lastRatio_) > 1.05 * (1.0 - r);
   ++sinceShrink_;
-  if (++sinceEstimate_ >= set_.estimateEvery || model_->activeSignature() != lastSignature_ || stiffer) {
+  if (++sinceEstimate_ >= set_.estimateEvery || stiffer ||
+      (model_->activeSignature() != lastSignature_ && sinceEstimate_ >= kSignatureEvery)) {
+    // R_ and A_ (at U_) stay valid: the estimate only replaces the model's evaluation results,
+    // and the step's own evaluation below comes after it.
     PetscCall(estimateDt());
-    model_->setTrialTime(t);
-    PetscCall(model_->residual(U_, R_));  // the estimate evaluated the tangent: restore R at U
   }
   double dt = set_.dt > 0.0 ? set_.dt : dtStable_;
   if (!hold_) dt = std::min(dt, tEnd - t);
