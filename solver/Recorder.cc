@@ -130,7 +130,12 @@ PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
   }
   for (size_t i = 0; i < row.size(); ++i) csv_ += (i ? "," : "") + row[i];
   csv_ += "\n";
-  PetscCall(WriteFileAtomically(dir_ + "/history.csv", csv_));
+  // The whole file is rewritten (temporary + rename: a crash never leaves a torn file), so writing
+  // it at every row costs the square of the row count: 7.7k rows of an explicit run wrote 15 GB.
+  // It is written at most once a second of wall time, at the last step and at the end (finish), so
+  // a crash loses at most that second of rows and never what was written.
+  historyPending_ = true;
+  if (last || t0 - lastHistoryWrite_ >= 1.0) PetscCall(flushHistory(t0));
 
   fieldsWrittenLast_ = false;
   if (++stepsSinceFields_ >= scene_->output.fields_every || last) {
@@ -147,6 +152,17 @@ PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
   PetscCall(PetscPrintf(PETSC_COMM_WORLD,
                         "step %4d  t %.5g (%5.1f%%)  dt %.3g  %s  elapsed %.1fs  ETA %.1fs%s\n",
                         st.steps, t, 100.0 * frac, st.lastDt, StageText(st).c_str(), elapsed, eta, density));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode Recorder<dim>::flushHistory(double now)
+{
+  PetscFunctionBeginUser;
+  if (!historyPending_) PetscFunctionReturn(0);
+  PetscCall(WriteFileAtomically(dir_ + "/history.csv", csv_));
+  historyPending_ = false;
+  lastHistoryWrite_ = now;
   PetscFunctionReturn(0);
 }
 
@@ -226,7 +242,10 @@ template <int dim>
 PetscErrorCode Recorder<dim>::finish(const SolverStats &st, Vec U,
                                      const std::map<std::string, double> &timeSplit, double wallTime)
 {
+  PetscLogDouble now;
   PetscFunctionBeginUser;
+  PetscCall(PetscTime(&now));
+  PetscCall(flushHistory(now));
   if (st.steps > 0 && !fieldsWrittenLast_) PetscCall(writeFields(U));
   if (fieldsOpen_) PetscCall(xdmf_.close());
   const Model<dim> &m = *model_;

@@ -32,6 +32,7 @@ class Recorder {
 
  private:
   PetscErrorCode writeFields(Vec U);
+  PetscErrorCode flushHistory(double now);  // writes history.csv if rows were added since
 
   const Scene *scene_ = nullptr;
   const Model<dim> *model_ = nullptr;
@@ -44,7 +45,8 @@ class Recorder {
   bool hasDie_ = false;
   bool fieldsOpen_ = false, fieldsWrittenLast_ = false, hasParticleContact_ = false;
   int stepsSinceFields_ = 0;
-  double outputTime_ = 0.0, start_ = 0.0;
+  double outputTime_ = 0.0, start_ = 0.0, lastHistoryWrite_ = 0.0;
+  bool historyPending_ = false;
 };
 
 }  // namespace compax
