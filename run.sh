@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 source .ci/setup.sh
 
-scene=inputs/verification/hertz_disc.yaml
+scene=inputs/case2_hard_soft.yaml
 if [ $# -gt 0 ] && [[ "$1" != -* ]]; then
   scene="$1"
   shift

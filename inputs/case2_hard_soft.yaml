@@ -11,12 +11,25 @@ particles_ny: 4
 particles_radius: 0.25
 particles_material: hard_ductile,soft_ductile,hard_ductile,soft_ductile,soft_ductile,hard_ductile,soft_ductile,hard_ductile,hard_ductile,soft_ductile,hard_ductile,soft_ductile,soft_ductile,hard_ductile,soft_ductile,hard_ductile
 
-# Fine surface, coarse interior (the paper's recommendation, case 1 "fine").
-mesh_h_surface: 0.02
-mesh_h_interior: 0.08
+# Surface h = R/5, interior 0.1 (P2): the mesh on which the mixture's explicit settings below are
+# checked to be quasi-static (tests/integration/test_case2.py: the soft assembly run with them
+# stays within 3% of its quasi-static curve). Finer meshes need a smaller mass-scaling increment
+# (case 1 "fine", h = R/12.5: at 2e-5 s the kinetic energy reached a third of the work) and so
+# far more steps; the mesh sensitivity itself is case 1's subject.
+mesh_h_surface: 0.05
+mesh_h_interior: 0.1
 mesh_order: 2
 
 kinematics: finite
+
+# The mixture loses the quasi-static path near relative density 0.80 (README, "Case studies": the
+# frictionless hard discs seated in yielding soft ones), and the hybrid controller's stages are
+# still slow on it; so the mixture runs explicitly throughout, as the paper's ELFEN did, with the
+# mass scaled to a stable increment of 2e-5 s (the punch history is then in physical seconds:
+# 0.5 mm/s, about 42000 steps to density 0.92).
+solver_mode: explicit
+explicit_mass_scaling_dt: 2e-5
+explicit_output_every: 500
 
 rigid_bodies: left,right,bottom,punch
 rigid_left_segment: 0,2.4,0,-0.2

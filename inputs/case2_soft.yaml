@@ -5,9 +5,13 @@ particles_ny: 4
 particles_radius: 0.25
 particles_material: soft_ductile
 
-# Fine surface, coarse interior (the paper's recommendation, case 1 "fine").
-mesh_h_surface: 0.02
-mesh_h_interior: 0.08
+# Surface h = R/5, interior 0.1 (P2): the mesh on which the mixture's explicit settings below are
+# checked to be quasi-static (tests/integration/test_case2.py: the soft assembly run with them
+# stays within 3% of its quasi-static curve). Finer meshes need a smaller mass-scaling increment
+# (case 1 "fine", h = R/12.5: at 2e-5 s the kinetic energy reached a third of the work) and so
+# far more steps; the mesh sensitivity itself is case 1's subject.
+mesh_h_surface: 0.05
+mesh_h_interior: 0.1
 mesh_order: 2
 
 kinematics: finite

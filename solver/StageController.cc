@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "solver/Options.hh"
+
 namespace compax {
 
 template <int dim>
@@ -47,8 +49,19 @@ PetscErrorCode StageController<dim>::setFromOptions(MPI_Comm comm)
   PetscCall(PetscOptionsInt("-hybrid_max_explicit_steps",
                             "Settling steps of one stage before the run stops", nullptr, hy_.maxSteps,
                             &hy_.maxSteps, nullptr));
+  PetscCall(PetscOptionsInt("-hybrid_recurrence_steps",
+                            "A path lost again within this many implicit steps of a hand-back continues "
+                            "the previous explicit stage's instability", nullptr, hy_.recurrenceSteps,
+                            &hy_.recurrenceSteps, nullptr));
+  PetscCall(PetscOptionsReal("-hybrid_span_growth",
+                             "Load span of a recurring explicit stage relative to the previous stage's",
+                             nullptr, hy_.spanGrowth, &hy_.spanGrowth, nullptr));
   PetscOptionsEnd();
   mode_ = (SolverMode)mode;
+  PetscCheck(hy_.recurrenceSteps >= 0, comm, PETSC_ERR_USER_INPUT,
+             "-hybrid_recurrence_steps = %d must be non-negative", hy_.recurrenceSteps);
+  PetscCheck(hy_.spanGrowth >= 1.0 && std::isfinite(hy_.spanGrowth), comm, PETSC_ERR_USER_INPUT,
+             "-hybrid_span_growth = %s must be at least 1 and finite", FormatReals({hy_.spanGrowth}).c_str());
   PetscCheck(hy_.maxCutbacks >= 0, comm, PETSC_ERR_USER_INPUT, "-hybrid_max_cutbacks = %d must be non-negative",
              hy_.maxCutbacks);
   PetscCheck(hy_.kineticTol > 0.0 && hy_.residualTol > 0.0, comm, PETSC_ERR_USER_INPUT,
@@ -120,6 +133,10 @@ PetscErrorCode StageController<dim>::explicitStage(const std::string &why, doubl
   // steps, not a larger mass (measured on the case-1 mixture: scaling for each doubled span let the
   // kinetic energy grow with the span squared, to 1e4 times the strain energy).
   const double dtStage = span / hy_.advanceSteps;
+  // The same instability again (see the header): carry the load further than last time, at the
+  // same resolution (the increment stays that of the step Newton failed; a longer span costs steps).
+  if (handbackAt_ >= 0 && implicitSteps_ - handbackAt_ <= hy_.recurrenceSteps)
+    span = std::max(span, hy_.spanGrowth * lastSpan_);
   for (;;) {
     const double t0 = model_->committedTime(), tTarget = std::min(t0 + span, tEnd);
     PetscCall(ex_.begin(nullptr, dtStage));
@@ -152,8 +169,10 @@ PetscErrorCode StageController<dim>::explicitStage(const std::string &why, doubl
     PetscCall(ex_.end());
     if (!stop.empty() || model_->committedTime() >= tEnd * (1.0 - 1e-12)) break;
     bool ok;
+    lastSpan_ = span;
     PetscCall(qs_.resume(ok));
     if (ok) {
+      handbackAt_ = implicitSteps_;
       PetscCall(PetscPrintf(comm, "compax: t = %.6g: settled after %d explicit steps, back to Newton\n",
                             model_->committedTime(), total));
       break;
@@ -212,6 +231,7 @@ PetscErrorCode StageController<dim>::run(const AcceptedFn &accepted)
   auto acceptedThenSwitch = [this, &accepted](const SolverStats &st, std::string &stop) -> PetscErrorCode {
     PetscFunctionBeginUser;
     PetscCall(accepted(st, stop));
+    if (st.stage == "implicit") implicitSteps_++;
     if (!stop.empty() || pending_.empty() || st.stage != "implicit") PetscFunctionReturn(0);
     const std::string why = "requested: " + pending_;
     pending_.clear();

@@ -11,7 +11,11 @@
 // motion settles, until the kinetic energy has decayed below -hybrid_kinetic_tol of the stored
 // energy and the static residual is below -hybrid_residual_tol of the rigid-body forces; then
 // Newton takes over from that state. A hand-back whose Newton solve fails goes on explicitly over
-// twice the interval. Every stage change is logged.
+// twice the interval. A path lost again within -hybrid_recurrence_steps implicit steps of a
+// hand-back is the same instability not yet passed (a mechanism such as a buckling column is in
+// balance whenever it is held, so it settles at once, and Newton fails again one small step
+// later): that stage carries the load -hybrid_span_growth times as far as the previous one. Every
+// stage change is logged.
 #pragma once
 
 #include <petscvec.h>
@@ -32,6 +36,8 @@ struct HybridSettings {
   double settleDamping = 0.0; // mass damping while settling, relative to omega_max
   int retryEvery = 2000;      // settling steps between Newton attempts when the motion persists
   int maxSteps = 200000;      // settling steps before giving up
+  int recurrenceSteps = 5;    // implicit steps after a hand-back within which a lost path recurs
+  double spanGrowth = 4.0;    // span of a recurring stage over the previous stage's
 };
 
 template <int dim>
@@ -70,6 +76,9 @@ class StageController {
   LoadSettings load_;
   Vec V0_ = nullptr;
   std::string pending_;  // a requested switch (requestExplicitStage), empty: none
+  int implicitSteps_ = 0;    // accepted implicit steps so far
+  int handbackAt_ = -1;      // implicitSteps_ at the last hand-back to Newton (-1: none yet)
+  double lastSpan_ = 0.0;    // load-time span the last explicit stage carried
 };
 
 }  // namespace compax

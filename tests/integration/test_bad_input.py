@@ -243,12 +243,15 @@ def test_sub_solver_options_are_accepted(tmp_path, materials):
     (["-explicit_dt", "-1e-9"], "-explicit_dt = -1e-09 must be non-negative"),
     (["-explicit_damping_local", "1.5"], "-explicit_damping_local = 1.5 must be below 1"),
     (["-hybrid_advance_steps", "0"], "-hybrid_advance_steps = 0 must be at least 1"),
+    (["-hybrid_span_growth", "0.5"], "-hybrid_span_growth = 0.5 must be at least 1 and finite"),
+    (["-hybrid_recurrence_steps", "-1"], "-hybrid_recurrence_steps = -1 must be non-negative"),
     (["-particles_velocity", "1,2,3"],
      "-particles_velocity has 3 numbers for 1 particles (give 2, or 2 per particle)"),
 ], ids=["not_a_number", "not_an_integer", "not_a_boolean", "array_item", "nan_in_array", "infinite_time",
         "negative_time", "no_steps", "quadrature", "grading", "order", "elist", "empty_output_dir",
         "negative_damping", "infinite_damping", "negative_tangent_regularization", "solver_mode",
-        "explicit_safety", "explicit_dt", "local_damping", "advance_steps", "velocity_count"])
+        "explicit_safety", "explicit_dt", "local_damping", "advance_steps", "span_growth", "recurrence_steps",
+        "velocity_count"])
 def test_bad_values(outdir, materials, args, message):
     """A value that does not parse or is out of range is refused with the option named, never run
     (an infinite -load_t_end used to hang, nan displacements to run to a garbage result)."""

@@ -72,6 +72,9 @@ OPTIONS = [
     ("hybrid_settle_damping", "Mass-proportional damping of the settling phase, as a fraction of omega_max", "0"),
     ("hybrid_retry_every", "Try Newton every N settling steps even when the motion has not decayed", "2000"),
     ("hybrid_max_explicit_steps", "Settling steps of one stage before the run stops", "200000"),
+    ("hybrid_recurrence_steps", "A path lost again within this many implicit steps of a hand-back continues "
+     "the previous explicit stage's instability", "5"),
+    ("hybrid_span_growth", "Load span of a recurring explicit stage relative to the previous stage's", "4."),
     ("explicit_dt_safety", "Time step as a fraction of the stable 2/omega_max", "0.8"),
     ("explicit_dt", "Fixed explicit time increment (s; 0: the stable estimate)", "0"),
     ("explicit_mass_scaling_dt", "Scale all masses so the stable increment is at least this (s; 0: off)",
