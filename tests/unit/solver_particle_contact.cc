@@ -496,14 +496,17 @@ PetscErrorCode CommittedCoordinates(const Model<2> &model, std::vector<double> &
 // the scene's overlap check knows only discs, and the radius otherwise only scales the
 // (negligible, 1e-8) regularisation springs.
 //
-// DISABLED: the quasi-static solve does not get across the segment ends. At HEAD (closest-point
-// projection, end-node fallback) Newton stalls after 0.078 mm of sliding (t = 1.13, 7 active
-// points, the step cut below -load_dt_min with DIVERGED_MAX_IT): a slave point flipping between
-// two master faces (the closest-point normal jumps at each node of the faceted disc and at the
-// block's segment ends). With the smoothed master normals being added to contact/ContactPair.hh
-// (uncommitted at the time of writing) it stalls after 0.002 mm. Enable it with that fix: it then
-// checks the continuity and penetration requirements below (run it with
-// --gtest_also_run_disabled_tests).
+// DISABLED: the quasi-static solve does not get across the segment ends. Measured at 480652b
+// (smoothed master normals in): Newton stalls after 0.0013 mm (P1) and 0.03 mm (P2) of sliding.
+// An iteration trace of the stalled P1 step shows the active set unchanged (7 points, the same
+// faces, signature constant) while |R| falls by 0.1-0.5% per iteration and the correction grows
+// from 3.6e-3 to 6.5e-3 mm, several times the step's motion: not a point flipping between faces
+// but a nearly singular mode. The scene has one: the disc is held at the top by the platen's
+// stick and pressed onto a frictionless block, so it can roll about its top point, and that
+// rolling lifts it off the block (an inverted pendulum, negative geometric stiffness, balanced
+// only by the faceting and the 1e-5 regularisation). The test needs a scene without that mode
+// (e.g. the disc's horizontal motion prescribed through both platens) before it can check the
+// continuity requirement below (run it with --gtest_also_run_disabled_tests).
 class LargeSliding : public ::testing::TestWithParam<int> {};
 
 // Requirement: while a disc slides across 24 master segments the normal contact force is
