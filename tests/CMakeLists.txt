@@ -19,3 +19,5 @@ foreach(src ${PY_TESTS})
   set_tests_properties(integration.${name} PROPERTIES LABELS "integration"
     ENVIRONMENT "COMPAX_EXE=$<TARGET_FILE:compax>;COMPAX_SOURCE_DIR=${CMAKE_SOURCE_DIR};OMP_NUM_THREADS=1")
 endforeach()
+# The longest test (about 8 minutes alone) starts first, so that ctest -j2 overlaps it with the rest.
+set_tests_properties(integration.test_case2 PROPERTIES COST 1000)
