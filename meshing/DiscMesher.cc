@@ -37,20 +37,42 @@ struct RawMesh {
   int numCells() const { return static_cast<int>(cells.size()) / nodesPerCell; }
 };
 
-// Geometry of the meshed domain: the quarter disc (sector between +x and +y) or the disc.
+// The domain gmsh meshes: the whole disc, the quarter disc (sector between +x and +y,
+// mirrored about both axes) or the octant (sector between +x and the diagonal x = y,
+// mirrored about the diagonal, then about both axes).
+enum class Domain { Disc, Quarter, Octant };
+
+Domain domainOf(const DiscMeshParams &p) {
+  if (!p.symmetric) return Domain::Disc;
+  return p.diagonal ? Domain::Octant : Domain::Quarter;
+}
+
 struct Geometry {
   int surface = -1;
   std::vector<int> arcs;
-  int lineOnXAxis = -1;  // y = 0 mirror line (quarter only)
-  int lineOnYAxis = -1;  // x = 0 mirror line (quarter only)
+  double arcAngle = 0.5 * kPi;  // angle spanned by each arc
+  int lineOnXAxis = -1;         // y = 0 mirror line (quarter and octant)
+  int lineOnYAxis = -1;         // x = 0 mirror line (quarter only)
+  int lineOnDiagonal = -1;      // x = y mirror line (octant only)
 };
 
-Geometry buildGeometry(double R, bool quarter) {
+Geometry buildGeometry(double R, Domain domain) {
   namespace geo = gmsh::model::geo;
   Geometry g;
   const int centre = geo::addPoint(0, 0, 0);
   std::vector<int> loop;
-  if (quarter) {
+  if (domain == Domain::Octant) {
+    // Both coordinates of the arc's end are the same double (sqrt is correctly rounded),
+    // so the diagonal starts exactly on x = y; cos(pi/4) and sin(pi/4) differ by an ulp.
+    const double s = R * std::sqrt(0.5);
+    const int a = geo::addPoint(R, 0, 0);
+    const int b = geo::addPoint(s, s, 0);
+    g.lineOnXAxis = geo::addLine(centre, a);
+    g.arcs.push_back(geo::addCircleArc(a, centre, b));
+    g.lineOnDiagonal = geo::addLine(b, centre);
+    g.arcAngle = 0.25 * kPi;
+    loop = {g.lineOnXAxis, g.arcs[0], g.lineOnDiagonal};
+  } else if (domain == Domain::Quarter) {
     const int a = geo::addPoint(R, 0, 0);
     const int b = geo::addPoint(0, R, 0);
     g.lineOnXAxis = geo::addLine(centre, a);
@@ -73,7 +95,7 @@ void setSizeField(const DiscMeshParams &p, const Geometry &g) {
   namespace field = gmsh::model::mesh::field;
   // The Distance field measures the distance to points sampled on the curves; spacing
   // them at h_surface / 4 keeps the size error near the circle at a few percent.
-  const double arcLength = 0.5 * kPi * p.radius;
+  const double arcLength = g.arcAngle * p.radius;
   const double samples = std::min(1e6, std::ceil(arcLength / (0.25 * p.h_surface)) + 1);
   const int dist = field::add("Distance");
   field::setNumbers(dist, "CurvesList", std::vector<double>(g.arcs.begin(), g.arcs.end()));
@@ -100,11 +122,12 @@ void flagCurveNodes(int curve, const std::vector<int> &tagToLocal, std::vector<c
   }
 }
 
-constexpr char kOnArc = 1, kOnXAxis = 2, kOnYAxis = 4;
+constexpr char kOnArc = 1, kOnXAxis = 2, kOnYAxis = 4, kOnDiagonal = 8;
 
-// Runs gmsh on the quarter disc (p.symmetric) or the whole disc and extracts the used
-// nodes and the triangles. Exceptions from gmsh propagate to the caller; the session
-// ends (model removed, lock released) before the mesh is post-processed.
+// Runs gmsh on the octant (p.symmetric and p.diagonal), the quarter disc (p.symmetric) or
+// the whole disc and extracts the used nodes and the triangles. Exceptions from gmsh
+// propagate to the caller; the session ends (model removed, lock released) before the mesh
+// is post-processed.
 bool meshWithGmsh(const DiscMeshParams &p, RawMesh &raw, std::string &error) {
   // gmsh meshes the unit disc: its geometric tolerances are absolute (1e-8 by default)
   // and would break particles measured in metres. Coordinates are scaled back below.
@@ -117,7 +140,7 @@ bool meshWithGmsh(const DiscMeshParams &p, RawMesh &raw, std::string &error) {
   gmsh::option::setNumber("Mesh.Algorithm", 6);  // Frontal-Delaunay
   gmsh::option::setNumber("Mesh.Smoothing", 1);
   gmsh::option::setNumber("Mesh.MeshSizeMax", unit.h_interior);
-  const Geometry g = buildGeometry(1.0, p.symmetric);
+  const Geometry g = buildGeometry(1.0, domainOf(p));
   setSizeField(unit, g);
   gmsh::model::mesh::generate(2);
   if (p.order == 2) gmsh::model::mesh::setOrder(2);
@@ -156,10 +179,10 @@ bool meshWithGmsh(const DiscMeshParams &p, RawMesh &raw, std::string &error) {
 
   std::vector<char> flags(raw.numNodes(), 0);
   for (int arc : g.arcs) flagCurveNodes(arc, tagToLocal, flags, kOnArc);
-  if (p.symmetric) {
-    flagCurveNodes(g.lineOnXAxis, tagToLocal, flags, kOnXAxis);
-    flagCurveNodes(g.lineOnYAxis, tagToLocal, flags, kOnYAxis);
-  }
+  // Tag -1 would select every curve: only the mirror lines of this domain are flagged.
+  if (g.lineOnXAxis >= 0) flagCurveNodes(g.lineOnXAxis, tagToLocal, flags, kOnXAxis);
+  if (g.lineOnYAxis >= 0) flagCurveNodes(g.lineOnYAxis, tagToLocal, flags, kOnYAxis);
+  if (g.lineOnDiagonal >= 0) flagCurveNodes(g.lineOnDiagonal, tagToLocal, flags, kOnDiagonal);
   // Nodes on the mirror lines must lie exactly on them for the mirrored copies to merge
   // bitwise. gmsh's line interpolation already gives exact zeros; snapping makes that a
   // guarantee, and a large offset would reveal a misclassified node.
@@ -173,6 +196,17 @@ bool meshWithGmsh(const DiscMeshParams &p, RawMesh &raw, std::string &error) {
       }
       c = 0.0;
     }
+  }
+  // Same for the diagonal: x == y exactly makes a node its own image under x <-> y. The
+  // centre is on the x axis too, where y is already 0: it goes to exactly (0, 0).
+  for (int i = 0; i < raw.numNodes(); ++i) {
+    if (!(flags[i] & kOnDiagonal)) continue;
+    double &x = raw.X[2 * i], &y = raw.X[2 * i + 1];
+    if (std::abs(x - y) > 1e-12 * p.radius) {
+      error = "node on the diagonal mirror line is off x = y";
+      return false;
+    }
+    x = y = (flags[i] & kOnXAxis) ? 0.0 : 0.5 * (x + y);
   }
   // Straight edges get their edge node at the exact midpoint; only edges on the circle
   // keep gmsh's node on the arc.
@@ -193,6 +227,35 @@ bool meshWithGmsh(const DiscMeshParams &p, RawMesh &raw, std::string &error) {
 void flipCell(std::int32_t *n, int nodesPerCell) {
   std::swap(n[1], n[2]);
   if (nodesPerCell == 6) std::swap(n[3], n[5]);  // n01 <-> n20, n12 stays
+}
+
+// Builds the quarter disc from the octant mesh by the reflection x <-> y. Nodes on the
+// diagonal (x == y exactly) are their own image and shared by both halves; swapping is
+// exact, so straight edge nodes stay exact midpoints and arc nodes stay on the circle.
+RawMesh mirrorOctant(const RawMesh &o) {
+  RawMesh q;
+  q.nodesPerCell = o.nodesPerCell;
+  q.X = o.X;
+  std::vector<std::int32_t> image(o.numNodes());
+  for (int i = 0; i < o.numNodes(); ++i) {
+    const double x = o.X[2 * i], y = o.X[2 * i + 1];
+    if (x == y) {
+      image[i] = i;
+    } else {
+      image[i] = q.numNodes();
+      q.X.push_back(y);
+      q.X.push_back(x);
+    }
+  }
+  const int npc = o.nodesPerCell;
+  q.cells = o.cells;
+  for (int c = 0; c < o.numCells(); ++c) {
+    std::int32_t n[6];
+    for (int j = 0; j < npc; ++j) n[j] = image[o.cells[npc * c + j]];
+    flipCell(n, npc);  // one reflection reverses orientation
+    q.cells.insert(q.cells.end(), n, n + npc);
+  }
+  return q;
 }
 
 // Builds the whole disc from the quarter mesh by reflections about x = 0 and y = 0.
@@ -265,11 +328,11 @@ bool assemble(RawMesh raw, const DiscMeshParams &p, TemplateMesh &out, std::stri
 }
 
 // The parameter set with the default grading distance resolved, as a cache key.
-using CacheKey = std::tuple<double, double, double, double, int, bool>;
+using CacheKey = std::tuple<double, double, double, double, int, bool, bool>;
 
 CacheKey keyOf(const DiscMeshParams &p) {
   return {p.radius, p.h_surface, p.h_interior, DiscMesher::gradingDistance(p),
-          p.order,  p.symmetric};
+          p.order,  p.symmetric, p.diagonal};
 }
 
 }  // namespace
@@ -295,6 +358,9 @@ std::string DiscMesher::validate(const DiscMeshParams &p) {
     msg << "disc mesh: grading_distance must be finite (<= 0 selects 0.5 * radius)";
   } else if (p.order != 1 && p.order != 2) {
     msg << "disc mesh: order must be 1 or 2 (got " << p.order << ")";
+  } else if (p.diagonal && !p.symmetric) {
+    // The octant is mirrored into the quarter, which the axis mirrors complete.
+    msg << "disc mesh: diagonal symmetry needs symmetric = true";
   }
   return msg.str();
 }
@@ -319,6 +385,7 @@ bool DiscMesher::build(const DiscMeshParams &p, TemplateMesh &out, std::string &
     error = "disc mesh: gmsh failed with an unknown exception";
     return false;
   }
+  if (p.symmetric && p.diagonal) raw = mirrorOctant(raw);
   if (p.symmetric) raw = mirrorQuarter(raw);
   if (!assemble(std::move(raw), p, out, error)) {
     error = "disc mesh: " + error;

@@ -7,7 +7,8 @@
 
 namespace compax {
 
-// Parameters of one disc mesh. Aggregate, so DiscMeshParams{R, hs, hi, d, order, sym} works.
+// Parameters of one disc mesh. Aggregate, so DiscMeshParams{R, hs, hi, d, order, sym, diag}
+// works.
 struct DiscMeshParams {
   double radius = 1.0;
   double h_surface = 0.05;  // element size on the circle
@@ -20,6 +21,11 @@ struct DiscMeshParams {
   // Mesh a quarter disc and mirror it about x = 0 and y = 0, so that the mesh itself has
   // the symmetry of the particle (a symmetric load then gives a symmetric response).
   bool symmetric = true;
+  // With symmetric: mesh the octant 0 <= angle <= 45 degrees and mirror it about x = y
+  // first, so that the mesh is also invariant under x <-> y (the 8-fold symmetry of a
+  // square packing; equal x and y loads then give bitwise-symmetric responses). Requires
+  // symmetric.
+  bool diagonal = false;
 };
 
 // Meshes discs centred at the origin. gmsh is global state: its use is serialised by one

@@ -56,6 +56,7 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene)
     p.grading_distance = scene.mesh.grading_distance;
     p.order = scene.mesh.order;
     p.symmetric = scene.mesh.symmetric;
+    p.diagonal = scene.mesh.diagonal_symmetry;
     std::string err;
     meshes[k] = &DiscMesher::get(p, err);
     PetscCheck(meshes[k]->numCells() > 0, comm, PETSC_ERR_LIB, "meshing particle %d: %s", k,

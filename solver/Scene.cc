@@ -184,6 +184,7 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
   PetscInt kin = load.kinematics == Kinematics::Small ? 0 : 1;
   PetscInt order = mesh.order;
   PetscBool sym = mesh.symmetric ? PETSC_TRUE : PETSC_FALSE;
+  PetscBool diag = mesh.diagonal_symmetry ? PETSC_TRUE : PETSC_FALSE;
   PetscBool elsFlag = PETSC_FALSE, selfFlag = contact.self ? PETSC_TRUE : PETSC_FALSE;
   PetscReal muAll = 0.0;
   char dir[PETSC_MAX_PATH_LEN];
@@ -205,9 +206,14 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
                             &order, nullptr));
   PetscCall(PetscOptionsBool("-symmetric", "Mirror-symmetric particle meshes (quarter mirrored)",
                              nullptr, sym, &sym, nullptr));
+  PetscCall(PetscOptionsBool("-diagonal_symmetry",
+                             "Also mirror each disc mesh about the diagonal x = y (8-fold symmetric "
+                             "meshes, for square packings under equal x and y loading)",
+                             nullptr, diag, &diag, nullptr));
   PetscOptionsEnd();
   mesh.order = (int)order;
   mesh.symmetric = sym;
+  mesh.diagonal_symmetry = diag;
   if (mesh.h_surface == 0.0) mesh.h_surface = rmin / 25;
   if (mesh.h_interior == 0.0) mesh.h_interior = std::max(rmin / 4, mesh.h_surface);
 
@@ -337,6 +343,9 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
   PetscCall(checkParticles(comm));
   PetscCheck(mesh.order == 1 || mesh.order == 2, comm, PETSC_ERR_USER_INPUT,
              "-mesh_order = %d must be 1 or 2", mesh.order);
+  // The diagonal mirror acts on the quarter mesh that -mesh_symmetric builds.
+  PetscCheck(mesh.symmetric || !mesh.diagonal_symmetry, comm, PETSC_ERR_USER_INPUT,
+             "-mesh_diagonal_symmetry needs -mesh_symmetric true");
   PetscCheck(mesh.h_surface > 0.0 && mesh.h_interior >= mesh.h_surface &&
                std::isfinite(mesh.h_interior),
              comm, PETSC_ERR_USER_INPUT,

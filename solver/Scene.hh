@@ -35,6 +35,7 @@ struct MeshSettings {
   double grading_distance = 0.0;
   int order = 2;
   bool symmetric = true;
+  bool diagonal_symmetry = false;  // also mirror about x = y (needs symmetric; DiscMeshParams)
 };
 
 struct ContactSettings {

@@ -230,6 +230,8 @@ def test_sub_solver_options_are_accepted(tmp_path, materials):
     (["-mesh_grading_distance", "-1"],
      "-mesh_grading_distance = -1 must be non-negative and finite (0: R/2)"),
     (["-mesh_order", "3"], "-mesh_order = 3 must be 1 or 2"),
+    (["-mesh_symmetric", "false", "-mesh_diagonal_symmetry", "true"],
+     "-mesh_diagonal_symmetry needs -mesh_symmetric true"),
     (["-contact_law", "hallo"],
      "Unknown option hallo for -contact_law. Available options: halo linear"),
     (["-output_dir", ""], "-output_dir must not be empty"),
@@ -248,7 +250,8 @@ def test_sub_solver_options_are_accepted(tmp_path, materials):
     (["-particles_velocity", "1,2,3"],
      "-particles_velocity has 3 numbers for 1 particles (give 2, or 2 per particle)"),
 ], ids=["not_a_number", "not_an_integer", "not_a_boolean", "array_item", "nan_in_array", "infinite_time",
-        "negative_time", "no_steps", "quadrature", "grading", "order", "elist", "empty_output_dir",
+        "negative_time", "no_steps", "quadrature", "grading", "order", "diagonal_without_symmetric",
+        "elist", "empty_output_dir",
         "negative_damping", "infinite_damping", "negative_tangent_regularization", "solver_mode",
         "explicit_safety", "explicit_dt", "local_damping", "advance_steps", "span_growth", "recurrence_steps",
         "velocity_count"])

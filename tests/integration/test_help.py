@@ -35,6 +35,8 @@ OPTIONS = [
     ("mesh_grading_distance", "Depth over which the size grows from surface to interior (mm; 0: R/2)", "0"),
     ("mesh_order", "Element order: 1 (linear) or 2 (quadratic)", "2"),
     ("mesh_symmetric", "Mirror-symmetric particle meshes (quarter mirrored)", "true"),
+    ("mesh_diagonal_symmetry", "Also mirror each disc mesh about the diagonal x = y (8-fold symmetric "
+     "meshes, for square packings under equal x and y loading)", "false"),
     ("contact_law", "Normal contact law: halo p = k x/(t-x), or linear p = (k/t) x", "halo"),
     ("contact_penalty", "Contact modulus k relative to Young's modulus E", "1"),
     ("contact_halo", "Halo thickness t relative to the surface element size", "0.1"),

@@ -98,9 +98,9 @@ std::vector<DiscMeshParams> allVariants(double R, double hs, double hi) {
 }
 
 std::string describe(const DiscMeshParams &p) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "R=%g hs=%g hi=%g order=%d symmetric=%d", p.radius, p.h_surface,
-                p.h_interior, p.order, p.symmetric);
+  char buf[180];
+  std::snprintf(buf, sizeof buf, "R=%g hs=%g hi=%g order=%d symmetric=%d diagonal=%d", p.radius,
+                p.h_surface, p.h_interior, p.order, p.symmetric, p.diagonal);
   return buf;
 }
 
@@ -272,6 +272,161 @@ TEST(DiscMesher, MirrorSymmetry) {
   }
 }
 
+// The diagonally symmetric variant (P1 and P2) of each parameter set.
+std::vector<DiscMeshParams> diagonalVariants(double R, double hs, double hi) {
+  std::vector<DiscMeshParams> v;
+  for (int order : {1, 2}) v.push_back(DiscMeshParams{R, hs, hi, 0.0, order, true, true});
+  return v;
+}
+
+// Requirement: diagonally symmetric meshes are invariant under x <-> y, x -> -x and
+// y -> -y, node by node and cell by cell, bitwise (mirrored nodes are exact swaps and
+// negations), with no negative zeros.
+TEST(DiscMesher, DiagonalSymmetry) {
+  for (const DiscMeshParams &p : diagonalVariants(0.25, 0.025, 0.08)) {
+    SCOPED_TRACE(describe(p));
+    const TemplateMesh m = buildOrDie(p);
+    std::set<Point> nodes;
+    for (int i = 0; i < m.numNodes(); ++i) {
+      nodes.insert(node(m, i));
+      for (int k = 0; k < 2; ++k) {
+        EXPECT_FALSE(m.X[2 * i + k] == 0.0 && std::signbit(m.X[2 * i + k]));
+      }
+    }
+    ASSERT_EQ(static_cast<int>(nodes.size()), m.numNodes()) << "duplicate node";
+    // The three generators of the 8-element group: swap, and the two axis mirrors.
+    const std::vector<Point (*)(Point)> maps = {
+        [](Point q) { return Point{q.second, q.first}; },
+        [](Point q) { return Point{-q.first, q.second}; },
+        [](Point q) { return Point{q.first, -q.second}; }};
+    auto cellKey = [&](int c, Point (*f)(Point)) {
+      std::vector<Point> key;
+      for (int a = 0; a < m.nodesPerCell; ++a)
+        key.push_back(f(node(m, m.cells[m.nodesPerCell * c + a])));
+      std::sort(key.begin(), key.end());
+      return key;
+    };
+    std::set<std::vector<Point>> cells;
+    for (int c = 0; c < m.numCells(); ++c) cells.insert(cellKey(c, [](Point q) { return q; }));
+    for (std::size_t k = 0; k < maps.size(); ++k) {
+      SCOPED_TRACE("map " + std::to_string(k));
+      int missingNodes = 0, missingCells = 0;
+      for (int i = 0; i < m.numNodes(); ++i) {
+        // Negating a zero gives -0.0, equal to the stored 0.0: the shared axis node is found.
+        missingNodes += nodes.count(maps[k](node(m, i))) != 1;
+      }
+      for (int c = 0; c < m.numCells(); ++c) missingCells += cells.count(cellKey(c, maps[k])) != 1;
+      EXPECT_EQ(missingNodes, 0);
+      EXPECT_EQ(missingCells, 0);
+    }
+    // The diagonal x = y carries nodes shared by both halves of the octant's mirror, not
+    // just the centre and the two ends on the circle.
+    int onDiagonal = 0;
+    for (int i = 0; i < m.numNodes(); ++i) onDiagonal += m.X[2 * i] == m.X[2 * i + 1];
+    EXPECT_GT(onDiagonal, 2);
+  }
+}
+
+// Requirement: the diagonal symmetry changes the mesh, not the geometry: the area equals
+// that of the ordinary symmetric mesh within the geometric error of the order (both miss
+// the same kind of boundary segments, so the difference is below the larger error bound).
+TEST(DiscMesher, DiagonalSymmetryArea) {
+  const double R = 0.25;
+  for (const DiscMeshParams &p : diagonalVariants(R, 0.025, 0.08)) {
+    SCOPED_TRACE(describe(p));
+    DiscMeshParams ordinary = p;
+    ordinary.diagonal = false;
+    const TemplateMesh m = buildOrDie(p), o = buildOrDie(ordinary);
+    const double disc = kPi * R * R;
+    const double h = std::max(maxBoundaryEdge(m), maxBoundaryEdge(o));
+    // Order 1: segments l^3 / (12 R) sum to l^2 / (6 R^2) relative (AreaConvergesWithOrder);
+    // order 2: the parabolic edges miss (h / R)^4 / 480 relative, with 1% margin.
+    const double bound = p.order == 1 ? h * h / (6 * R * R) : 1.01 * std::pow(h / R, 4) / 480 + 1e-13;
+    EXPECT_LE(std::abs(meshArea(m) - meshArea(o)), bound * disc);
+    EXPECT_LE(std::abs(meshArea(m) - disc), bound * disc);
+    std::printf("[ diagonal ] %s: %d cells (ordinary symmetric: %d), area rel. diff %.2e\n",
+                describe(p).c_str(), m.numCells(), o.numCells(),
+                std::abs(meshArea(m) - meshArea(o)) / disc);
+  }
+}
+
+// Requirement: diagonally symmetric meshes have counter-clockwise cells (positive Jacobian
+// at corners, edge midpoints and quadrature points: the reflections flipped them back) and
+// boundary faces, form one loop from (R, 0), and are a valid P1/P2 topology.
+TEST(DiscMesher, DiagonalSymmetryOrientationAndTopology) {
+  const double samples[][2] = {{0, 0},
+                               {1, 0},
+                               {0, 1},
+                               {0.5, 0},
+                               {0.5, 0.5},
+                               {0, 0.5},
+                               {1.0 / 3, 1.0 / 3},
+                               {1.0 / 6, 1.0 / 6},
+                               {2.0 / 3, 1.0 / 6},
+                               {1.0 / 6, 2.0 / 3}};
+  for (const DiscMeshParams &p : diagonalVariants(0.25, 0.025, 0.08)) {
+    SCOPED_TRACE(describe(p));
+    const TemplateMesh m = buildOrDie(p);
+    for (int c = 0; c < m.numCells(); ++c) {
+      for (const auto &s : samples) ASSERT_GT(jacobianDet(m, c, s[0], s[1]), 0.0) << "cell " << c;
+    }
+    ASSERT_GT(m.numFaces(), 0);
+    EXPECT_EQ(node(m, m.faces[0]), Point(p.radius, 0.0));
+    for (int f = 0; f < m.numFaces(); ++f) {
+      const std::int32_t *n = &m.faces[m.nodesPerFace * f];
+      const Point a = node(m, n[0]), b = node(m, n[1]);
+      const double nx = b.second - a.second, ny = -(b.first - a.first);  // right of a->b
+      EXPECT_GT(nx * (a.first + b.first) + ny * (a.second + b.second), 0.0) << "face " << f;
+      EXPECT_EQ(n[1], m.faces[m.nodesPerFace * ((f + 1) % m.numFaces())]) << "face " << f;
+      for (int k = 0; k < m.nodesPerFace; ++k)
+        EXPECT_LT(std::abs(radiusOf(m, n[k]) - p.radius), 1e-12 * p.radius);
+    }
+    // Interior edges: shared by two cells with the same edge node, at the exact midpoint.
+    std::map<std::pair<int, int>, std::vector<int>> edgeNodes;
+    for (int c = 0; c < m.numCells(); ++c) {
+      const std::int32_t *n = &m.cells[m.nodesPerCell * c];
+      for (int e = 0; e < 3; ++e) {
+        const int a = n[e], b = n[(e + 1) % 3];
+        edgeNodes[{std::min(a, b), std::max(a, b)}].push_back(m.nodesPerCell == 6 ? n[3 + e] : -1);
+      }
+    }
+    int numBoundary = 0;
+    for (const auto &[edge, mids] : edgeNodes) {
+      ASSERT_LE(mids.size(), 2u);
+      numBoundary += mids.size() == 1;
+      if (m.nodesPerCell != 6 || mids.size() != 2) continue;
+      EXPECT_EQ(mids[0], mids[1]) << "edge node not shared";
+      for (int k = 0; k < 2; ++k)
+        EXPECT_EQ(m.X[2 * mids[0] + k], 0.5 * (m.X[2 * edge.first + k] + m.X[2 * edge.second + k]));
+    }
+    EXPECT_EQ(numBoundary, m.numFaces());
+    const int numEdges = static_cast<int>(edgeNodes.size());
+    EXPECT_EQ(m.numVertices - numEdges + m.numCells(), 1) << "Euler characteristic of a disc";
+    EXPECT_EQ(m.numNodes(), m.numVertices + (m.nodesPerCell == 6 ? numEdges : 0));
+  }
+}
+
+// Requirement: diagonally symmetric meshes are bitwise identical on a second call (also
+// after meshing other parameters), are cached under their own key, and switching the
+// option off gives back the ordinary symmetric mesh.
+TEST(DiscMesher, DiagonalSymmetryDeterministic) {
+  for (const DiscMeshParams &p : diagonalVariants(0.25, 0.025, 0.08)) {
+    SCOPED_TRACE(describe(p));
+    const TemplateMesh first = buildOrDie(p);
+    DiscMeshParams ordinary = p;
+    ordinary.diagonal = false;
+    const TemplateMesh plain = buildOrDie(ordinary);
+    const TemplateMesh again = buildOrDie(p);
+    EXPECT_TRUE(bitwiseEqual(first, again));
+    EXPECT_FALSE(bitwiseEqual(first, plain));
+    EXPECT_TRUE(bitwiseEqual(plain, buildOrDie(ordinary)));
+    const TemplateMesh &cached = DiscMesher::get(p);
+    EXPECT_TRUE(bitwiseEqual(first, cached));
+    EXPECT_NE(&cached, &DiscMesher::get(ordinary));
+    EXPECT_TRUE(bitwiseEqual(plain, DiscMesher::get(ordinary)));
+  }
+}
+
 // Requirement: cells have positive Jacobian at corners, edge midpoints, centroid and
 // quadrature points (0 is the only sensible threshold: any sign change is an error), and
 // boundary faces run counter-clockwise: their outward normal points away from the centre.
@@ -303,11 +458,13 @@ TEST(DiscMesher, Orientation) {
 
 // Requirement: the triangles are well shaped for the solver: smallest corner angle above
 // 20 degrees (Frontal-Delaunay typically stays above ~30; the bound leaves room for the
-// graded band and the mirror lines without admitting slivers).
+// graded band and the mirror lines, diagonal included, without admitting slivers).
 TEST(DiscMesher, Quality) {
   for (const DiscMeshParams &p :
        {DiscMeshParams{1.0, 0.02, 0.2, 0.0, 1, true}, DiscMeshParams{1.0, 0.02, 0.2, 0.0, 1, false},
-        DiscMeshParams{0.25, 0.001, 0.02, 0.0, 1, true}}) {
+        DiscMeshParams{0.25, 0.001, 0.02, 0.0, 1, true},
+        DiscMeshParams{1.0, 0.02, 0.2, 0.0, 1, true, true},
+        DiscMeshParams{0.25, 0.001, 0.02, 0.0, 1, true, true}}) {
     SCOPED_TRACE(describe(p));
     const TemplateMesh m = buildOrDie(p);
     double minAngle = kPi;
@@ -415,6 +572,7 @@ TEST(DiscMesher, InvalidParameters) {
       {{1.0, 0.01, 0.1, NAN, 1, true}, "grading_distance"},
       {{1.0, 0.01, 0.1, 0, 3, true}, "order"},
       {{1.0, 0.01, 0.1, 0, 0, false}, "order"},
+      {{1.0, 0.01, 0.1, 0, 1, false, true}, "diagonal"},
   };
   for (const auto &c : cases) {
     SCOPED_TRACE(describe(c.p));

@@ -1,0 +1,176 @@
+"""Triaxial emulation and the yield-surface sweep (issue "Yield-surface prediction", case study 5):
+inputs/case5_triaxial.yaml (2 x 2 iron-powder discs, D = 0.5 mm, in the cell [0,1]^2, punches `right`
+and `top`) and python/yield_sweep.py, with the cap fits of python/cap_fit.py.
+"""
+import csv
+import json
+import math
+import os
+import pathlib
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+import compax_run
+
+ROOT = compax_run.SOURCE_DIR
+SWEEP = [sys.executable, str(ROOT / "python" / "yield_sweep.py"), "--exe", str(compax_run.EXE)]
+sys.path.insert(0, str(ROOT / "python"))
+import cap_fit  # noqa: E402
+
+
+def sweep(out, *args, check=True):
+    proc = subprocess.run(SWEEP + ["--out", str(out)] + list(args), capture_output=True, text=True, timeout=1200)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"yield_sweep.py failed ({proc.returncode}):\n{proc.stderr}\n{proc.stdout}")
+    return proc
+
+
+def rows(out):
+    with open(pathlib.Path(out) / "yield_points.csv") as f:
+        return list(csv.DictReader(f))
+
+
+@pytest.fixture(scope="module")
+def closed_die(tmp_path_factory):
+    out = tmp_path_factory.mktemp("closed_die")
+    compax_run.run(compax_run.scene("case5_triaxial.yaml"), out)
+    return compax_run.history(out)
+
+
+@pytest.fixture(scope="module")
+def small_sweep(tmp_path_factory):
+    """Closed die (0), isostatic (45) and x only (90), H = 0 and 500, at density 0.85."""
+    out = tmp_path_factory.mktemp("sweep")
+    sweep(out, "--paths", "0,45,90", "--hardening", "0,500", "--densities", "0.85", "--jobs", "2")
+    return out
+
+
+def test_closed_die_density_follows_area_conservation(closed_die):
+    """Plastic flow is isochoric: in closed die the relative density is A/(1 - |u_top|) with the
+    particle area A = pi/4 of the initial square packing, so the array is geometrically fully dense
+    when the height has shrunk to pi/4. The computed density tracks that within 0.5% at every step
+    (the elastic volume change p/K, K = E/(3(1 - 2 nu)) = 1.92e5 MPa against p < 60 MPa, is 3e-4)."""
+    h = closed_die
+    for d, uy in zip(h["relative_density"], h["top_uy"]):
+        ref = (math.pi / 4) / (1.0 + uy)
+        assert abs(d / ref - 1.0) < 0.005, (d, ref)
+    assert h["relative_density"][-1] >= 0.9  # the scene's target
+
+
+def test_hardening_order(small_sweep):
+    """At the same density the H = 0 locus lies inside the H = 500 one on every path: each path's
+    (p, q) point is nearer the origin without hardening (the particles' flow stress is lower at the
+    same plastic strain)."""
+    r = {(float(x["theta_deg"]), float(x["H"])): x for x in rows(small_sweep)}
+    for theta in (0.0, 45.0, 90.0):
+        soft, hard = r[(theta, 0.0)], r[(theta, 500.0)]
+        assert soft["converged"] == "1" and hard["converged"] == "1"
+        rs = math.hypot(float(soft["p"]), float(soft["q"]))
+        rh = math.hypot(float(hard["p"]), float(hard["q"]))
+        assert rs < rh, (theta, rs, rh)
+
+
+def test_isostatic_path_on_the_symmetric_cell(tmp_path):
+    """The isostatic path (equal punch rates) on the scene's cell, whose disc meshes are also
+    mirror-symmetric about the diagonal (mesh_diagonal_symmetry), is symmetric under x <-> y:
+    sigma_x = sigma_y within 1e-6 relative at every step, plus 1e-5 MPa for the first steps, where
+    the discs barely touch and the stresses are ~1e-7 MPa: Newton's absolute force tolerance,
+    1e-11 E L = 2e-6 N/mm over a punch length of about 1 mm, allows differences of that order;
+    and q then reduces to |sigma_x - sigma_z|."""
+    s = math.sqrt(0.5)
+    compax_run.run(compax_run.scene("case5_triaxial.yaml"), tmp_path, "-rigid_top_uy", f"0,{-0.4 * s:.12g}", "-rigid_right_times", "0,1",
+                   "-rigid_right_ux", f"0,{-0.4 * s:.12g}", "-stop_relative_density", "0.85",
+                   "-output_fields_every", "100000")
+    h = compax_run.history(tmp_path)
+    for sx, sy, sz, q in zip(h["sigma_x"], h["sigma_y"], h["sigma_z"], h["q"]):
+        assert abs(sx - sy) <= 1e-6 * abs(sy) + 1e-5, (sx, sy)
+        assert abs(q - abs(sx - sz)) <= 1e-6 * abs(sy) + 1e-5, (q, sx, sz)
+    assert abs(h["sigma_y"][-1]) > 10.0  # it did compact (about 40 MPa at density 0.85)
+
+
+def test_points_are_at_the_target_density(small_sweep):
+    """Every row is at its target density: the run reached it, and its mapped 3D density follows
+    the paper's equal-degree-of-deformation rule from pi/4 -> 0.48."""
+    for x in rows(small_sweep):
+        assert float(x["density_reached"]) >= float(x["density"])
+        dd = (float(x["density"]) - math.pi / 4) / (1 - math.pi / 4)
+        assert abs(float(x["mapped_density"]) - (0.48 + dd * 0.52)) < 1e-9
+
+
+def test_rerun_rewrites_identical_results(small_sweep):
+    """A rerun of a finished sweep runs nothing and rewrites byte-identical CSV and fits."""
+    before = {n: (small_sweep / n).read_bytes() for n in ("yield_points.csv", "fits.json")}
+    stamps = {p: p.stat().st_mtime_ns for p in (small_sweep / "runs").glob("*/summary.json")}
+    sweep(small_sweep, "--paths", "0,45,90", "--hardening", "0,500", "--densities", "0.85", "--jobs", "2")
+    for n, b in before.items():
+        assert (small_sweep / n).read_bytes() == b, n
+    assert {p: p.stat().st_mtime_ns for p in stamps} == stamps, "a finished run was repeated"
+
+
+def test_fits_report_residuals(small_sweep):
+    """fits.json has, per density and H, the Cam-Clay parameters with their residual (three points;
+    the four-parameter cap needs four and says so)."""
+    f = json.loads((small_sweep / "fits.json").read_text())
+    for H in ("0", "500"):
+        e = f["0.85"][H]
+        assert e["points"] == 3
+        assert e["cam_clay"]["M"] > 0 and e["cam_clay"]["p_c"] > 0
+        assert 0 <= e["cam_clay"]["rms_relative"] < 1
+        assert e["drucker_prager_cap"]["error"] == "the Drucker-Prager cap fit needs at least four points"
+
+
+def test_resumes_after_interruption(tmp_path):
+    """A sweep killed after its first run finished resumes: the rerun keeps that run (its files
+    untouched) and completes the other."""
+    args = SWEEP + ["--out", str(tmp_path), "--paths", "0,90", "--hardening", "0", "--densities", "0.82",
+                    "--jobs", "1"]
+    proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    first = tmp_path / "runs" / "theta0_H0_D0.82"
+    deadline = time.time() + 600
+    while not (first / "options.json").is_file():
+        assert proc.poll() is None, "the sweep ended before it could be interrupted"
+        assert time.time() < deadline
+        time.sleep(0.2)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    stamp = (first / "summary.json").stat().st_mtime_ns
+    assert not (tmp_path / "yield_points.csv").exists()
+    sweep(tmp_path, "--paths", "0,90", "--hardening", "0", "--densities", "0.82", "--jobs", "1")
+    assert (first / "summary.json").stat().st_mtime_ns == stamp
+    assert [x["converged"] for x in rows(tmp_path)] == ["1", "1"]
+
+
+def test_failed_run_is_reported(tmp_path):
+    """A run that fails (here: a hardening modulus compax refuses) is a row with converged = 0 and
+    compax's message, and the sweep exits with status 1 after writing its files."""
+    proc = sweep(tmp_path, "--paths", "0", "--hardening", "-1", "--densities", "0.82", check=False)
+    assert proc.returncode == 1
+    (x,) = rows(tmp_path)
+    assert x["converged"] == "0"
+    assert x["message"] == ("compax: error: material 'iron_powder': -mat_iron_powder_hardening_modulus = -1 "
+                            "must be non-negative")
+    assert "theta0_H-1_D0.82 failed" in proc.stderr
+
+
+def test_cam_clay_fit_recovers_a_known_ellipse():
+    """Points on q^2 + M^2 p (p - p_c) = 0 (M 1.2, p_c 150 MPa) give back M and p_c within 1%."""
+    p = np.linspace(5.0, 145.0, 9)
+    q = np.sqrt(1.44 * p * (150.0 - p))
+    M, pc, rms = cap_fit.fit_cam_clay(p, q)
+    assert abs(M / 1.2 - 1) < 0.01 and abs(pc / 150 - 1) < 0.01 and rms < 1e-6
+
+
+def test_drucker_prager_cap_fit_recovers_a_known_cap():
+    """Points on a Drucker-Prager cap (d 20 MPa, beta 40 deg, R 0.5, p_a 60 MPa; 5 on the shear line,
+    8 on the cap) give back the four parameters within 1%, from the fit's default start."""
+    truth = (20.0, math.radians(40.0), 0.5, 60.0)
+    p, q = cap_fit.cap_points(*truth, n_shear=5, n_cap=8)
+    fit = cap_fit.fit_drucker_prager_cap(p, q)
+    for got, want in zip(fit[:4], truth):
+        assert abs(got / want - 1) < 0.01, (fit, truth)
+    assert fit[4] < 1e-6
