@@ -15,8 +15,13 @@ an independent compax process, over all local cores; then writes
 
 A path is the direction theta of the punch motion in the plane of the two strain rates: the top
 punch moves down at cos(theta), the right punch left at sin(theta) (theta = 0: closed die, only y;
-45: isostatic, equal rates; 90: only x). Each run ends at its target relative density; its last
-history row is the yield point (docs/yield_surface.md). Finished runs (runs/<name>/summary.json
+45: isostatic, equal rates; 90: only x). Two definitions of the yield point (docs/yield_surface.md):
+  --definition density (default): each path compacts to the target density; its stress state
+      there is the point;
+  --definition reload: the cell is compacted along --preload-path to the target density, unloaded
+      by --unload-travel, and reloaded along each path (a probe direction); the point is the stress
+      state where plastic flow resumes (--onset-fraction of the Gauss points that flowed at the
+      target density flow again). Finished runs (runs/<name>/summary.json
 completed, same options) are not repeated, so an interrupted sweep resumes where it stopped, and a
 rerun of a finished one rewrites identical files. A failed run is a row with converged = 0 and
 its message; the command then exits with status 1 after writing everything.
@@ -66,23 +71,72 @@ def mapped_density(d2, d2_initial, d3_initial):
     return d3_initial + (d2 - d2_initial) / (1.0 - d2_initial) * (1.0 - d3_initial)
 
 
+def direction(theta):
+    """(x, y) rates of the right and top punches for path theta (both moving inwards, >= 0), with
+    exact zeros on the axis paths (cos 90 deg is 6e-17 in floating point)."""
+    c, s = math.cos(math.radians(theta)), math.sin(math.radians(theta))
+    return (0.0 if abs(s) < 1e-12 else s), (0.0 if abs(c) < 1e-12 else c)
+
+
+def density_run(theta, H, dens, extra):
+    """(name, theta, H, density, options) of a run compacting along theta to density dens."""
+    sx, sy = direction(theta)
+    opts = ["-rigid_top_times", "0,1", "-rigid_top_uy", f"0,{-TRAVEL * sy:.12g}",
+            "-rigid_right_times", "0,1", "-rigid_right_ux", f"0,{-TRAVEL * sx:.12g}",
+            "-mat_iron_powder_hardening_modulus", f"{H:g}",
+            "-stop_relative_density", f"{dens:g}", "-output_fields_every", "100000"]
+    return (f"theta{theta:g}_H{H:g}_D{dens:g}", theta, H, dens, opts + extra)
+
+
 def plan(args):
-    """The runs of the sweep, in a fixed order: (name, theta, H, density, options)."""
+    """The runs of the sweep, in a fixed order: (name, theta, H, density, options). For the reload
+    definition the options are those of the preload run; reload_options() gives the probe's."""
     runs = []
     for theta in args.paths:
         for H in args.hardening:
             for dens in args.densities:
-                c, s = math.cos(math.radians(theta)), math.sin(math.radians(theta))
-                # Exact zeros for the axis paths (cos 90 deg is 6e-17 in floating point).
-                c = 0.0 if abs(c) < 1e-12 else c
-                s = 0.0 if abs(s) < 1e-12 else s
-                opts = ["-rigid_top_times", "0,1", "-rigid_top_uy", f"0,{-TRAVEL * c:.12g}",
-                        "-rigid_right_times", "0,1", "-rigid_right_ux", f"0,{-TRAVEL * s:.12g}",
-                        "-mat_iron_powder_hardening_modulus", f"{H:g}",
-                        "-stop_relative_density", f"{dens:g}", "-output_fields_every", "100000"]
-                name = f"theta{theta:g}_H{H:g}_D{dens:g}"
-                runs.append((name, theta, H, dens, opts + args.extra))
+                if args.definition == "density":
+                    runs.append(density_run(theta, H, dens, args.extra))
+                else:
+                    pre = density_run(args.preload_path, H, dens, args.extra)
+                    runs.append((f"probe{theta:g}_H{H:g}_D{dens:g}", theta, H, dens, pre))
     return runs
+
+
+def preload_time(outdir, dens):
+    """Load time at which the preload run reached density dens (linear between the bracketing rows)."""
+    h = compax_io.read_history(pathlib.Path(outdir) / "history.csv")
+    d, t = np.asarray(h["relative_density"]), np.asarray(h["time"])
+    if d[-1] < dens:
+        raise ValueError(f"the preload run stopped at relative density {d[-1]:.6g} below {dens:g}")
+    k = int(np.argmax(d >= dens))
+    if k == 0:
+        return float(t[0])
+    return float(t[k - 1] + (dens - d[k - 1]) / (d[k] - d[k - 1]) * (t[k] - t[k - 1]))
+
+
+# Load-time axis of a probe run: the preload in [0, 1], the unloading in [1, 2], the reload in
+# [2, 2 + RELOAD_SPAN] with steps of at most RELOAD_SPAN / --reload-steps, a bound that the preload
+# (about 200 steps of its own) does not feel.
+RELOAD_START, RELOAD_SPAN = 2.0, 4.0
+
+
+def reload_options(args, theta, H, tstar):
+    """Options of a probe run: the preload path to its state at t* (the target density), back along
+    it by --unload-travel, then along theta by --reload-travel."""
+    px, py = direction(args.preload_path)
+    qx, qy = direction(theta)
+    ux = [0.0, -TRAVEL * px * tstar, -TRAVEL * px * tstar + args.unload_travel * px]
+    uy = [0.0, -TRAVEL * py * tstar, -TRAVEL * py * tstar + args.unload_travel * py]
+    ux.append(ux[-1] - args.reload_travel * qx)
+    uy.append(uy[-1] - args.reload_travel * qy)
+    tend = RELOAD_START + RELOAD_SPAN
+    times = ",".join(f"{v:.12g}" for v in (0.0, 1.0, RELOAD_START, tend))
+    return ["-rigid_top_times", times, "-rigid_top_uy", ",".join(f"{v:.12g}" for v in uy),
+            "-rigid_right_times", times, "-rigid_right_ux", ",".join(f"{v:.12g}" for v in ux),
+            "-mat_iron_powder_hardening_modulus", f"{H:g}", "-stop_relative_density", "0",
+            "-load_t_end", f"{tend:.12g}", "-load_dt_max", f"{RELOAD_SPAN / args.reload_steps:.6g}",
+            "-output_fields_every", "100000"] + args.extra
 
 
 def run_one(exe, scene, outdir, opts):
@@ -127,6 +181,21 @@ def collect(args, runs, failures):
             row["message"] = row["message"] or f"no result: {e}"
             rows.append(row)
             continue
+        if args.definition == "reload":
+            ok = s.get("status") == "completed" and not row["message"]
+            ctx = args.reload_ctx.get(name)
+            k = onset_row(h, ctx, args.onset_fraction) if ok and ctx else None
+            if k is None:
+                row["message"] = row["message"] or "no renewed plastic flow within --reload-travel"
+                rows.append(row)
+                continue
+            reached = float(h["relative_density"][k])
+            row.update({"density_reached": reached, "wall_time": float(s["wall_time"]),
+                        "mapped_density": mapped_density(reached, args.fill_2d, args.fill_3d)})
+            row.update({c: float(h[c][k]) for c in ("sigma_x", "sigma_y", "sigma_z", "p", "q", "q_paper")})
+            row["converged"] = 1
+            rows.append(row)
+            continue
         reached = float(h["relative_density"][-1])
         row.update({"density_reached": reached, "wall_time": float(s["wall_time"]),
                     "mapped_density": mapped_density(min(reached, dens), args.fill_2d, args.fill_3d)})
@@ -149,6 +218,18 @@ def state_at(h, dens):
         w = (dens - d[-2]) / (d[-1] - d[-2])
         return {k: float((1 - w) * h[k][-2] + w * h[k][-1]) for k in keys}
     return {k: float(h[k][-1]) for k in keys}
+
+
+def onset_row(h, ctx, fraction):
+    """Index of the first reload row (past the load time ctx[0] where the punches stop moving back)
+    at which at least `fraction` of the Gauss points that flowed at the target density (ctx[1])
+    flow again, or None."""
+    start, ref = ctx
+    t, n = np.asarray(h["time"]), np.asarray(h["yielded_points"])
+    for k in range(len(t)):
+        if t[k] > start * (1 + 1e-12) and n[k] >= max(fraction * ref, 1):
+            return k
+    return None
 
 
 def write_csv(path, rows):
@@ -214,7 +295,11 @@ def write_slurm(args, runs, path):
     common = (f"--out {args.out.resolve()} --scene {args.scene.resolve()} --exe {pathlib.Path(args.exe).resolve()} "
               f"--paths {','.join(f'{v:g}' for v in args.paths)} "
               f"--hardening {','.join(f'{v:g}' for v in args.hardening)} "
-              f"--densities {','.join(f'{v:g}' for v in args.densities)}")
+              f"--densities {','.join(f'{v:g}' for v in args.densities)} --definition {args.definition}")
+    if args.definition == "reload":
+        common += (f" --preload-path {args.preload_path:g} --unload-travel {args.unload_travel:g}"
+                   f" --reload-travel {args.reload_travel:g} --reload-steps {args.reload_steps}"
+                   f" --onset-fraction {args.onset_fraction:g}")
     extra = (" -- " + " ".join(args.extra)) if args.extra else ""
     text = f"""#!/bin/bash
 # The yield-surface sweep as a Slurm job array: one compax run per task. When all tasks are done:
@@ -232,6 +317,41 @@ export OMP_NUM_THREADS=1
     os.replace(tmp, path)
 
 
+def execute(a, jobs, what):
+    """Runs (name, options) jobs --jobs at a time with a progress bar; returns {name: message} of
+    the failed ones."""
+    failures, t0, done = {}, time.perf_counter(), 0
+    if not jobs:
+        return failures
+    with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        futs = {pool.submit(run_one, a.exe, a.scene, a.out / "runs" / n, o): n for n, o in jobs}
+        for fut in concurrent.futures.as_completed(futs):
+            done += 1
+            msg = fut.result()
+            if msg:
+                failures[futs[fut]] = msg
+            bar = "#" * (30 * done // len(jobs))
+            print(f"\r{what}: [{bar:<30}] {done}/{len(jobs)}, {len(failures)} failed, "
+                  f"{time.perf_counter() - t0:.0f} s", end="", file=sys.stderr, flush=True)
+    print(file=sys.stderr)
+    return failures
+
+
+def set_reload_context(a, runs):
+    """What onset_row needs per run: the load time where the reload starts, and the number of
+    Gauss points flowing in the preload run's last step (at the target density)."""
+    a.reload_ctx = {}
+    for name, theta, H, dens, pre in runs:
+        d = a.out / "runs" / (name + "_preload")  # a Slurm task's own preload
+        d = d if d.is_dir() else a.out / "runs" / pre[0]
+        try:
+            tstar = preload_time(d, dens)
+            h = compax_io.read_history(d / "history.csv")
+            a.reload_ctx[name] = (RELOAD_START, float(h["yielded_points"][-1]))
+        except (ValueError, OSError, compax_io.OutputError):
+            pass
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--scene", type=pathlib.Path, default=ROOT / "inputs" / "case5_triaxial.yaml",
@@ -247,6 +367,19 @@ def main(argv=None):
                     help="2D initial relative density of the mapping (default pi/4)")
     ap.add_argument("--fill-3d", type=float, default=0.48,
                     help="3D fill density it corresponds to (default 0.48, a ferrous powder)")
+    ap.add_argument("--definition", choices=["density", "reload"], default="density",
+                    help="yield point: state at the target density, or onset of flow on reloading")
+    ap.add_argument("--preload-path", type=float, default=0.0,
+                    help="reload definition: path (deg) of the compaction to the target density")
+    ap.add_argument("--unload-travel", type=float, default=2e-4,
+                    help="reload definition: punch travel back along the preload path (mm)")
+    ap.add_argument("--reload-travel", type=float, default=0.002,
+                    help="reload definition: punch travel along each probe path (mm)")
+    ap.add_argument("--reload-steps", type=int, default=200,
+                    help="reload definition: load steps at least over the reload (resolution of the onset)")
+    ap.add_argument("--onset-fraction", type=float, default=0.1,
+                    help="reload definition: onset when this fraction of the Gauss points that flowed at "
+                         "the target density flow again")
     ap.add_argument("--task", type=int, help="run only the run with this index (Slurm array task)")
     ap.add_argument("--collect", action="store_true", help="run nothing; gather, plot and fit what is there")
     ap.add_argument("--slurm-only", action="store_true", help="write sweep.slurm and stop")
@@ -264,6 +397,11 @@ def main(argv=None):
         sys.exit(f"yield_sweep.py: error: --jobs {a.jobs} must be at least 1")
     if not a.scene.is_file():
         sys.exit(f"yield_sweep.py: error: scene file '{a.scene}' does not exist")
+    if a.definition == "reload" and not 0.0 <= a.preload_path <= 90.0:
+        sys.exit("yield_sweep.py: error: --preload-path must lie in [0, 90] degrees")
+    if a.definition == "reload" and not (a.unload_travel > 0 and a.reload_travel > 0 and 0 < a.onset_fraction <= 1):
+        sys.exit("yield_sweep.py: error: --unload-travel, --reload-travel and --onset-fraction must be positive "
+                 "(the fraction at most 1)")
     a.out.mkdir(parents=True, exist_ok=True)
     runs = plan(a)
     write_slurm(a, runs, a.out / "sweep.slurm")
@@ -274,24 +412,42 @@ def main(argv=None):
     if a.task is not None:
         if not 0 <= a.task < len(runs):
             sys.exit(f"yield_sweep.py: error: --task {a.task} is not in [0, {len(runs) - 1}]")
-        name, _, _, _, opts = runs[a.task]
-        msg = run_one(a.exe, a.scene, a.out / "runs" / name, opts)
+        name, theta, H, dens, opts = runs[a.task]
+        if a.definition == "reload":
+            # Its own preload: array tasks run at once, and two writing one directory would clash.
+            pre = a.out / "runs" / (name + "_preload")
+            msg = run_one(a.exe, a.scene, pre, opts[4])
+            if not msg:
+                try:
+                    opts = reload_options(a, theta, H, preload_time(pre, dens))
+                except (ValueError, OSError, compax_io.OutputError) as e:
+                    msg = f"preload: {e}"
+        else:
+            msg = ""
+        msg = msg or run_one(a.exe, a.scene, a.out / "runs" / name, opts)
         if msg:
             print(f"yield_sweep.py: {name} failed: {msg}", file=sys.stderr)
         return 1 if msg else 0
     if not a.collect:
-        t0, done = time.perf_counter(), 0
-        with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
-            futs = {pool.submit(run_one, a.exe, a.scene, a.out / "runs" / n, o): n for n, _, _, _, o in runs}
-            for fut in concurrent.futures.as_completed(futs):
-                done += 1
-                msg = fut.result()
-                if msg:
-                    failures[futs[fut]] = msg
-                bar = "#" * (30 * done // len(runs))
-                print(f"\r[{bar:<30}] {done}/{len(runs)} runs, {len(failures)} failed, "
-                      f"{time.perf_counter() - t0:.0f} s", end="", file=sys.stderr, flush=True)
-        print(file=sys.stderr)
+        if a.definition == "reload":
+            # Phase 1: the preload runs (one per H and density, shared by all probes).
+            pre = {r[4][0]: r[4] for r in runs}
+            for name, msg in execute(a, [(n, o) for n, (_, _, _, _, o) in pre.items()], "preload").items():
+                failures.update({r[0]: f"preload {name}: {msg}" for r in runs if r[4][0] == name})
+        jobs = []
+        for name, theta, H, dens, opts in runs:
+            if name in failures:
+                continue
+            if a.definition == "reload":
+                try:
+                    opts = reload_options(a, theta, H, preload_time(a.out / "runs" / opts[0], dens))
+                except (ValueError, OSError, compax_io.OutputError) as e:
+                    failures[name] = f"preload: {e}"
+                    continue
+            jobs.append((name, opts))
+        failures.update(execute(a, jobs, "runs"))
+    if a.definition == "reload":
+        set_reload_context(a, runs)
     rows = collect(a, runs, failures)
     write_csv(a.out / "yield_points.csv", rows)
     tmp = a.out / "fits.json.tmp"

@@ -157,6 +157,53 @@ def test_failed_run_is_reported(tmp_path):
     assert "theta0_H-1_D0.82 failed" in proc.stderr
 
 
+@pytest.fixture(scope="module")
+def reload_sweep(tmp_path_factory):
+    """The second definition: closed-die preload to density 0.82 (H = 500), unloaded, reloaded
+    along the preload path itself (0) and across it (90)."""
+    out = tmp_path_factory.mktemp("reload")
+    sweep(out, "--definition", "reload", "--preload-path", "0", "--paths", "0,90", "--hardening", "500",
+          "--densities", "0.82", "--jobs", "2")
+    pre = compax_run.history(out / "runs" / "theta0_H500_D0.82")
+    return rows(out), pre, out
+
+
+def test_reload_along_the_preload_path_yields_where_it_was_unloaded(reload_sweep):
+    """Renewed flow on reloading along the preload path starts at the state the cell was unloaded
+    from: with hardening the yield surface has grown to pass through it. The onset (10% of the
+    points that flowed at the target density flowing again) lies within 3% of the preload's p
+    and q at density 0.82: the reload is resolved in steps of 1e-5 mm, each about 2% of the stress
+    the elastic reload over the 2e-4 mm unloading recovers (measured: 0.35%)."""
+    probe, pre, _ = reload_sweep
+    (along,) = [x for x in probe if float(x["theta_deg"]) == 0.0]
+    assert along["converged"] == "1", along["message"]
+    d = np.asarray(pre["relative_density"])
+    k = int(np.argmax(d >= 0.82))
+    w = (0.82 - d[k - 1]) / (d[k] - d[k - 1])
+    for key in ("p", "q"):
+        ref = (1 - w) * pre[key][k - 1] + w * pre[key][k]
+        assert abs(float(along[key]) / ref - 1) < 0.03, (key, along[key], ref)
+
+
+def test_reload_across_the_preload_path_loads_its_own_direction(reload_sweep):
+    """Reloading across the preload (x only, after closed die in y) compresses x before flow
+    resumes: sigma_x at the onset is more compressive than where the reload began."""
+    probe, _, out = reload_sweep
+    (across,) = [x for x in probe if float(x["theta_deg"]) == 90.0]
+    assert across["converged"] == "1", across["message"]
+    h = compax_run.history(out / "runs" / across["path"])
+    start = int(np.argmax(np.asarray(h["time"]) >= 2.0))  # yield_sweep.RELOAD_START
+    assert float(across["sigma_x"]) < h["sigma_x"][start] - 0.1
+
+
+def test_slurm_script(tmp_path):
+    """--slurm-only writes a job array with one task per run and runs nothing."""
+    sweep(tmp_path, "--paths", "0,45,90", "--hardening", "0,500", "--slurm-only")
+    text = (tmp_path / "sweep.slurm").read_text()
+    assert "#SBATCH --array=0-5" in text and "--task $SLURM_ARRAY_TASK_ID" in text
+    assert not (tmp_path / "runs").exists()
+
+
 def test_cam_clay_fit_recovers_a_known_ellipse():
     """Points on q^2 + M^2 p (p - p_c) = 0 (M 1.2, p_c 150 MPa) give back M and p_c within 1%."""
     p = np.linspace(5.0, 145.0, 9)
