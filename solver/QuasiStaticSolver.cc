@@ -328,7 +328,7 @@ PetscErrorCode QuasiStaticSolver<dim>::run(const AcceptedFn &accepted)
         std::string stop;
         PetscCall(lost_(s.str(), dtGood, stop));
         if (!stop.empty()) {
-          stats_.stopReason = "completed: " + stop;
+          stats_.stopReason = StopReason(stop);
           PetscFunctionReturn(0);
         }
         t = model_->committedTime();
@@ -360,7 +360,7 @@ PetscErrorCode QuasiStaticSolver<dim>::run(const AcceptedFn &accepted)
     std::string stop;
     PetscCall(accepted(stats_, stop));
     if (!stop.empty()) {
-      stats_.stopReason = "completed: " + stop;
+      stats_.stopReason = StopReason(stop);
       PetscFunctionReturn(0);
     }
     if (model_->committedTime() != t) {

@@ -34,6 +34,13 @@ struct SolverStats {
   double explicitTime = 0.0;         // seconds in explicit stages
 };
 
+// The stop reason of a run that an accepted step ended: "completed: <why>" for a target reached, or
+// the reason itself when it says the run was stopped short of it (a user's wall-time or step limit).
+inline std::string StopReason(const std::string &stop)
+{
+  return stop.rfind("stopped: ", 0) == 0 ? stop : "completed: " + stop;
+}
+
 template <int dim>
 class QuasiStaticSolver {
  public:

@@ -300,8 +300,12 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
                              load.cutback, &load.cutback, nullptr));
   PetscCall(PetscOptionsInt("-load_easy_its", "Newton iterations at or below which a step is easy",
                             nullptr, load.easy_its, &load.easy_its, nullptr));
-  PetscCall(PetscOptionsInt("-load_max_steps", "Largest number of accepted load steps", nullptr,
+  PetscCall(PetscOptionsInt("-load_max_steps",
+                            "Accepted load steps after which the run stops, all output written", nullptr,
                             load.max_steps, &load.max_steps, nullptr));
+  PetscCall(PetscOptionsReal("-load_max_wall_time",
+                             "Wall time (s) after which the run stops at the end of the step, all output "
+                             "written (0: off)", nullptr, load.max_wall_time, &load.max_wall_time, nullptr));
   PetscCall(PetscOptionsReal("-load_entry_factor",
                              "Shorten a step whose predicted penetration ratio exceeds this multiple "
                              "of the last accepted one (0: off)",
@@ -389,6 +393,8 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
              "need -load_entry_factor >= 0 and -load_entry_floor > 0");
   PetscCheck(load.max_steps >= 1, comm, PETSC_ERR_USER_INPUT, "-load_max_steps = %d must be at least 1",
              load.max_steps);
+  PetscCheck(load.max_wall_time >= 0.0 && std::isfinite(load.max_wall_time), comm, PETSC_ERR_USER_INPUT,
+             "-load_max_wall_time = %s must be non-negative and finite", FormatReals({load.max_wall_time}).c_str());
   PetscCheck(load.regularization >= 0.0 && std::isfinite(load.regularization), comm,
              PETSC_ERR_USER_INPUT, "-solver_regularization = %s must be non-negative and finite",
              Num(load.regularization).c_str());

@@ -65,6 +65,7 @@ struct LoadSettings {
   double t_end = 0.0, dt = 0.0, dt_min = 0.0, dt_max = 0.0;
   double grow = 1.5, cutback = 0.5;
   int easy_its = 4, max_steps = 100000;
+  double max_wall_time = 0.0;  // s; a run stops cleanly after the first step past it (0: off)
   double regularization = 1e-8;
   double entry_factor = 3.0, entry_floor = 0.005;  // contact entry control (0: off)
   bool energy_linesearch = false;  // line search on the incremental potential instead of |R|

@@ -131,6 +131,15 @@ PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
                     recorder.die()->relativeDensity, FormatReals({target}).c_str());
       stop = why;
     }
+    // User limits: a clean stop at the end of this step, everything written (status "stopped").
+    PetscLogDouble now;
+    PetscCall(PetscTime(&now));
+    if (stop.empty() && ld.max_wall_time > 0.0 && now - start > ld.max_wall_time)
+      stop = "stopped: wall time " + FormatReals({now - start}) + " s passed -load_max_wall_time " +
+             FormatReals({ld.max_wall_time}) + " at t = " + FormatReals({model.committedTime()});
+    if (stop.empty() && st.stage == "implicit" && st.steps - st.explicitSteps >= ld.max_steps)
+      stop = "stopped: -load_max_steps " + std::to_string(ld.max_steps) + " accepted steps at t = " +
+             FormatReals({model.committedTime()});
     PetscFunctionReturn(0);
   };
   // A failed run still writes its summary and the fields of its last accepted step.
@@ -152,6 +161,7 @@ PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
   PetscCall(ierr);
   PetscCall(PetscPrintf(comm, "compax: done in %.2f s: %d steps (%d explicit, %d stage switches), %d Newton iterations\n",
                         wall, st.steps, st.explicitSteps, st.stageSwitches, st.newtonIts));
+  if (st.stopReason.rfind("stopped: ", 0) == 0) PetscCall(PetscPrintf(comm, "compax: %s\n", st.stopReason.c_str()));
   PetscCall(ReportUnusedOptions(comm));
   PetscFunctionReturn(0);
 }

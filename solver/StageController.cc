@@ -201,7 +201,7 @@ PetscErrorCode StageController<dim>::explicitRun(const AcceptedFn &accepted)
     if (st.explicitSteps % exSet_.outputEvery == 0 || last) {
       PetscCall(accepted(st, stop));
       if (!stop.empty()) {
-        st.stopReason = "completed: " + stop;
+        st.stopReason = StopReason(stop);
         PetscFunctionReturn(0);
       }
     }

@@ -49,7 +49,9 @@ OPTIONS = [
     ("load_grow", "Step growth factor after an easy step", "1.5"),
     ("load_cutback", "Step reduction factor after a failed step", "0.5"),
     ("load_easy_its", "Newton iterations at or below which a step is easy", "4"),
-    ("load_max_steps", "Largest number of accepted load steps", "100000"),
+    ("load_max_steps", "Accepted load steps after which the run stops, all output written", "100000"),
+    ("load_max_wall_time", "Wall time (s) after which the run stops at the end of the step, all output "
+     "written (0: off)", "0."),
     ("load_entry_factor", "Shorten a step whose predicted penetration ratio exceeds this multiple "
      "of the last accepted one (0: off)", "3"),
     ("load_entry_floor", "Predicted penetration ratio always allowed by the entry control", "0.005"),
