@@ -21,3 +21,13 @@ foreach(src ${PY_TESTS})
 endforeach()
 # The longest test (about 8 minutes alone) starts first, so that ctest -j2 overlaps it with the rest.
 set_tests_properties(integration.test_case2 PROPERTIES COST 1000)
+
+# Stability stress cases (tests/stress): all of them under the label `stress`, a quick subset in the
+# default suite.
+set(STRESS ${CMAKE_CURRENT_SOURCE_DIR}/stress/test_stability.py)
+add_test(NAME stress.test_stability COMMAND ${PYTEST} ${STRESS})
+set_tests_properties(stress.test_stability PROPERTIES LABELS "stress"
+  ENVIRONMENT "COMPAX_EXE=$<TARGET_FILE:compax>;COMPAX_SOURCE_DIR=${CMAKE_SOURCE_DIR};OMP_NUM_THREADS=1;COMPAX_STRESS=all")
+add_test(NAME integration.test_stability_quick COMMAND ${PYTEST} ${STRESS})
+set_tests_properties(integration.test_stability_quick PROPERTIES LABELS "integration"
+  ENVIRONMENT "COMPAX_EXE=$<TARGET_FILE:compax>;COMPAX_SOURCE_DIR=${CMAKE_SOURCE_DIR};OMP_NUM_THREADS=1;COMPAX_STRESS=quick")
