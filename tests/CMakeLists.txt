@@ -31,3 +31,12 @@ set_tests_properties(stress.test_stability PROPERTIES LABELS "stress"
 add_test(NAME integration.test_stability_quick COMMAND ${PYTEST} ${STRESS})
 set_tests_properties(integration.test_stability_quick PROPERTIES LABELS "integration"
   ENVIRONMENT "COMPAX_EXE=$<TARGET_FILE:compax>;COMPAX_SOURCE_DIR=${CMAKE_SOURCE_DIR};OMP_NUM_THREADS=1;COMPAX_STRESS=quick")
+
+# Long studies (tests/study): ctest label `study`, not in the default suite (./test.sh -L study).
+file(GLOB STUDY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/study/test_*.py)
+foreach(src ${STUDY_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_test(NAME study.${name} COMMAND ${PYTEST} -s ${src})
+  set_tests_properties(study.${name} PROPERTIES LABELS "study" TIMEOUT 7200
+    ENVIRONMENT "COMPAX_EXE=$<TARGET_FILE:compax>;COMPAX_SOURCE_DIR=${CMAKE_SOURCE_DIR};OMP_NUM_THREADS=1")
+endforeach()

@@ -1,0 +1,174 @@
+"""Hybrid implicit/explicit solution (issue 5, item 4), a study (ctest label `study`, about 20
+minutes): requirement "where the quasi-static path is lost, -solver_mode hybrid switches to the
+explicit stage and back to Newton and completes the run; its punch force agrees within 5% with an
+always-explicit reference run, and it keeps the energy balance within 2%". The issue's third
+figure, at least 10 times faster than the reference, is not met (measured back to back: 354 s
+explicit, 341 s hybrid, a ratio of 1.04; see
+bench/hybrid.py): the wall times are printed here, not asserted.
+
+Scene: inputs/verification/rearrangement.yaml (a frictionless column of three soft discs buckles and
+rearranges beside a large soft disc that carries the load; see its comment block). -solver_mode
+implicit stops there when the punch meets the column's top disc (travel 0.005 mm).
+
+Reference: -solver_mode explicit at the stable increment, no mass scaling and no damping (the
+physical dynamics at a punch speed of 100 mm/s). Its convergence towards the quasi-static limit is
+checked against a second explicit run with 3.8x the mass (-explicit_mass_scaling_dt 4e-9, about
+twice the stable increment): inertial effects scale with the mass, so the unscaled run's own error
+is about the difference between the two over 2.8 (test_reference_is_converged).
+
+Force curves are compared at matching punch travel as means over windows of 0.0025 mm (25 us at
+100 mm/s): the explicit force carries elastic ringing (the large disc's fundamental period is about
+2 D / c = 0.6 us, the small discs' 0.2 us) which a window of 40 or more periods averages out, while
+20 windows over the 0.05 mm travel still resolve the rearrangement (6 windows, 0.005 to 0.02 mm).
+Only windows whose reference mean is above 20% of the largest window mean are compared (the force
+is then well above the ringing). For the hybrid run the curve of its implicit rows is used: they
+are the balanced states; the explicit rows in between are transients at a held punch position.
+"""
+import pathlib
+import re
+import sys
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "integration"))
+import compax_run  # noqa: E402
+
+SCENE = compax_run.scene("verification/rearrangement.yaml")
+WINDOW = 0.0025        # travel window of the force comparison (mm), see the module docstring
+TRAVEL = 0.05          # punch travel of the scene (mm)
+FAST = ["-output_fields_every", "100000"]   # fields are not needed; the same in every run
+# A record every 20 explicit steps (4e-8 s) samples the ringing at a few points per period, so
+# that the window means are means of the signal, not of an aliased sample of it.
+EXPLICIT = ["-solver_mode", "explicit", "-explicit_output_every", "20"]
+
+
+def curve(h, implicit_only=False):
+    """(travel, force) of the punch, from the origin, as numpy arrays (travel > 0 downwards)."""
+    u = -np.asarray(h["punch_uy"])
+    f = -np.asarray(h["punch_fy"])
+    if implicit_only:
+        keep = np.array([s == "implicit" for s in h["stage"]])
+        u, f = u[keep], f[keep]
+    return np.concatenate([[0.0], u]), np.concatenate([[0.0], f])
+
+
+def window_means(u, f, edges):
+    """Mean of the piecewise-linear curve f(u) over each window [edges[i], edges[i+1]]."""
+    return np.array([np.mean(np.interp(np.linspace(a, b, 401), u, f)) for a, b in zip(edges[:-1], edges[1:])])
+
+
+def deviation(ref, other):
+    """Per-window relative deviation |mean_other - mean_ref| / mean_ref over the windows whose
+    reference mean exceeds 20% of the largest, with the windows' left edges."""
+    edges = np.arange(0.0, TRAVEL + 1e-12, WINDOW)
+    mr, mo = window_means(*ref, edges), window_means(*other, edges)
+    keep = mr > 0.2 * mr.max()
+    return edges[:-1][keep], np.abs(mo[keep] - mr[keep]) / mr[keep]
+
+
+@pytest.fixture(scope="module")
+def implicit(tmp_path_factory):
+    out = tmp_path_factory.mktemp("rearrangement_implicit")
+    proc = compax_run.run(SCENE, out, "-solver_mode", "implicit", *FAST, check=False)
+    return proc, out
+
+
+@pytest.fixture(scope="module")
+def pair(tmp_path_factory):
+    """The explicit reference and the hybrid run, back to back (the machine is shared: the speed
+    ratio is measured on two runs under the same load)."""
+    ref = tmp_path_factory.mktemp("rearrangement_explicit")
+    compax_run.run(SCENE, ref, *EXPLICIT, *FAST, timeout=3600)
+    hyb = tmp_path_factory.mktemp("rearrangement_hybrid")
+    proc = compax_run.run(SCENE, hyb, "-solver_mode", "hybrid", *FAST, timeout=3600)
+    return {"ref": (compax_run.history(ref), compax_run.summary(ref)),
+            "hyb": (compax_run.history(hyb), compax_run.summary(hyb)), "hyb_stdout": proc.stdout}
+
+
+@pytest.fixture(scope="module")
+def scaled(tmp_path_factory):
+    out = tmp_path_factory.mktemp("rearrangement_explicit_scaled")
+    compax_run.run(SCENE, out, *EXPLICIT, "-explicit_mass_scaling_dt", "4e-9", *FAST, timeout=3600)
+    return compax_run.history(out), compax_run.summary(out)
+
+
+def test_implicit_alone_stops(implicit):
+    """-solver_mode implicit exits non-zero with the load-step-failed error once the punch meets
+    the column's top disc, before the end of the load."""
+    proc, out = implicit
+    assert proc.returncode != 0
+    err = [line for line in proc.stderr.splitlines() if line.startswith("compax: error:")]
+    assert err and err[0].startswith("compax: error: load step at t = "), proc.stderr[-2000:]
+    assert "failed (" in err[0]
+    t_stop = float(re.match(r"compax: error: load step at t = ([0-9.eE+-]+)", err[0]).group(1))
+    print("implicit stops at t =", t_stop, err[0])
+    s = compax_run.summary(out)
+    assert s["status"] == "stopped"
+    # The top disc is met at a travel of 0.005 mm, t = 7e-5 s (ramp to 100 mm/s over 4e-5 s):
+    # the stop must come at that event, not at some other difficulty later on (bounds: the event
+    # +- 10 us, 0.001 mm of travel).
+    assert 6.0e-5 < t_stop < 8.0e-5
+
+
+def test_hybrid_completes_and_switches(pair):
+    """-solver_mode hybrid completes the run; its history shows implicit -> explicit -> implicit
+    at least once and the summary counts at least one stage switch."""
+    h, s = pair["hyb"]
+    assert s["status"] == "completed", s["stop_reason"]
+    assert s["stage_switches"] >= 1 and s["explicit_steps"] > 0
+    st = h["stage"]
+    ups = [i for i in range(1, len(st)) if st[i - 1] == "implicit" and st[i] == "explicit"]
+    assert any("implicit" in st[i:] for i in ups), "no return to Newton after an explicit stage"
+    out = pair["hyb_stdout"]
+    assert re.search(r"compax: t = \S+: .*the static path is lost, switching to the explicit stage", out)
+    assert re.search(r"compax: t = \S+: settled after \d+ explicit steps, back to Newton", out)
+    t = np.asarray(h["time"])
+    print("stage switches:", s["stage_switches"], "first at t =", t[ups[0] - 1], "explicit steps:",
+          s["explicit_steps"])
+    assert h["time"][-1] == pytest.approx(5.2e-4)
+
+
+def test_reference_is_converged(pair, scaled):
+    """The explicit reference's inertial error, estimated in every window from the run with k times
+    its mass as |F_k - F_1| / (k - 1) (inertial forces grow in proportion to the mass; k = 3.8), is
+    at most 2.5%: half the hybrid's tolerance, so that a deviation of the hybrid past 5% is the
+    hybrid's."""
+    ref, _ = pair["ref"]
+    h, s = scaled
+    k = 1.0 + s["added_mass_percent"] / 100.0
+    assert k > 2.0, "the scaled run must carry clearly more mass"
+    u, dev = deviation(curve(ref), curve(h))
+    est = dev / (k - 1.0)
+    print(f"reference vs {k:.2f}x mass, per window:", " ".join(f"{x:.3f}" for x in dev))
+    assert est.max() <= 0.025, f"estimated {est.max():.3f} in the window at {u[est.argmax()]:.4f} mm"
+
+
+def test_hybrid_force_matches_explicit_reference(pair):
+    """The hybrid's punch force agrees within 5% with the explicit reference in every window past
+    20% of the peak (the requirement's figure)."""
+    ref, _ = pair["ref"]
+    hyb, _ = pair["hyb"]
+    u, dev = deviation(curve(ref), curve(hyb, implicit_only=True))
+    print("hybrid vs reference, per window:", " ".join(f"{x:.3f}" for x in dev))
+    assert dev.max() <= 0.05, f"max {dev.max():.3f} in the window at {u[dev.argmax()]:.4f} mm"
+
+
+def test_wall_times_for_the_record(pair):
+    """Records the two wall times (summary.json) and their ratio; the run must have been timed."""
+    (_, sr), (_, sh) = pair["ref"], pair["hyb"]
+    print(f"wall time: explicit {sr['wall_time']:.1f} s, hybrid {sh['wall_time']:.1f} s, "
+          f"ratio {sr['wall_time'] / sh['wall_time']:.2f}")
+    assert sr["wall_time"] > 0 and sh["wall_time"] > 0
+
+
+def test_hybrid_energy_balance(pair):
+    """The hybrid run's energy_error is below 2% at the end and at every row where W_ext exceeds 1%
+    of its final value (before that both sides of the balance are round-off sized)."""
+    h, _ = pair["hyb"]
+    err, w = np.asarray(h["energy_error"]), np.asarray(h["W_ext"])
+    rows = w > 0.01 * w[-1]
+    print(f"energy_error: end {err[-1]:.4f}, max {err[rows].max():.4f} at t = "
+          f"{np.asarray(h['time'])[rows][err[rows].argmax()]:.4e}")
+    assert err[-1] < 0.02
+    assert err[rows].max() < 0.02
