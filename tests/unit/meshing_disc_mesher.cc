@@ -350,33 +350,35 @@ TEST(DiscMesher, DiagonalSymmetryArea) {
   }
 }
 
+// Positive Jacobian at corners, edge midpoints, centroid and quadrature points of every cell, and
+// boundary faces whose outward normal (right of a -> b) points away from the centre.
+void expectCounterClockwise(const TemplateMesh &m) {
+  static const double samples[][2] = {{0, 0},         {1, 0},         {0, 1},         {0.5, 0},
+                                      {0.5, 0.5},     {0, 0.5},       {1.0 / 3, 1.0 / 3},
+                                      {1.0 / 6, 1.0 / 6}, {2.0 / 3, 1.0 / 6}, {1.0 / 6, 2.0 / 3}};
+  for (int c = 0; c < m.numCells(); ++c) {
+    for (const auto &s : samples) ASSERT_GT(jacobianDet(m, c, s[0], s[1]), 0.0) << "cell " << c;
+  }
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const std::int32_t *n = &m.faces[m.nodesPerFace * f];
+    const Point a = node(m, n[0]), b = node(m, n[1]);
+    const double nx = b.second - a.second, ny = -(b.first - a.first);
+    EXPECT_GT(nx * (a.first + b.first) + ny * (a.second + b.second), 0.0) << "face " << f;
+  }
+}
+
 // Requirement: diagonally symmetric meshes have counter-clockwise cells (positive Jacobian
 // at corners, edge midpoints and quadrature points: the reflections flipped them back) and
 // boundary faces, form one loop from (R, 0), and are a valid P1/P2 topology.
 TEST(DiscMesher, DiagonalSymmetryOrientationAndTopology) {
-  const double samples[][2] = {{0, 0},
-                               {1, 0},
-                               {0, 1},
-                               {0.5, 0},
-                               {0.5, 0.5},
-                               {0, 0.5},
-                               {1.0 / 3, 1.0 / 3},
-                               {1.0 / 6, 1.0 / 6},
-                               {2.0 / 3, 1.0 / 6},
-                               {1.0 / 6, 2.0 / 3}};
   for (const DiscMeshParams &p : diagonalVariants(0.25, 0.025, 0.08)) {
     SCOPED_TRACE(describe(p));
     const TemplateMesh m = buildOrDie(p);
-    for (int c = 0; c < m.numCells(); ++c) {
-      for (const auto &s : samples) ASSERT_GT(jacobianDet(m, c, s[0], s[1]), 0.0) << "cell " << c;
-    }
+    expectCounterClockwise(m);
     ASSERT_GT(m.numFaces(), 0);
     EXPECT_EQ(node(m, m.faces[0]), Point(p.radius, 0.0));
     for (int f = 0; f < m.numFaces(); ++f) {
       const std::int32_t *n = &m.faces[m.nodesPerFace * f];
-      const Point a = node(m, n[0]), b = node(m, n[1]);
-      const double nx = b.second - a.second, ny = -(b.first - a.first);  // right of a->b
-      EXPECT_GT(nx * (a.first + b.first) + ny * (a.second + b.second), 0.0) << "face " << f;
       EXPECT_EQ(n[1], m.faces[m.nodesPerFace * ((f + 1) % m.numFaces())]) << "face " << f;
       for (int k = 0; k < m.nodesPerFace; ++k)
         EXPECT_LT(std::abs(radiusOf(m, n[k]) - p.radius), 1e-12 * p.radius);
@@ -431,28 +433,9 @@ TEST(DiscMesher, DiagonalSymmetryDeterministic) {
 // quadrature points (0 is the only sensible threshold: any sign change is an error), and
 // boundary faces run counter-clockwise: their outward normal points away from the centre.
 TEST(DiscMesher, Orientation) {
-  const double samples[][2] = {{0, 0},
-                               {1, 0},
-                               {0, 1},
-                               {0.5, 0},
-                               {0.5, 0.5},
-                               {0, 0.5},
-                               {1.0 / 3, 1.0 / 3},
-                               {1.0 / 6, 1.0 / 6},
-                               {2.0 / 3, 1.0 / 6},
-                               {1.0 / 6, 2.0 / 3}};
   for (const DiscMeshParams &p : allVariants(1.0, 0.03, 0.3)) {
     SCOPED_TRACE(describe(p));
-    const TemplateMesh m = buildOrDie(p);
-    for (int c = 0; c < m.numCells(); ++c) {
-      for (const auto &s : samples) ASSERT_GT(jacobianDet(m, c, s[0], s[1]), 0.0) << "cell " << c;
-    }
-    for (int f = 0; f < m.numFaces(); ++f) {
-      const std::int32_t *n = &m.faces[m.nodesPerFace * f];
-      const Point a = node(m, n[0]), b = node(m, n[1]);
-      const double nx = b.second - a.second, ny = -(b.first - a.first);  // right of a->b
-      EXPECT_GT(nx * (a.first + b.first) + ny * (a.second + b.second), 0.0) << "face " << f;
-    }
+    expectCounterClockwise(buildOrDie(p));
   }
 }
 
