@@ -21,7 +21,12 @@ void BroadPhase<dim>::build(const std::vector<double> &lo, const std::vector<dou
       gmax[d] = std::max(gmax[d], hi_[b * dim + d]);
       mean += hi_[b * dim + d] - lo_[b * dim + d];
     }
-  if (nb == 0) {
+  // No boxes, or coordinates that are not finite (a diverged trial state: the residual is then
+  // NaN too and the solver rejects it): an empty grid, so queries find nothing and nothing
+  // overflows.
+  bool finite = std::isfinite(mean);
+  for (int d = 0; d < dim; ++d) finite = finite && std::isfinite(gmin[d]) && std::isfinite(gmax[d]);
+  if (nb == 0 || !finite) {
     start_.assign(1, 0);
     items_.clear();
     for (int d = 0; d < dim; ++d) n_[d] = 0;

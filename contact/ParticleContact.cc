@@ -41,14 +41,17 @@ ContactLaw ParticleContact<dim>::pairLaw(int pa, int pb) const
 template <int dim>
 bool ParticleContact<dim>::allowed(int fs, int fm) const
 {
+  if (!surf_->isActive(fs) || !surf_->isActive(fm)) return false;
   const int ps = surf_->faceParticle[fs], pm = surf_->faceParticle[fm];
   if (ps != pm) return true;
-  if (!set_.selfContact || fs == fm) return false;
-  // Self-contact: never between faces that share a node (neighbours along the surface).
+  if (fs == fm || !(set_.selfContact || (!set_.selfParticle.empty() && set_.selfParticle[ps]))) return false;
+  // Self-contact: never between faces that share a node (neighbours along the surface), or a copy
+  // of one (faces of a split brittle particle meeting at a crack tip).
   const int nfn = surf_->nfn;
   for (int a = 0; a < nfn; ++a)
     for (int b = 0; b < nfn; ++b)
-      if (surf_->faceNodes[(size_t)fs * nfn + a] == surf_->faceNodes[(size_t)fm * nfn + b]) return false;
+      if (surf_->key(surf_->faceNodes[(size_t)fs * nfn + a]) == surf_->key(surf_->faceNodes[(size_t)fm * nfn + b]))
+        return false;
   return true;
 }
 
@@ -122,6 +125,7 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
   Eigen::Matrix<double, 4 * nfn, PairResult<nfn>::n, Eigen::RowMajor> Kr;
   const int rows = set_.unbiased ? nfn : 2 * nfn;  // nodes that receive force: slave (and master)
   for (int f = 0; f < nf; ++f) {
+    if (!surf_->isActive(f)) continue;
     const int *fs = &surf_->faceNodes[(size_t)f * nfn];
     const int ps = surf_->faceParticle[f];
     for (int a = 0; a < nfn; ++a) xs[a] = &x[(size_t)fs[a] * dim], xsn[a] = xn ? &xn[(size_t)fs[a] * dim] : xs[a];
@@ -250,6 +254,11 @@ int ParticleContact<dim>::findMaster(int f, const double *xq, double nsx, double
     masterFace<nfn>(g, x, mf);
     const Projection p = ProjectOnFace<nfn>(xq, mf);
     if (!p.valid || p.n[0] * nsx + p.n[1] * nsy >= 0.0) continue;  // faces must oppose
+    // A point deeper than the halo behind a face of its own particle is on the far side of a piece
+    // (a fragment a few elements thick), not in contact with it: the barrier keeps real contacts
+    // above that depth (measured on the brittle impact: an outer face projected through its own
+    // two-triangle fragment onto a crack face, gap -8 halos, and stopped the run).
+    if (p.gap <= -set_.halo && surf_->faceParticle[f] == surf_->faceParticle[g]) continue;
     // The nearer projection (at a shared node both faces give the same point and normal).
     if (best < 0 || p.dist < bp.dist) {
       best = g;
@@ -266,6 +275,7 @@ double ParticleContact<dim>::contactWidth(const double *x) const
   buildBoxes(x, set_.halo);
   double width = 0.0;
   for (int f = 0; f < nf; ++f) {
+    if (!surf_->isActive(f)) continue;
     const int *fs = &surf_->faceNodes[(size_t)f * nfn];
     const double *x0 = &x[(size_t)fs[0] * dim], *x1 = &x[(size_t)fs[1] * dim];
     const double tx = x1[0] - x0[0], ty = x1[1] - x0[1], lt = std::hypot(tx, ty);
@@ -301,6 +311,7 @@ void ParticleContact<dim>::candidatePairs(const double *x, double margin,
   buildBoxes(x, margin);
   const int nf = surf_->numFaces();
   for (int f = 0; f < nf; ++f) {
+    if (!surf_->isActive(f)) continue;
     broad_.query(&lo_[(size_t)f * dim], &hi_[(size_t)f * dim], cand_);
     for (int g : cand_)
       if (allowed(f, g)) pairs.emplace_back(f, g);
@@ -322,6 +333,7 @@ double ParticleContact<dim>::stepLimitT(const double *x, const double *du, doubl
   buildBoxes(x, set_.halo);
   double alpha = 1.0;
   for (int f = 0; f < nf; ++f) {
+    if (!surf_->isActive(f)) continue;
     const int *fs = &surf_->faceNodes[(size_t)f * nfn];
     for (int q = 0; q < nqp; ++q) {
       const double *N = &surf_->N[(size_t)q * nfn], *dN = &surf_->dN[(size_t)q * nfn];

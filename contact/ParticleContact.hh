@@ -36,6 +36,7 @@ class ParticleContact {
     double halo = 0.0;             // t (mm)
     double frictionPenalty = 0.0;  // ε_T / (k/t)
     bool selfContact = false;      // faces of one particle may touch (not adjacent ones)
+    std::vector<char> selfParticle;  // per particle: self-contact for it alone (fragments; empty: none)
     // Two half-passes, each surface slave once. Balanced (false): each pass puts the slave point's
     // force on the slave and its reaction on the master at the projection, with half weight, so
     // action equals reaction exactly (global equilibrium to round-off); but the master's share is

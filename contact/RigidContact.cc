@@ -32,6 +32,7 @@ void RigidContact<dim>::setup(const SurfaceMesh *surface, const std::vector<Rigi
 template <int dim>
 bool RigidContact<dim>::nearBody(const double *x, int f, int b, double t) const
 {
+  if (!surf_->isActive(f)) return false;
   const int nfn = surf_->nfn;
   const int *fn = &surf_->faceNodes[(size_t)f * nfn];
   const double margin = surf_->h[f] + laws_[surf_->faceParticle[f]].t;
@@ -284,7 +285,7 @@ double RigidContact<dim>::stepLimit(const double *x, const double *du, double t,
   double alpha = 1.0;
   for (int f = 0; f < surf_->numFaces(); ++f) {
     const ContactLaw &law = laws_[surf_->faceParticle[f]];
-    if (law.type != ContactLawType::Halo) continue;
+    if (law.type != ContactLawType::Halo || !surf_->isActive(f)) continue;
     const int *fn = &surf_->faceNodes[(size_t)f * nfn];
     for (int b = 0; b < nb; ++b) {
       const RigidBody<dim> &body = (*bodies_)[b];
@@ -343,6 +344,7 @@ void RigidContact<dim>::nodalPressure(const double *x, double t, std::vector<dou
   const int nfn = surf_->nfn, nb = (int)bodies_->size();
   if (peak) peak->assign(nb, 0.0);
   for (int f = 0; f < surf_->numFaces(); ++f) {
+    if (!surf_->isActive(f)) continue;
     const int *fn = &surf_->faceNodes[(size_t)f * nfn];
     const ContactLaw &law = laws_[surf_->faceParticle[f]];
     for (int a = 0; a < nfn; ++a)

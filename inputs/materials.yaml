@@ -33,3 +33,14 @@ mat_steel_elastic_model: elastic
 mat_steel_elastic_E: 2.0e5
 mat_steel_elastic_nu: 0.3
 mat_steel_elastic_density: 7.9e-9
+
+# Table 1, brittle particle (nu is not in the table: 0.2, a typical ceramic value). The tensile
+# strength and fracture energy are as printed; with E they give a characteristic length
+# E G_f / f_t^2 = 25 m, so a 0.5 mm particle of this material behaves as a ductile one in tension
+# (docs/fracture.md).
+mat_brittle_model: rankine
+mat_brittle_E: 5.0e5
+mat_brittle_nu: 0.2
+mat_brittle_density: 2.0e-9
+mat_brittle_tensile_strength: 0.2
+mat_brittle_fracture_energy: 0.002

@@ -47,6 +47,12 @@ class Material {
   // True when the consistent tangent has major symmetry (lets the solver use Cholesky).
   virtual bool symmetricTangent(Kinematics kin) const { return true; }
 
+  // Brittle materials (model "rankine") fail in cohesive links between their elements
+  // (materials/CohesiveLaw.hh): tensile strength f_t (MPa) and fracture energy G_f (N·mm/mm²).
+  // 0: the material does not fracture.
+  virtual double tensileStrength() const { return 0.0; }
+  virtual double fractureEnergy() const { return 0.0; }
+
   // Elastic constants every material has: used for penalty scaling and stable time steps.
   virtual double youngsModulus() const = 0;
   virtual double poissonRatio() const = 0;

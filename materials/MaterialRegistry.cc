@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "materials/LinearElastic.hh"
+#include "materials/Rankine.hh"
 #include "materials/VonMises.hh"
 
 namespace compax {
@@ -29,6 +30,9 @@ constexpr ParameterSpec kParameters[] = {
     {"hardening_modulus",
      "Linear isotropic hardening dsigma_y/d(equivalent log plastic strain) (MPa) [von_mises, required]",
      Bound::NonNegative},
+    {"tensile_strength", "Tensile strength f_t of the cohesive links (MPa) [rankine, required]", Bound::Positive},
+    {"fracture_energy", "Fracture energy G_f, dissipated per unit crack area (N mm/mm^2) [rankine, required]",
+     Bound::Positive},
 };
 constexpr int kNumParameters = sizeof(kParameters) / sizeof(kParameters[0]);
 
@@ -52,7 +56,7 @@ struct ModelEntry {
   std::unique_ptr<Material<dim>> (*create)(const std::string &name, const ParameterValues &p);
 };
 
-// The registration table. A new model (e.g. "rankine") adds its parameters to kParameters and a row
+// The registration table. A new model adds its parameters to kParameters and a row
 // here; the option parsing, -help listing and validation below need no change.
 template <int dim>
 const std::vector<ModelEntry<dim>> &modelTable() {
@@ -67,6 +71,12 @@ const std::vector<ModelEntry<dim>> &modelTable() {
        [](const std::string &name, const ParameterValues &p) -> std::unique_ptr<Material<dim>> {
          return std::make_unique<VonMises<dim>>(name, p["E"], p["nu"], p["density"], p["yield_stress"],
                                                 p["hardening_modulus"]);
+       }},
+      {"rankine",
+       {"E", "nu", "density", "tensile_strength", "fracture_energy"},
+       [](const std::string &name, const ParameterValues &p) -> std::unique_ptr<Material<dim>> {
+         return std::make_unique<Rankine<dim>>(name, p["E"], p["nu"], p["density"], p["tensile_strength"],
+                                               p["fracture_energy"]);
        }},
   };
   return table;

@@ -7,6 +7,8 @@
 //   -mat_<name>_density            mass density (t/mm^3)                      all models
 //   -mat_<name>_yield_stress       initial yield stress (MPa), > 0            von_mises
 //   -mat_<name>_hardening_modulus  dσy/dε̄p (MPa), >= 0                       von_mises
+//   -mat_<name>_tensile_strength   f_t of the cohesive links (MPa), > 0        rankine
+//   -mat_<name>_fracture_energy    G_f per unit crack area (N·mm/mm²), > 0     rankine
 // Every parameter a model uses is required: a missing value is an error, never a silent default.
 // All parameters of all models are queried for every material, so -help lists each of them and a
 // parameter of another model (e.g. a yield stress left in the defaults table after switching the
@@ -14,7 +16,7 @@
 // unknown option.
 //
 // Models are rows of a table in MaterialRegistry.cc (model name, parameters it uses, factory);
-// adding one (e.g. "rankine") means adding its parameters and one row there.
+// adding one means adding its parameters and one row there.
 #pragma once
 
 #include <petscsys.h>

@@ -7,6 +7,7 @@
 #include <map>
 #include <tuple>
 
+#include "meshing/CohesiveSplitter.hh"
 #include "meshing/DiscMesher.hh"
 #include "solver/ReferenceElement.hh"
 
@@ -26,7 +27,7 @@ const char *Discretization<dim>::xdmfTopology() const
 }
 
 template <int dim>
-PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene)
+PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, const std::vector<char> &split)
 {
   PetscMPIInt size;
   PetscFunctionBeginUser;
@@ -61,6 +62,17 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene)
     meshes[k] = &DiscMesher::get(p, err);
     PetscCheck(meshes[k]->numCells() > 0, comm, PETSC_ERR_LIB, "meshing particle %d: %s", k,
                err.c_str());
+  }
+  // Brittle particles: split at every interior edge (cached per template, so identical brittle
+  // particles are split once).
+  std::vector<const SplitMesh *> splits(numParticles_, nullptr);
+  for (int k = 0; k < numParticles_ && !split.empty(); ++k) {
+    if (!split[k]) continue;
+    std::string err;
+    splits[k] = &CohesiveSplitter::get(*meshes[k], err);
+    PetscCheck(splits[k]->mesh.numCells() > 0, comm, PETSC_ERR_LIB, "splitting the mesh of brittle particle %d: %s",
+               k, err.c_str());
+    meshes[k] = &splits[k]->mesh;
   }
   PetscCall(PetscTime(&t1));
   meshingTime_ = t1 - t0;
@@ -173,23 +185,53 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene)
         surface_.faceNodes.push_back((int)nm);
       }
       surface_.faceParticle.push_back(k);
+      const PetscInt *support;
+      PetscCall(DMPlexGetSupport(dm_, e, &support));
+      faceCell_.push_back((int)support[0]);
+      surface_.active.push_back(1);
+    }
+    if (!splits[k]) continue;
+    // Cohesive links and their two (inactive) faces; copies of one source vertex share a key.
+    const SplitMesh &S = *splits[k];
+    std::map<int, int> firstCopy;
+    for (int c = 0; c < T.numCells(); ++c)
+      for (int a = 0; a < nen_; ++a) {
+        const int node = cellNodes_[(size_t)(cOff[k] + c) * nen_ + a];
+        const auto it = firstCopy.emplace(S.origin[T.cells[(size_t)c * nen_ + a]], node).first;
+        if (surface_.nodeKey.empty()) {
+          surface_.nodeKey.resize(ndofs / dim);
+          for (size_t n = 0; n < surface_.nodeKey.size(); ++n) surface_.nodeKey[n] = (int)n;
+        }
+        surface_.nodeKey[node] = it->second;
+      }
+    for (int l = 0; l < S.numLinks(); ++l) {
+      const int *L = &S.links[(size_t)l * 4];
+      const int cA = cOff[k] + L[0], eA = L[1], cB = cOff[k] + L[2], eB = L[3];
+      const int *nA = &cellNodes_[(size_t)cA * nen_], *nB = &cellNodes_[(size_t)cB * nen_];
+      const int fa[3] = {nA[eA], nA[(eA + 1) % 3], order_ == 2 ? nA[3 + eA] : -1};
+      const int fb[3] = {nB[eB], nB[(eB + 1) % 3], order_ == 2 ? nB[3 + eB] : -1};
+      const int nfn = order_ == 1 ? 2 : 3;
+      for (int a = 0; a < nfn; ++a) linkNodes_.push_back(fa[a]);
+      // B's nodes facing A's: B runs along the edge the other way.
+      linkNodes_.push_back(fb[1]);
+      linkNodes_.push_back(fb[0]);
+      if (nfn == 3) linkNodes_.push_back(fb[2]);
+      for (const int *fn : {fa, fb}) {
+        linkFaces_.push_back(surface_.numFaces());
+        for (int a = 0; a < nfn; ++a) surface_.faceNodes.push_back(fn[a]);
+        surface_.faceParticle.push_back(k);
+        surface_.active.push_back(0);
+      }
+      faceCell_.push_back(cA);
+      faceCell_.push_back(cB);
+      linkCells_.push_back(cA);
+      linkCells_.push_back(cB);
     }
   }
   surface_.nfn = order_ == 1 ? 2 : 3;
-  {
-    // Faces are oriented with the body on the left, so a loop's next face starts where one ends.
-    const int nf = surface_.numFaces(), nfn = surface_.nfn;
-    std::map<int, int> startsAt;
-    for (int f = 0; f < nf; ++f) startsAt[surface_.faceNodes[(size_t)f * nfn]] = f;
-    surface_.facePrev.assign(nf, -1);
-    surface_.faceNext.assign(nf, -1);
-    for (int f = 0; f < nf; ++f) {
-      const auto it = startsAt.find(surface_.faceNodes[(size_t)f * nfn + 1]);
-      if (it == startsAt.end()) continue;
-      surface_.faceNext[f] = it->second;
-      surface_.facePrev[it->second] = f;
-    }
-  }
+  // No brittle particles: every face is active, and SurfaceMesh says so by an empty list.
+  if (linkCells_.empty()) surface_.active.clear();
+  buildSurfaceLoops();
   int fq = scene.contact.quadrature > 0 ? scene.contact.quadrature : order_ + 1;
   if (order_ == 1) computeGeometry<Triangle<3>, Line<2>>(fq);
   else computeGeometry<Triangle<6>, Line<3>>(fq);
@@ -197,6 +239,26 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene)
     PetscCheck(wdetJ_[c] > 0.0, comm, PETSC_ERR_PLIB, "cell %d is inverted in the reference mesh",
                (int)(c / nqp_));
   PetscFunctionReturn(0);
+}
+
+template <int dim>
+void Discretization<dim>::buildSurfaceLoops()
+{
+  // Faces are oriented with the body on the left, so a loop's next face starts where one ends.
+  const int nf = surface_.numFaces(), nfn = surface_.nfn;
+  auto groupOf = [&](int f) { return surface_.faceParticle[f]; };
+  std::map<std::pair<int, int>, int> startsAt;
+  for (int f = 0; f < nf; ++f)
+    if (surface_.isActive(f)) startsAt[{groupOf(f), surface_.key(surface_.faceNodes[(size_t)f * nfn])}] = f;
+  surface_.facePrev.assign(nf, -1);
+  surface_.faceNext.assign(nf, -1);
+  for (int f = 0; f < nf; ++f) {
+    if (!surface_.isActive(f)) continue;
+    const auto it = startsAt.find({groupOf(f), surface_.key(surface_.faceNodes[(size_t)f * nfn + 1])});
+    if (it == startsAt.end() || it->second == f) continue;
+    surface_.faceNext[f] = it->second;
+    surface_.facePrev[it->second] = f;
+  }
 }
 
 template <int dim>

@@ -23,7 +23,10 @@ class Discretization {
 
   // Meshes each distinct particle once (gmsh), replicates, and builds the DMPlex. A particle with
   // a prebuilt mesh (ParticleDesc::mesh, e.g. an AnnulusMesher ring) uses it instead of a disc.
-  PetscErrorCode create(MPI_Comm comm, const Scene &scene);
+  // Particles with split[k] set (brittle ones) are split at every interior edge
+  // (meshing/CohesiveSplitter.hh): their triangles get private nodes, their interior edges become
+  // cohesive links (below) and both sides of each link are listed as inactive surface faces.
+  PetscErrorCode create(MPI_Comm comm, const Scene &scene, const std::vector<char> &split = {});
 
   DM dm() const { return dm_; }
   int order() const { return order_; }
@@ -45,6 +48,16 @@ class Discretization {
   // Positive (HRZ) lumping of the volume onto nodes: the weights of nodal masses and springs.
   const std::vector<double> &nodeVolume() const { return nodeVolume_; }
   const SurfaceMesh &surface() const { return surface_; }
+  // Face activity changes when cohesive links fail (solver/CohesiveZone.hh).
+  void setFaceActive(int f, bool on) { surface_.active[f] = on; }
+  // Cohesive links: per link nfn nodes of side A then the nfn facing nodes of side B in A's order;
+  // the surface faces of the two sides (A oriented with A on its left, B with B on its left); the
+  // two cells.
+  int numLinks() const { return static_cast<int>(linkCells_.size()) / 2; }
+  const std::vector<int> &linkNodes() const { return linkNodes_; }
+  const std::vector<int> &linkFaces() const { return linkFaces_; }
+  const std::vector<int> &linkCells() const { return linkCells_; }
+  const std::vector<int> &faceCell() const { return faceCell_; }  // the cell owning each face
   double hSurface() const { return hSurface_; }
   double meshingTime() const { return meshingTime_; }  // seconds spent in gmsh
   // XDMF topology name of the cells ("Triangle", "Triangle_6").
@@ -53,12 +66,16 @@ class Discretization {
  private:
   template <class Cell, class Face>
   void computeGeometry(int faceQuadrature);
+  // The surface loops (SurfaceMesh::facePrev/faceNext) of the active faces: a face's next is the
+  // active face of its particle starting at (a copy of) its end vertex.
+  void buildSurfaceLoops();
 
   DM dm_ = nullptr;
   int order_ = 1, nen_ = 3, nqp_ = 1, numParticles_ = 0;
   double hSurface_ = 0.0, meshingTime_ = 0.0;
   std::vector<double> X_, gradN_, wdetJ_, shapeN_, nodeVolume_;
   std::vector<int> cellNodes_, cellParticle_, nodeParticle_;
+  std::vector<int> linkNodes_, linkFaces_, linkCells_, faceCell_;
   SurfaceMesh surface_;
 };
 

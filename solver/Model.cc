@@ -53,7 +53,25 @@ PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
   for (size_t b = 0; b < bodies_.size(); ++b)
     PetscCall(bodies_[b].setFromOptions(comm, scene.rigidBodies[b]));
 
-  PetscCall(disc_.create(comm, scene));
+  // Brittle particles are split at their interior edges into cohesive links.
+  std::vector<char> brittle(scene.particles.size(), 0);
+  bool anyBrittle = false;
+  for (size_t k = 0; k < brittle.size(); ++k) {
+    brittle[k] = materials_[particleMaterial_[k]]->tensileStrength() > 0.0;
+    anyBrittle = anyBrittle || brittle[k];
+  }
+  PetscCall(disc_.create(comm, scene, anyBrittle ? brittle : std::vector<char>()));
+  if (anyBrittle) {
+    std::vector<CohesiveLaw> laws(brittle.size());
+    std::vector<double> E(brittle.size());
+    for (size_t k = 0; k < brittle.size(); ++k) {
+      const Material<dim> &m = *materials_[particleMaterial_[k]];
+      laws[k].ft = m.tensileStrength();
+      laws[k].Gf = m.fractureEnergy();
+      E[k] = m.youngsModulus();
+    }
+    PetscCall(cohesive_.setup(comm, &disc_, laws, E, scene.fracture.stiffness));
+  }
   const int nc = disc_.numCells(), nqp = disc_.quadraturePoints();
   cellMaterial_.resize(nc);
   points_.histOffset.resize(nc);
@@ -82,14 +100,16 @@ PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
     laws[k].t = scene.contact.halo * scene.mesh.h_surface;
   }
   rigid_.setup(&disc_.surface(), &bodies_, laws, scene.contact.friction_penalty, scene.contact.damping);
-  // Particle–particle contact, when particles can meet: several particles, or self-contact.
-  if (scene.particles.size() > 1 || scene.contact.self) {
+  // Particle–particle contact, when particles can meet: several particles, or self-contact (of
+  // the fragments of a brittle particle, or asked for).
+  if (scene.particles.size() > 1 || scene.contact.self || anyBrittle) {
     typename ParticleContact<dim>::Settings ps;
     ps.law = scene.contact.law;
     ps.penalty = scene.contact.penalty;
     ps.halo = scene.contact.halo * scene.mesh.h_surface;
     ps.frictionPenalty = scene.contact.friction_penalty;
     ps.selfContact = scene.contact.self;
+    if (anyBrittle) ps.selfParticle = brittle;
     ps.unbiased = scene.contact.unbiased;
     ps.tangentRegularization = scene.contact.tangent_regularization;
     ps.damping = scene.contact.damping;
@@ -174,6 +194,11 @@ PetscErrorCode Model<dim>::createMatrix(Mat *K) const
   for (int c = 0; c < disc_.numCells(); ++c)
     for (int a = 0; a < nen; ++a)
       for (int b = 0; b < nen; ++b) adj[cn[c * nen + a]].push_back(cn[c * nen + b]);
+  // Cohesive links couple their two sides' nodes.
+  const int nln = 2 * disc_.surface().nfn;
+  for (int l = 0; l < disc_.numLinks(); ++l)
+    for (int a = 0; a < nln; ++a)
+      for (int b = 0; b < nln; ++b) adj[disc_.linkNodes()[(size_t)l * nln + a]].push_back(disc_.linkNodes()[(size_t)l * nln + b]);
   const SurfaceMesh &surf = disc_.surface();
   // A pair couples the slave face's nodes with the master face's and with its neighbours' (they
   // shape the master's smoothed normal).
@@ -214,6 +239,8 @@ bool Model<dim>::symmetricTangent() const
     if (!m->symmetricTangent(kin_)) return false;
   for (const auto &b : bodies_)
     if (b.friction() > 0.0) return false;
+  // The links' frame turns with them: their force is not an energy gradient.
+  if (cohesive_.active()) return false;
   // Particle contact projects along smoothed normals: its force is not an energy gradient
   // (contact/ContactPair.hh), so its tangent is unsymmetric even without friction.
   return !particles_.active();
@@ -247,6 +274,7 @@ PetscErrorCode Model<dim>::evaluate(Vec U, double *R, Mat K)
     PetscCall((AssembleCells<dim, 3>(disc_, cellMaterial_, kin_, u, points_, R, K, cellTotals_)));
   else
     PetscCall((AssembleCells<dim, 6>(disc_, cellMaterial_, kin_, u, points_, R, K, cellTotals_)));
+  if (cohesive_.active()) PetscCall(cohesive_.evaluate(x_.data(), R, K, cres_));
   PetscCall(PetscLogEventEnd(evAssembly, 0, 0, 0, 0));
   PetscCall(PetscTime(&t1));
   PetscCall(PetscLogEventBegin(evContact, 0, 0, 0, 0));
@@ -298,7 +326,7 @@ PetscErrorCode Model<dim>::objective(Vec U, double &f)
   PetscCall(evaluate(U, nullptr, nullptr));
   // With damping, its incremental potential (0 without) keeps R the gradient of f.
   f = admissible() ? cellTotals_.incrementalEnergy + contact_.energy + pcontact_.energy + regEnergy_ +
-                       contact_.dampingPotential + pcontact_.dampingPotential
+                       contact_.dampingPotential + pcontact_.dampingPotential + (cohesive_.active() ? cres_.potential : 0.0)
                    : PETSC_INFINITY;
   PetscFunctionReturn(0);
 }
@@ -317,9 +345,11 @@ PetscErrorCode Model<dim>::probeStiffness(Vec U, Mat K)
   PetscFunctionBeginUser;
   rigid_.setProbe(true);
   particles_.setProbe(true);
+  cohesive_.setProbe(true);
   const PetscErrorCode ierr = evaluate(U, nullptr, K);
   rigid_.setProbe(false);
   particles_.setProbe(false);
+  cohesive_.setProbe(false);
   PetscCall(ierr);
   PetscFunctionReturn(0);
 }
@@ -358,7 +388,22 @@ PetscErrorCode Model<dim>::commit(Vec U, bool reevaluate)
     particles_.commit();
     xn_ = x_;
   }
-  strainN_ = cellTotals_.strainEnergy;
+  lastFailed_ = 0;
+  if (cohesive_.active()) {
+    // A crack face joins contact only if no point is past a halo barrier with it (measured on the
+    // brittle impact: without the check, a face released beside a third fragment stopped the
+    // explicit stage at once).
+    auto admit = [this](int) {
+      typename ParticleContact<dim>::Result r;
+      typename RigidContact<dim>::Result rr;
+      if (particles_.evaluate(x_.data(), particles_.usesCommitted() ? xn_.data() : nullptr, nullptr, nullptr, r) ||
+          rigid_.evaluate(x_.data(), time_, nullptr, nullptr, rr))
+        return false;
+      return r.admissible && rr.admissible;
+    };
+    cohesive_.commit(x_.data(), lastFailed_, admit);
+  }
+  strainN_ = cellTotals_.strainEnergy + (cohesive_.active() ? cohesive_.stored() : 0.0);
   contactEnergyN_ = contact_.energy + pcontact_.energy;
   timeN_ = time_;
   PetscCall(VecCopy(U, Un_));

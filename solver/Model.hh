@@ -12,6 +12,7 @@
 #include "contact/RigidContact.hh"
 #include "materials/Material.hh"
 #include "solver/CellKernels.hh"
+#include "solver/CohesiveZone.hh"
 #include "solver/Discretization.hh"
 #include "solver/Scene.hh"
 
@@ -88,6 +89,12 @@ class Model {
   // Everything contact has dissipated since the start: friction against rigid bodies and between
   // particles, and normal damping (N·mm/mm).
   double contactDissipation() const { return frictionDissipation() + particleFrictionN_ + dampingN_; }
+  // Fracture of brittle particles (inactive without them): the links, fragments, and the links
+  // that failed in the last accepted step (a fracture event, which hands over to the explicit
+  // stage).
+  const CohesiveZone<dim> &fracture() const { return cohesive_; }
+  double fractureDissipation() const { return cohesive_.active() ? cohesive_.dissipation() : 0.0; }
+  int lastFailedLinks() const { return lastFailed_; }
   const RigidContact<dim> &contact() const { return rigid_; }
   const ParticleContact<dim> &particleContact() const { return particles_; }
   const std::vector<RigidBody<dim>> &bodies() const { return bodies_; }
@@ -115,6 +122,9 @@ class Model {
   typename RigidContact<dim>::Result contact_;
   ParticleContact<dim> particles_;
   typename ParticleContact<dim>::Result pcontact_;
+  CohesiveZone<dim> cohesive_;
+  typename CohesiveZone<dim>::Result cres_;
+  int lastFailed_ = 0;
   std::vector<std::pair<int, int>> pairs_;  // face pairs held in the tangent's sparsity
   std::vector<double> xn_;                  // committed coordinates (friction slip)
   double pairMargin_ = 0.0;

@@ -55,6 +55,10 @@ PetscErrorCode Recorder<dim>::setup(const Scene &scene, const Model<dim> *model)
   // Particle-particle contact, where particles can meet.
   hasParticleContact_ = model->particleContact().active();
   if (hasParticleContact_) columns_.push_back("particle_contact_width");
+  // Brittle particles: energy dissipated by fracture, pieces of brittle particles, broken particles.
+  hasFracture_ = model->fracture().active();
+  if (hasFracture_)
+    for (const char *c : {"D_fracture", "n_fragments", "n_broken_particles", "failed_links"}) columns_.push_back(c);
   hasDie_ = !scene.die.walls.empty();
   if (hasDie_) {
     PetscCall(die_.setup(PETSC_COMM_WORLD, scene.die.walls, model->bodies(), model->committedTime()));
@@ -103,11 +107,11 @@ PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
   row.push_back(std::to_string(yielded));
   {
     // Energy balance: E_kin(0) + W_ext = E_kin + E_strain + E_contact + D_plastic + D_contact +
-    // D_damping, its defect relative to the larger of the two sides (so it is bounded and defined
-    // at the start).
+    // D_damping + D_fracture, its defect relative to the larger of the two sides (so it is bounded
+    // and defined at the start). E_strain includes the elastic energy of the cohesive links.
     const double Ek = st.kineticEnergy, Dp = m.plasticDissipation(), Dc = m.contactDissipation();
     const double Dd = st.dampingDissipation, W = st.initialKinetic + m.externalWork();
-    const double stored = Ek + m.strainEnergy() + m.contactEnergy() + Dp + Dc + Dd;
+    const double stored = Ek + m.strainEnergy() + m.contactEnergy() + Dp + Dc + Dd + m.fractureDissipation();
     const double scale = std::max({std::abs(W), stored, 1e-300});
     row.push_back(Num(Ek));
     row.push_back(Num(Dc));
@@ -122,6 +126,12 @@ PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
   }
   if (hasParticleContact_)
     row.push_back(Num(m.particleContact().contactWidth(x.data())));
+  if (hasFracture_) {
+    row.push_back(Num(m.fractureDissipation()));
+    row.push_back(std::to_string(m.fracture().numFragments()));
+    row.push_back(std::to_string(m.fracture().brokenParticles()));
+    row.push_back(std::to_string(m.fracture().numFailed()));
+  }
   if (hasDie_) {
     PetscCall(die_.compute(m, U, dieValues_));
     const auto &v = dieValues_;
@@ -233,8 +243,16 @@ PetscErrorCode Recorder<dim>::writeFields(Vec U)
   }
   m.contact().nodalPressure(x.data(), m.committedTime(), pres.data);
   if (hasParticleContact_) m.particleContact().nodalPressure(pres.data);
-  PetscCall(xdmf_.writeStep(m.committedTime(), x, {disp, nVm, nStress, pres, nEps},
-                            {cPart, cMat, cVm, cStress, cEps}));
+  std::vector<OutputField> cells = {cPart, cMat, cVm, cStress, cEps};
+  if (hasFracture_) {
+    // Damage: the largest of the cell's links (0 intact, 1 failed); fragment: the connected piece.
+    OutputField cDamage{"damage_cell", 1, {}}, cFrag{"fragment_id", 1, {}};
+    m.fracture().cellDamage(cDamage.data);
+    cFrag.data.assign(m.fracture().cellFragment().begin(), m.fracture().cellFragment().end());
+    cells.push_back(cDamage);
+    cells.push_back(cFrag);
+  }
+  PetscCall(xdmf_.writeStep(m.committedTime(), x, {disp, nVm, nStress, pres, nEps}, cells));
   PetscFunctionReturn(0);
 }
 
@@ -267,6 +285,18 @@ PetscErrorCode Recorder<dim>::finish(const SolverStats &st, Vec U,
   j << "  \"added_mass_percent\": " << Num(st.addedMassPercent) << ",\n";
   j << "  \"explicit_time\": " << Num(st.explicitTime) << ",\n";
   j << "  \"final_time\": " << Num(m.committedTime()) << ",\n";
+  if (hasFracture_) {
+    // Final fragment size distribution: every piece of a brittle particle, largest first.
+    std::vector<std::pair<int, double>> sizes;
+    m.fracture().fragmentSizes(sizes);
+    j << "  \"n_fragments\": " << m.fracture().numFragments() << ",\n";
+    j << "  \"n_broken_particles\": " << m.fracture().brokenParticles() << ",\n";
+    j << "  \"D_fracture\": " << Num(m.fractureDissipation()) << ",\n";
+    j << "  \"fragments\": [";
+    for (size_t i = 0; i < sizes.size(); ++i)
+      j << (i ? ", " : "") << "{\"particle\": " << sizes[i].first << ", \"area\": " << Num(sizes[i].second) << "}";
+    j << "],\n";
+  }
   j << "  \"time_split\": {";
   bool first = true;
   for (const auto &[k, v] : timeSplit) {

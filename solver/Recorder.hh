@@ -44,6 +44,7 @@ class Recorder {
   typename DieMeasures<dim>::Values dieValues_;
   bool hasDie_ = false;
   bool fieldsOpen_ = false, fieldsWrittenLast_ = false, hasParticleContact_ = false;
+  bool hasFracture_ = false;  // brittle particles: fracture columns, fields and summary
   int stepsSinceFields_ = 0;
   double outputTime_ = 0.0, start_ = 0.0, lastHistoryWrite_ = 0.0;
   bool historyPending_ = false;

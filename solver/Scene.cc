@@ -344,6 +344,15 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
                              nullptr, die.stop_relative_density, &die.stop_relative_density, nullptr));
   PetscOptionsEnd();
 
+  PetscOptionsBegin(comm, "fracture_", "Fracture of brittle particles", "solver");
+  PetscCall(PetscOptionsReal("-stiffness",
+                             "Elastic stiffness of the cohesive links K0 = alpha E/h, as alpha "
+                             "(their compliance is about 1/alpha of the elements')",
+                             nullptr, fracture.stiffness, &fracture.stiffness, nullptr));
+  PetscOptionsEnd();
+  PetscCheck(fracture.stiffness > 0.0 && std::isfinite(fracture.stiffness), comm, PETSC_ERR_USER_INPUT,
+             "-fracture_stiffness = %s must be positive and finite", Num(fracture.stiffness).c_str());
+
   PetscCall(checkParticles(comm));
   PetscCheck(mesh.order == 1 || mesh.order == 2, comm, PETSC_ERR_USER_INPUT,
              "-mesh_order = %d must be 1 or 2", mesh.order);

@@ -82,6 +82,13 @@ struct DieSettings {
   double stop_relative_density = 0.0;  // end the run when the relative density reaches it (0: off)
 };
 
+// Brittle particles (model rankine): the cohesive links between their elements.
+struct FractureSettings {
+  // α of the links' elastic stiffness K0 = α E/h (h the link's length): the links add about 1/α
+  // of the elements' compliance, and the explicit stable step shrinks by about √α.
+  double stiffness = 50.0;
+};
+
 struct Scene {
   std::string name;
   int dim = 2;
@@ -93,6 +100,7 @@ struct Scene {
   LoadSettings load;
   OutputSettings output;
   DieSettings die;
+  FractureSettings fracture;
 
   // Reads and validates everything except the material parameters and rigid-body details, which
   // their own components read.

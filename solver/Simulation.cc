@@ -125,6 +125,11 @@ PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
   auto accepted = [&](const SolverStats &st, std::string &stop) -> PetscErrorCode {
     PetscFunctionBeginUser;
     PetscCall(recorder.step(st, solver.solution(), model.committedTime() >= ld.t_end * (1 - 1e-12)));
+    // A fracture event releases energy the static path cannot follow: hand over to the explicit
+    // stage (the hybrid controller's hook; ignored in other modes and during explicit stages).
+    if (model.lastFailedLinks() > 0 && st.stage == "implicit")
+      solver.requestExplicitStage(std::to_string(model.lastFailedLinks()) + " cohesive links failed at t = " +
+                                  FormatReals({model.committedTime()}));
     if (target > 0.0 && recorder.die()->relativeDensity >= target) {
       char why[128];
       std::snprintf(why, sizeof(why), "relative density %.6g reached -stop_relative_density %s",

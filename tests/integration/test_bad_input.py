@@ -318,6 +318,35 @@ def test_bad_ductile_parameters(outdir, materials, override, message):
     assert_refused(outdir, hertz(*VON_MISES, *override, materials=materials), message)
 
 
+RANKINE = ["-mat_rock_model", "rankine", "-mat_rock_E", "5e5", "-mat_rock_nu", "0.2", "-mat_rock_density", "2e-9",
+           "-mat_rock_tensile_strength", "0.2", "-mat_rock_fracture_energy", "0.002", "-particles_material", "rock"]
+
+
+def without(args, option):
+    i = args.index(option)
+    return args[:i] + args[i + 2:]
+
+
+@pytest.mark.parametrize("args,message", [
+    (without(RANKINE, "-mat_rock_tensile_strength"), "material 'rock': -mat_rock_tensile_strength is required"),
+    (without(RANKINE, "-mat_rock_fracture_energy"), "material 'rock': -mat_rock_fracture_energy is required"),
+    (RANKINE + ["-mat_rock_tensile_strength", "0"], "material 'rock': -mat_rock_tensile_strength = 0 must be positive"),
+    (RANKINE + ["-mat_rock_tensile_strength", "-0.2"],
+     "material 'rock': -mat_rock_tensile_strength = -0.2 must be positive"),
+    (RANKINE + ["-mat_rock_fracture_energy", "0"], "material 'rock': -mat_rock_fracture_energy = 0 must be positive"),
+    (RANKINE + ["-mat_rock_fracture_energy", "-1"], "material 'rock': -mat_rock_fracture_energy = -1 must be positive"),
+    (RANKINE + ["-mat_rock_fracture_energy", "1e-12"],
+     "particle 0: fracture energy 1e-12 N mm/mm^2 is below f_t^2/(2 K0) = 1.28633e-11, the elastic energy of its "
+     "stiffest link at the tensile strength: raise it or lower -fracture_stiffness"),
+    (RANKINE + ["-fracture_stiffness", "0"], "-fracture_stiffness = 0 must be positive and finite"),
+], ids=["no_strength", "no_fracture_energy", "zero_strength", "negative_strength", "zero_fracture_energy",
+        "negative_fracture_energy", "fracture_energy_below_elastic", "zero_link_stiffness"])
+def test_bad_brittle_parameters(outdir, materials, args, message):
+    """A brittle material without tensile strength or fracture energy, or with non-positive values,
+    or with too little fracture energy for the links to soften, is refused naming the parameter."""
+    assert_refused(outdir, hertz(*args, materials=materials), message)
+
+
 def test_empty_scene(tmp_path, outdir, materials):
     """A scene without particles is refused, saying how to place them."""
     path = scene(tmp_path, RIGID)

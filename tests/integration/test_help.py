@@ -112,13 +112,18 @@ OPTIONS = [
     ("rigid_{body}_uy", "y displacement at each history time (mm)", "0,0"),
     ("rigid_{body}_friction", "Coulomb friction coefficient against particles", "0"),
     # Material parameters have no default (0 shown): a model's parameters are required.
-    ("mat_{mat}_model", "Constitutive model (elastic, von_mises)", ""),
+    ("fracture_stiffness", "Elastic stiffness of the cohesive links K0 = alpha E/h, as alpha (their compliance is "
+     "about 1/alpha of the elements')", "50."),
+    ("mat_{mat}_model", "Constitutive model (elastic, von_mises, rankine)", ""),
     ("mat_{mat}_E", "Young's modulus (MPa) [required]", "0"),
     ("mat_{mat}_nu", "Poisson's ratio, in (-1, 0.5) [required]", "0"),
     ("mat_{mat}_density", "Mass density (t/mm^3) [required]", "0"),
     ("mat_{mat}_yield_stress", "Initial yield stress sigma_y0 (MPa) [von_mises, required]", "0"),
     ("mat_{mat}_hardening_modulus",
      "Linear isotropic hardening dsigma_y/d(equivalent log plastic strain) (MPa) [von_mises, required]", "0"),
+    ("mat_{mat}_tensile_strength", "Tensile strength f_t of the cohesive links (MPa) [rankine, required]", "0"),
+    ("mat_{mat}_fracture_energy", "Fracture energy G_f, dissipated per unit crack area (N mm/mm^2) [rankine, required]",
+     "0"),
 ]
 
 # Help texts whose tail states a default that other work is changing: matched as a prefix.

@@ -75,6 +75,38 @@ def test_hardening_order(small_sweep):
         assert rs < rh, (theta, rs, rh)
 
 
+@pytest.fixture(scope="module")
+def mixture_sweep(tmp_path_factory):
+    """The same workflow on the mixture cell (two iron-powder and two brittle discs on the
+    diagonals): the isostatic path, H = 500, density 0.85 (about 60 s). Only this path: closed die
+    and x only lose the static path on the mixture near density 0.80 (the brittle links soften),
+    and the hybrid's explicit stage then takes hours (measured: t = 0.049 of 1 after 20 min;
+    docs/yield_surface.md, "Mixtures")."""
+    out = tmp_path_factory.mktemp("mixture")
+    sweep(out, "--scene", str(ROOT / "inputs" / "case5_triaxial_mixture.yaml"), "--paths", "45",
+          "--hardening", "500", "--densities", "0.85", "--jobs", "1")
+    return out
+
+
+def test_mixture_workflow(mixture_sweep):
+    """Issue item "Mixtures" (in part): the sweep runs on a ductile + brittle cell and ends in a
+    yield point. The isostatic path converges to the target density and keeps sigma_x = sigma_y
+    within 1e-6 relative (the arrangement is symmetric about x = y); the brittle discs' links work
+    (D_fracture > 0: with Table 1's strength they soften under contact) and the run counts the
+    pieces of both brittle discs."""
+    r = rows(mixture_sweep)
+    assert len(r) == 1
+    x = r[0]
+    assert x["converged"] == "1", x["message"]
+    assert float(x["density_reached"]) >= 0.85
+    sx, sy = float(x["sigma_x"]), float(x["sigma_y"])
+    assert abs(sx - sy) <= 1e-6 * abs(sy)
+    (run,) = list((mixture_sweep / "runs").iterdir())
+    h = compax_run.history(run)
+    assert h["D_fracture"][-1] > 0
+    assert h["n_fragments"][-1] >= 2
+
+
 def test_isostatic_path_on_the_symmetric_cell(tmp_path):
     """The isostatic path (equal punch rates) on the scene's cell, whose disc meshes are also
     mirror-symmetric about the diagonal (mesh_diagonal_symmetry), is symmetric under x <-> y:

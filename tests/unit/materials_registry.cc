@@ -6,6 +6,7 @@
 
 #include "PetscTestMain.hh"
 #include "materials/LinearElastic.hh"
+#include "materials/Rankine.hh"
 #include "materials/VonMises.hh"
 
 using namespace compax;
@@ -57,6 +58,33 @@ TEST(MaterialRegistry, CreatesElastic) {
   ASSERT_NE(dynamic_cast<LinearElastic<3> *>(m3.get()), nullptr);
 }
 
+// Requirement: a complete rankine description creates a brittle material with those values, an
+// elastic bulk (no history, the elastic stress) and its fracture parameters.
+TEST(MaterialRegistry, CreatesRankine) {
+  const char *opts = "-mat_b_model rankine -mat_b_E 5e5 -mat_b_nu 0.2 -mat_b_density 2e-9 "
+                     "-mat_b_tensile_strength 0.2 -mat_b_fracture_energy 0.002";
+  std::unique_ptr<Material<2>> m;
+  EXPECT_EQ(creationError<2>(opts, "b", m), "");
+  ASSERT_NE(dynamic_cast<Rankine<2> *>(m.get()), nullptr);
+  EXPECT_EQ(m->model(), "rankine");
+  EXPECT_EQ(m->name(), "b");
+  EXPECT_EQ(m->tensileStrength(), 0.2);
+  EXPECT_EQ(m->fractureEnergy(), 0.002);
+  EXPECT_EQ(m->historySize(), 0);
+  LinearElastic<2> ref("ref", 5e5, 0.2, 2e-9);
+  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+  H(0, 0) = 1e-3, H(0, 1) = 2e-4, H(1, 1) = -5e-4;
+  PointResponse<2> a, b;
+  m->evaluate(Kinematics::Finite, H, nullptr, nullptr, a, true);
+  ref.evaluate(Kinematics::Finite, H, nullptr, nullptr, b, true);
+  EXPECT_EQ((a.P - b.P).norm(), 0.0);
+  EXPECT_EQ((a.A - b.A).norm(), 0.0);
+  // Elastic materials do not fracture.
+  std::unique_ptr<Material<2>> e;
+  EXPECT_EQ(creationError<2>("-mat_e_model elastic -mat_e_E 1 -mat_e_nu 0.3 -mat_e_density 1", "e", e), "");
+  EXPECT_EQ(e->tensileStrength(), 0.0);
+}
+
 // Requirement: a complete von Mises description creates a VonMises with those values.
 TEST(MaterialRegistry, CreatesVonMises) {
   std::unique_ptr<Material<3>> mat;
@@ -91,10 +119,10 @@ TEST(MaterialRegistry, MissingParametersAreErrors) {
   EXPECT_EQ(creationError3("-mat_x_model von_mises -mat_x_E 1 -mat_x_nu 0.3 -mat_x_density 1 -mat_x_yield_stress 1", "x"),
             "material 'x': -mat_x_hardening_modulus is required");
   EXPECT_EQ(creationError3("-mat_x_E 1 -mat_x_nu 0.3 -mat_x_density 1", "x"),
-            "material 'x': -mat_x_model is required (known: elastic, von_mises)");
+            "material 'x': -mat_x_model is required (known: elastic, von_mises, rankine)");
   // Options of another material do not count.
   EXPECT_EQ(creationError3("-mat_y_model elastic -mat_y_E 1 -mat_y_nu 0.3 -mat_y_density 1", "x"),
-            "material 'x': -mat_x_model is required (known: elastic, von_mises)");
+            "material 'x': -mat_x_model is required (known: elastic, von_mises, rankine)");
 }
 
 // Requirement: out-of-range values are rejected with the value and the admissible range.
@@ -126,13 +154,13 @@ TEST(MaterialRegistry, OutOfRangeValuesAreErrors) {
 // model's parameters.
 TEST(MaterialRegistry, UnknownModelAndForeignParameters) {
   EXPECT_EQ(creationError3("-mat_x_model foo -mat_x_E 1 -mat_x_nu 0.3 -mat_x_density 1", "x"),
-            "material 'x': unknown -mat_x_model 'foo' (known: elastic, von_mises)");
+            "material 'x': unknown -mat_x_model 'foo' (known: elastic, von_mises, rankine)");
   std::unique_ptr<Material<3>> mat;
   EXPECT_EQ(creationError<3>("-mat_x_model elastic -mat_x_E 1 -mat_x_nu 0.3 -mat_x_density 1 -mat_x_yield_stress 5",
                              "x", mat),
             "");
   EXPECT_NE(dynamic_cast<LinearElastic<3> *>(mat.get()), nullptr);
-  EXPECT_EQ(knownMaterialModels(), (std::vector<std::string>{"elastic", "von_mises"}));
+  EXPECT_EQ(knownMaterialModels(), (std::vector<std::string>{"elastic", "von_mises", "rankine"}));
 }
 
 namespace {

@@ -1,0 +1,47 @@
+#!/usr/bin/env python3
+"""Brittle particles (issue 6): the Brazilian disc and the brittle impact at two mesh levels: wall
+time, the time spent explicit and implicit, steps, and the error against the reference (the
+Brazilian splitting load pi D f_t / 2; the impact's energy balance). Case 2 with brittle particles
+is not benchmarked yet (docs/fracture.md, "Not done yet")."""
+import math
+
+import benchlib
+
+P_REF = math.pi * 0.5 * 0.2 / 2  # Brazilian splitting load, N/mm
+CASES = [
+    ("brazilian", "verification/brazilian_disc.yaml", [("coarse", 0.02, 0.04), ("default", 0.01, 0.02)]),
+    ("impact", "verification/brittle_impact.yaml", [("default", 0.03, 0.06), ("fine", 0.02, 0.04)]),
+]
+
+
+def main():
+    rows = []
+    for name, scene, levels in CASES:
+        for level, hs, hi in levels:
+            m = benchlib.measure(scene, ["-mesh_h_surface", hs, "-mesh_h_interior", hi])
+            s, h = m["summary"], m["history"]
+            explicit = s["explicit_time"]
+            row = {"scene": name, "level": level, "h_surface": hs, "dofs": s["dofs"], "steps": s["steps"],
+                   "explicit_steps": s["explicit_steps"], "wall": m["wall"], "explicit": explicit,
+                   "implicit": s["wall_time"] - explicit, "fragments": s.get("n_fragments", 0),
+                   "energy": max(h["energy_error"][len(h["energy_error"]) // 2:]), "status": s["status"]}
+            if name == "brazilian":
+                row["error"] = max(h["bottom_fy"]) / P_REF - 1
+            else:
+                row["error"] = max(h["energy_error"])
+            rows.append(row)
+            print(name, level, m["wall"], row["error"], flush=True)
+    cols = [("scene", "scene", ""), ("level", "mesh", ""), ("h_surface", "h_surface (mm)", ""), ("dofs", "dofs", ""),
+            ("steps", "steps", ""), ("explicit_steps", "explicit steps", ""), ("wall", "wall (s)", ".1f"),
+            ("implicit", "implicit (s)", ".1f"), ("explicit", "explicit (s)", ".1f"), ("fragments", "fragments", ""),
+            ("error", "error", ".2%"), ("energy", "energy_error (2nd half)", ".2%"), ("status", "status", "")]
+    notes = """Scenes `inputs/verification/brazilian_disc.yaml` (hybrid: implicit to the peak, then explicit)
+and `inputs/verification/brittle_impact.yaml` (explicit). Error: for the Brazilian disc, the largest
+support reaction against pi D f_t / 2 = 0.1571 N/mm; for the impact, the largest energy_error (the
+bookkeeping of a shattering disc, no external work). "implicit" is the wall time outside explicit
+stages (meshing and output included)."""
+    benchlib.write_study("fracture", "Brittle particles (issue 6): Brazilian disc and impact", rows, cols, notes)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,77 @@
+"""Brazilian disc (inputs/verification/brazilian_disc.yaml): one brittle disc split between platens.
+
+Reference: elasticity gives a uniform tension sigma_xx = 2P/(pi D) across the loaded diameter of
+a disc under diametral line loads, so a brittle disc of tensile strength f_t splits along that
+diameter at P = pi D f_t / 2 = 0.157 N per mm of thickness (D = 0.5 mm, f_t = 0.2 MPa).
+"""
+import math
+
+import h5py
+import numpy as np
+import pytest
+
+import compax_run
+
+SCENE = compax_run.scene("verification/brazilian_disc.yaml")
+D, FT, H = 0.5, 0.2, 0.01
+P_REF = math.pi * D * FT / 2
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("brazilian")
+    proc = compax_run.run(SCENE, out)
+    return out, compax_run.history(out), compax_run.summary(out), proc.stdout
+
+
+def test_peak_load_is_the_splitting_load(run):
+    """The largest load the disc carries (the fixed platen's reaction) is within 10% of
+    pi D f_t / 2 (the issue's bound; measured 0.1% above it): the static path is lost there and
+    the run goes on explicitly."""
+    out, h, s, stdout = run
+    peak = max(h["bottom_fy"])
+    print(f"peak {peak:.5g} N/mm, reference {P_REF:.5g} ({peak / P_REF - 1:+.2%})")
+    assert abs(peak - P_REF) <= 0.10 * P_REF
+    assert "the static path is lost, switching to the explicit stage" in stdout
+    assert "explicit" in h["stage"]
+    assert s["status"] == "completed"
+
+
+def test_crack_forms_along_the_loaded_diameter(run):
+    """At the last balanced (implicit) state, the peak, the crack is opening along the loaded
+    diameter x = 0 (its links carry sigma_xx; the disc mesh is mirror-symmetric, so the diameter is
+    a line of element edges): every cell damaged to more than half the largest damage owns an edge
+    on it, together they reach over the middle half of the diameter, and the cells on it carry most
+    of the damage (measured: 12 cells, |y| <= 0.148 mm, 77% of the damage)."""
+    out, h, s, _ = run
+    last = max(i for i, st in enumerate(h["stage"]) if st == "implicit")
+    with h5py.File(out / "fields.h5", "r") as f:
+        topo = f["mesh/topology"][:, :3]
+        x0 = f["mesh/geometry"][:]
+        dmg = f[f"steps/{last}/cell/damage_cell"][:]
+    on_diameter = (np.abs(x0[topo, 0]) < 1e-12).sum(axis=1) == 2
+    y = x0[topo, 1].mean(axis=1)
+    big = dmg > 0.5 * dmg.max()
+    share = dmg[on_diameter].sum() / dmg.sum()
+    print(f"max damage {dmg.max():.3g}; {big.sum()} cells above half of it, y in "
+          f"[{y[big].min():.4g}, {y[big].max():.4g}]; share on the diameter {share:.1%}")
+    assert big.sum() >= 4
+    assert on_diameter[big].all()
+    assert y[big].min() <= -D / 8 and y[big].max() >= D / 8
+    assert share > 0.5
+
+
+def test_fracture_bookkeeping(run):
+    """Fracture columns and fields exist and balance: D_fracture never decreases, fragments are
+    counted from the failed links, the fragments' areas add up to the disc's, and from the peak on
+    the energy balance (with D_fracture) closes to 1% (measured 0.40%; the first contact steps are
+    off by more, the trapezoidal work of a contact that stiffens within a step)."""
+    out, h, s, _ = run
+    d = h["D_fracture"]
+    assert all(b >= a - 1e-18 for a, b in zip(d, d[1:]))
+    assert d[-1] > 0
+    last = max(i for i, st in enumerate(h["stage"]) if st == "implicit")
+    assert max(h["energy_error"][last:]) <= 0.01
+    assert s["n_fragments"] == h["n_fragments"][-1] >= 1
+    # The polygonal P1 disc of h = 0.01 has 0.02% less area than the circle.
+    assert abs(sum(f["area"] for f in s["fragments"]) - math.pi * (D / 2) ** 2) <= 0.001 * math.pi * (D / 2) ** 2
