@@ -50,7 +50,8 @@ def measure(scene, options=(), outdir=None):
         summary = json.load(f)
     with open(outdir / "history.csv") as f:
         rows = list(csv.DictReader(f))
-    history = {k: [float(r[k]) for r in rows] for k in rows[0]}
+    # Every column is numeric except `stage` (implicit/explicit), kept as text.
+    history = {k: [r[k] if k == "stage" else float(r[k]) for r in rows] for k in rows[0]}
     return {"wall": wall, "cpu": usage.ru_utime + usage.ru_stime, "max_rss_mb": usage.ru_maxrss / 1024.0,
             "summary": summary, "history": history, "outdir": outdir}
 

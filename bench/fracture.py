@@ -8,17 +8,21 @@ import math
 import benchlib
 
 P_REF = math.pi * 0.5 * 0.2 / 2  # Brazilian splitting load, N/mm
+# (level, h_surface, h_interior, more options). The Brazilian bearing strips are a contact layer
+# of fixed thickness t = 0.01 mm (-contact_halo is relative to h_surface): the coarse level keeps it,
+# and its platen travels further (its coarser contact needs more to reach the splitting load).
 CASES = [
-    ("brazilian", "verification/brazilian_disc.yaml", [("coarse", 0.02, 0.04), ("default", 0.01, 0.02)]),
-    ("impact", "verification/brittle_impact.yaml", [("default", 0.03, 0.06), ("fine", 0.02, 0.04)]),
+    ("brazilian", "verification/brazilian_disc.yaml",
+     [("coarse", 0.02, 0.04, ["-contact_halo", 0.5, "-rigid_top_uy", "0,-3e-3"]), ("default", 0.01, 0.02, [])]),
+    ("impact", "verification/brittle_impact.yaml", [("default", 0.03, 0.06, []), ("fine", 0.02, 0.04, [])]),
 ]
 
 
 def main():
     rows = []
     for name, scene, levels in CASES:
-        for level, hs, hi in levels:
-            m = benchlib.measure(scene, ["-mesh_h_surface", hs, "-mesh_h_interior", hi])
+        for level, hs, hi, extra in levels:
+            m = benchlib.measure(scene, ["-mesh_h_surface", hs, "-mesh_h_interior", hi] + extra)
             s, h = m["summary"], m["history"]
             explicit = s["explicit_time"]
             row = {"scene": name, "level": level, "h_surface": hs, "dofs": s["dofs"], "steps": s["steps"],
@@ -39,7 +43,9 @@ def main():
 and `inputs/verification/brittle_impact.yaml` (explicit). Error: for the Brazilian disc, the largest
 support reaction against pi D f_t / 2 = 0.1571 N/mm; for the impact, the largest energy_error (the
 bookkeeping of a shattering disc, no external work). "implicit" is the wall time outside explicit
-stages (meshing and output included)."""
+stages (meshing and output included). The coarse Brazilian level keeps the bearing strips' contact
+layer at t = 0.01 mm (-contact_halo 0.5); with the scene's relative halo it would be twice as soft
+and the platen travel would end before the peak."""
     benchlib.write_study("fracture", "Brittle particles (issue 6): Brazilian disc and impact", rows, cols, notes)
 
 
