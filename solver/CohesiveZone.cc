@@ -150,7 +150,6 @@ PetscErrorCode CohesiveZone<dim>::evaluateT(const double *x, double *R, Mat K, R
       kNew_[gq] = nr.kNew;
       fe += w * (nr.t * gn + S * dsv * gs);
       if (K) Ke += w * (nr.k * gn * gn.transpose() + S * gs * gs.transpose() + nr.t * Hn + S * dsv * Hs);
-      if (dnv > std::max(kOld, law.delta0())) res.loading++;
       // Damage growing under slip releases the slip's elastic energy ½ (S_old − S_new) δs²: it is
       // dissipated too (the closed form of the law counts the normal part only).
       shearNew_[gq] = shearOld_[gq] + 0.5 * (S - law.secant(nr.kNew)) * dsv * dsv;

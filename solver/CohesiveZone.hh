@@ -36,7 +36,6 @@ class CohesiveZone {
     double stored = 0.0;       // recoverable energy of the links (N·mm/mm)
     double potential = 0.0;    // incremental potential (stored + dissipation since commit)
     double dissipation = 0.0;  // total dissipated by fracture at the trial state
-    int loading = 0;           // points on the softening branch in this evaluation
   };
   // particleLaw: f_t and G_f per particle (K0 unused: set per link from stiffness·E/h);
   // stiffness: α of K0 = α E/h, h the link's reference length.

@@ -185,9 +185,6 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, co
         surface_.faceNodes.push_back((int)nm);
       }
       surface_.faceParticle.push_back(k);
-      const PetscInt *support;
-      PetscCall(DMPlexGetSupport(dm_, e, &support));
-      faceCell_.push_back((int)support[0]);
       surface_.active.push_back(1);
     }
     if (!splits[k]) continue;
@@ -222,8 +219,6 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, co
         surface_.faceParticle.push_back(k);
         surface_.active.push_back(0);
       }
-      faceCell_.push_back(cA);
-      faceCell_.push_back(cB);
       linkCells_.push_back(cA);
       linkCells_.push_back(cB);
     }

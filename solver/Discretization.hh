@@ -57,7 +57,6 @@ class Discretization {
   const std::vector<int> &linkNodes() const { return linkNodes_; }
   const std::vector<int> &linkFaces() const { return linkFaces_; }
   const std::vector<int> &linkCells() const { return linkCells_; }
-  const std::vector<int> &faceCell() const { return faceCell_; }  // the cell owning each face
   double hSurface() const { return hSurface_; }
   double meshingTime() const { return meshingTime_; }  // seconds spent in gmsh
   // XDMF topology name of the cells ("Triangle", "Triangle_6").
@@ -75,7 +74,7 @@ class Discretization {
   double hSurface_ = 0.0, meshingTime_ = 0.0;
   std::vector<double> X_, gradN_, wdetJ_, shapeN_, nodeVolume_;
   std::vector<int> cellNodes_, cellParticle_, nodeParticle_;
-  std::vector<int> linkNodes_, linkFaces_, linkCells_, faceCell_;
+  std::vector<int> linkNodes_, linkFaces_, linkCells_;
   SurfaceMesh surface_;
 };
 
