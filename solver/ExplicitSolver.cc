@@ -37,6 +37,12 @@ PetscErrorCode ExplicitSolver<dim>::ReadSettings(MPI_Comm comm, ExplicitSettings
   PetscCall(PetscOptionsReal("-mass_scaling_dt",
                              "Scale all masses so the stable increment is at least this (s; 0: off)",
                              nullptr, s.massScalingDt, &s.massScalingDt, nullptr));
+  PetscBool local = s.massScalingLocal ? PETSC_TRUE : PETSC_FALSE;
+  PetscCall(PetscOptionsBool("-mass_scaling_local",
+                             "Mass scaling per node, from its own stiffness (row sum of the tangent), "
+                             "instead of one factor for all masses",
+                             nullptr, local, &local, nullptr));
+  s.massScalingLocal = local;
   PetscCall(PetscOptionsReal("-damping_mass", "Mass-proportional damping alpha: force -alpha M v (1/s)",
                              nullptr, s.dampingMass, &s.dampingMass, nullptr));
   PetscCall(PetscOptionsReal("-damping_local",
@@ -152,13 +158,31 @@ PetscErrorCode ExplicitSolver<dim>::begin(Vec V0, double massScalingDt)
   // Mass scaling is decided at the start of a stage and held through it: changing the mass of a
   // moving system would change its kinetic energy without any work being done.
   const double target = massScalingDt > 0.0 ? massScalingDt : set_.massScalingDt;
-  if (target > 0.0 && dtStable_ < target) {
+  if (target > 0.0 && dtStable_ < target && set_.massScalingLocal) {
+    // Per node: the mass that makes the node's Gershgorin bound Σ_j |K_ij| / m_i meet the target,
+    // so stiff regions (a brittle particle's cohesive links) get the added mass and soft ones keep
+    // theirs. The bound is an upper bound of ω_max² (for the probe's tangent), so the increment
+    // then estimated is at least the target up to the unsymmetric contact terms.
+    std::vector<double> rows;
+    PetscCall(stable_.rowAbsSums(rows));
+    const double c = std::pow(target / (2.0 * set_.safety), 2);
+    for (size_t n = 0; n < m_.size() / dim; ++n) {
+      double need = 0.0;
+      for (int i = 0; i < dim; ++i) need = std::max(need, c * rows[n * dim + i]);
+      for (int i = 0; i < dim; ++i) m_[n * dim + i] = std::max(m_[n * dim + i], need);
+    }
+    dtStable_ = 0.0;
+    PetscCall(estimateDt());
+    dtStable_ = std::min(dtStable_, target);
+  } else if (target > 0.0 && dtStable_ < target) {
     const double f = std::pow(target / dtStable_, 2);
     scale_ *= f;
     for (size_t i = 0; i < m_.size(); ++i) m_[i] = m0_[i] * scale_;
     dtStable_ = target;
   }
-  stats_->addedMassPercent = 100.0 * (scale_ - 1.0);
+  double msum = 0.0, m0sum = 0.0;
+  for (size_t i = 0; i < m_.size(); ++i) msum += m_[i], m0sum += m0_[i];
+  stats_->addedMassPercent = 100.0 * (msum / m0sum - 1.0);
   model_->setTrialTime(model_->committedTime());
   PetscCall(model_->residual(U_, R_));
   PetscCall(accelerations(R_));

@@ -81,6 +81,24 @@ PetscErrorCode StableTimeStep<dim>::estimate(Model<dim> &model, Vec U, const std
   PetscFunctionReturn(0);
 }
 
+template <int dim>
+PetscErrorCode StableTimeStep<dim>::rowAbsSums(std::vector<double> &rows) const
+{
+  PetscInt m, n;
+  PetscFunctionBeginUser;
+  PetscCheck(K_, PETSC_COMM_SELF, PETSC_ERR_ORDER, "stable time step: no tangent estimated yet");
+  PetscCall(MatGetSize(K_, &m, &n));
+  rows.assign(m, 0.0);
+  for (PetscInt i = 0; i < m; ++i) {
+    PetscInt nc;
+    const PetscScalar *v;
+    PetscCall(MatGetRow(K_, i, &nc, nullptr, &v));
+    for (PetscInt k = 0; k < nc; ++k) rows[i] += std::abs(v[k]);
+    PetscCall(MatRestoreRow(K_, i, &nc, nullptr, &v));
+  }
+  PetscFunctionReturn(0);
+}
+
 template class StableTimeStep<2>;
 
 }  // namespace compax

@@ -25,6 +25,8 @@ class StableTimeStep {
   // ω_max of M⁻¹K at U (the model's trial time), M the lumped mass per dof (dim per node).
   PetscErrorCode estimate(Model<dim> &model, Vec U, const std::vector<double> &massPerDof, double &omega);
   int lastIterations() const { return its_; }
+  // Per dof: Σ_j |K_ij| of the tangent of the last estimate (for per-node mass scaling).
+  PetscErrorCode rowAbsSums(std::vector<double> &rows) const;
 
  private:
   Mat K_ = nullptr;

@@ -244,3 +244,36 @@ def test_quasi_static_energy_balance(plastic_implicit):
     assert rows.sum() > 0.5 * len(W)
     assert err[rows].max() < 0.02
     assert max(h["E_kin"]) == 0.0
+
+
+@pytest.fixture(scope="module")
+def mixed_collision(tmp_path_factory):
+    """The head-on collision with the right disc brittle (cohesive links that never fail here,
+    f_t = 1e4 MPa): its links are ~50x stiffer than its elements, the stiffest part of the system.
+    Mass-scaled to 1e-9 s, once with one factor for all masses and once per node."""
+    out = {}
+    common = ["-particles_material", "steel_elastic,brittle", "-mat_brittle_tensile_strength", "1e4",
+              "-mat_brittle_fracture_energy", "1e3", "-explicit_mass_scaling_dt", "1e-9"]
+    for name, extra in (("uniform", []), ("local", ["-explicit_mass_scaling_local"])):
+        d = tmp_path_factory.mktemp(f"mixed_{name}")
+        compax_run.run(COLLISION, d, *common, *extra)
+        out[name] = (compax_run.history(d), compax_run.summary(d))
+    return out
+
+
+def test_local_mass_scaling_adds_less_mass(mixed_collision):
+    """-explicit_mass_scaling_local gives each node the mass its own stiffness needs (Gershgorin row
+    sum): the steel disc keeps nearly its mass while the brittle one takes what its links need, so
+    less mass is added than by one factor set by the links (measured: see the printed values). The
+    increment still reaches at least half the target (the power-iteration estimate of the scaled
+    system), momentum is conserved to round-off and energy within the explicit bound of 1%."""
+    (hu, su), (hl, sl) = mixed_collision["uniform"], mixed_collision["local"]
+    print(f"added mass: uniform {su['added_mass_percent']:.4g}%, local {sl['added_mass_percent']:.4g}%; "
+          f"max energy_error uniform {max(hu['energy_error']):.3g}, local {max(hl['energy_error']):.3g}")
+    assert 0 < sl["added_mass_percent"] < 0.5 * su["added_mass_percent"]
+    assert sl["status"] == "completed"
+    dts = [dt for dt, st in zip(hl["load_dt"], hl["stage"]) if st == "explicit" and dt > 0]
+    assert min(dts[:-1]) >= 0.5e-9
+    px = hl["momentum_x"]
+    assert max(abs(p - px[0]) for p in px) <= 1e-9 * max(abs(p) for p in px) + 1e-15
+    assert max(hl["energy_error"]) < 0.01

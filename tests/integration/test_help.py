@@ -83,6 +83,8 @@ OPTIONS = [
     ("explicit_dt", "Fixed explicit time increment (s; 0: the stable estimate)", "0"),
     ("explicit_mass_scaling_dt", "Scale all masses so the stable increment is at least this (s; 0: off)",
      "0"),
+    ("explicit_mass_scaling_local", "Mass scaling per node, from its own stiffness (row sum of the tangent), "
+     "instead of one factor for all masses", "false"),
     ("explicit_damping_mass", "Mass-proportional damping alpha: force -alpha M v (1/s)", "0"),
     ("explicit_damping_local", "Local non-viscous damping beta in [0,1): force -beta |f| sign(v) per dof "
      "(default 0 with -solver_mode explicit, 0.3 in hybrid explicit stages)", "-1"),
