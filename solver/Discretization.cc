@@ -190,16 +190,15 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, co
     if (!splits[k]) continue;
     // Cohesive links and their two (inactive) faces; copies of one source vertex share a key.
     const SplitMesh &S = *splits[k];
+    if (surface_.nodeKey.empty()) {
+      surface_.nodeKey.resize(ndofs / dim);
+      for (size_t n = 0; n < surface_.nodeKey.size(); ++n) surface_.nodeKey[n] = (int)n;
+    }
     std::map<int, int> firstCopy;
     for (int c = 0; c < T.numCells(); ++c)
       for (int a = 0; a < nen_; ++a) {
         const int node = cellNodes_[(size_t)(cOff[k] + c) * nen_ + a];
-        const auto it = firstCopy.emplace(S.origin[T.cells[(size_t)c * nen_ + a]], node).first;
-        if (surface_.nodeKey.empty()) {
-          surface_.nodeKey.resize(ndofs / dim);
-          for (size_t n = 0; n < surface_.nodeKey.size(); ++n) surface_.nodeKey[n] = (int)n;
-        }
-        surface_.nodeKey[node] = it->second;
+        surface_.nodeKey[node] = firstCopy.emplace(S.origin[T.cells[(size_t)c * nen_ + a]], node).first->second;
       }
     for (int l = 0; l < S.numLinks(); ++l) {
       const int *L = &S.links[(size_t)l * 4];
@@ -239,17 +238,18 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, co
 template <int dim>
 void Discretization<dim>::buildSurfaceLoops()
 {
-  // Faces are oriented with the body on the left, so a loop's next face starts where one ends.
+  // Faces are oriented with the body on the left, so a loop's next face starts where one ends
+  // (at a copy of its end vertex, in a split particle). Keys are node numbers, distinct between
+  // particles.
   const int nf = surface_.numFaces(), nfn = surface_.nfn;
-  auto groupOf = [&](int f) { return surface_.faceParticle[f]; };
-  std::map<std::pair<int, int>, int> startsAt;
+  std::map<int, int> startsAt;
   for (int f = 0; f < nf; ++f)
-    if (surface_.isActive(f)) startsAt[{groupOf(f), surface_.key(surface_.faceNodes[(size_t)f * nfn])}] = f;
+    if (surface_.isActive(f)) startsAt[surface_.key(surface_.faceNodes[(size_t)f * nfn])] = f;
   surface_.facePrev.assign(nf, -1);
   surface_.faceNext.assign(nf, -1);
   for (int f = 0; f < nf; ++f) {
     if (!surface_.isActive(f)) continue;
-    const auto it = startsAt.find({groupOf(f), surface_.key(surface_.faceNodes[(size_t)f * nfn + 1])});
+    const auto it = startsAt.find(surface_.key(surface_.faceNodes[(size_t)f * nfn + 1]));
     if (it == startsAt.end() || it->second == f) continue;
     surface_.faceNext[f] = it->second;
     surface_.facePrev[it->second] = f;

@@ -66,7 +66,7 @@ class Discretization {
   template <class Cell, class Face>
   void computeGeometry(int faceQuadrature);
   // The surface loops (SurfaceMesh::facePrev/faceNext) of the active faces: a face's next is the
-  // active face of its particle starting at (a copy of) its end vertex.
+  // active face starting at (a copy of) its end vertex.
   void buildSurfaceLoops();
 
   DM dm_ = nullptr;
