@@ -6,6 +6,7 @@
 #include <sstream>
 #include <utility>
 
+#include "solver/MixturePlacement.hh"
 #include "solver/Options.hh"
 
 namespace compax {
@@ -140,6 +141,7 @@ PetscErrorCode Scene::readParticles(MPI_Comm comm)
                (int)mats.size(), (int)n);
     for (size_t i = 0; i < n; ++i) particles[i].material = mats.size() == 1 ? mats[0] : mats[i];
   }
+  PetscCall(ApplyMixture(comm, particles));
   PetscFunctionReturn(0);
 }
 

@@ -432,3 +432,21 @@ def test_run_sh_missing_scene(tmp_path):
     assert r.returncode == 2
     assert r.stderr == "run.sh: error: scene file 'inputs/nowhere.yaml' does not exist\n"
     assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("count,message", [
+    ("2", "-n_ductile = 2 must be between 0 and the number of particles (1)"),
+    ("-3", "-n_ductile = -3 must be between 0 and the number of particles (1)"),
+], ids=["too_many", "negative"])
+def test_bad_mixture_count(outdir, materials, count, message):
+    """A mixture count outside 0 to the number of particles is refused naming -n_ductile."""
+    assert_refused(outdir, hertz("-n_ductile", count, materials=materials), message)
+
+
+def test_mixture_material_must_exist(outdir, materials):
+    """A mixture material that is not defined is refused like any undefined particle material."""
+    r = compax("-output_dir", outdir, *hertz("-n_ductile", "1", "-n_ductile_material", "chalk",
+                                            materials=materials))
+    assert r.returncode == 1, r.stderr
+    assert r.stderr.startswith("compax: error: particle 0: material 'chalk' is not defined (no -mat_chalk_model;")
+    assert_untouched(outdir)

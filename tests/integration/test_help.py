@@ -30,6 +30,10 @@ OPTIONS = [
     ("particles_origin", "layout rect/hex: lower-left corner of the lattice's bounding box (mm)", "0,0"),
     ("particles_material", "Material of each particle, or one material for all", "none"),
     ("particles_material_pattern", "Materials assigned cyclically in particle order", "none"),
+    ("n_ductile", "Number of particles that take -n_ductile_material, chosen in a fixed pseudo-random order "
+     "of the positions (-1: the scene's materials)", "-1"),
+    ("n_ductile_material", "Material of the -n_ductile particles", "soft_ductile"),
+    ("n_ductile_seed", "Seed of the order in which positions become ductile (splitmix64)", "1"),
     ("mesh_h_surface", "Element size on particle surfaces (mm; 0: R/25)", "0"),
     ("mesh_h_interior", "Element size inside particles (mm; 0: R/4)", "0"),
     ("mesh_grading_distance", "Depth over which the size grows from surface to interior (mm; 0: R/2)", "0"),
@@ -229,7 +233,7 @@ def test_every_compax_option_is_in_the_list(help_run):
     """No compax option is listed by -help that this test does not know (the list stays complete)."""
     _, lines, _ = help_run
     prefixes = ("particles_", "mesh_", "contact_", "load_", "solver_", "rigid_", "mat_", "output_",
-                "kinematics", "materials_file", "compax_", "die_", "stop_")
+                "kinematics", "materials_file", "compax_", "die_", "stop_", "n_ductile")
     known = {name for name, _, _ in expected_options()}
     # mat_<package>_ options of PETSc's factorization packages are PETSc's, not compax's.
     listed = {n for n in lines if n.startswith(prefixes)
