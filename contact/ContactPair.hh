@@ -213,6 +213,11 @@ void EvaluatePair(const double *const *xs, const double *const *xm, const double
                   const Projection &pr, const PairParams &prm, bool wantK, PairResult<nfn> &out)
 {
   constexpr int n = PairResult<nfn>::n, ne = nfn - 1;
+  // Callers reuse one result over all pairs: every flag and figure starts afresh (a slip or an
+  // inadmissible state must not carry over to the next pair).
+  out.p = out.pen = out.tT = out.energy = out.dissipation = 0.0;
+  out.admissible = true, out.slipping = false, out.clamped = false;
+  out.dampingDissipation = out.dampingPotential = 0.0;
   using Der = Eigen::Matrix<double, n, 1>;
   using T = Eigen::AutoDiffScalar<Der>;
   T Xs[nfn][2], Xm[nfn][2], Xp[nfn][2], Xq[nfn][2];

@@ -135,8 +135,11 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
       for (int a = 0; a < nfn; ++a)
         for (int d = 0; d < 2; ++d) xq[d] += N[a] * xs[a][d], tq[d] += dN[a] * xs[a][d];
       const double nsx = tq[1], nsy = -tq[0];  // slave outward normal (unnormalised)
+      double xqn[2] = {0.0, 0.0};
+      for (int a = 0; a < nfn && xn; ++a)
+        for (int d = 0; d < 2; ++d) xqn[d] += N[a] * xsn[a][d];
       Projection bp;
-      const int best = findMaster<nfn>(f, xq, nsx, nsy, x, bp);
+      const int best = findMaster<nfn>(f, xq, nsx, nsy, x, bp, xn ? xqn : nullptr, xn);
       const size_t gq = (size_t)f * nqp + q;
       const bool in = best >= 0 && bp.gap < 0.0;
       if (R && !lastIn_.empty()) {
@@ -176,6 +179,8 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
       EvaluatePair<nfn>(xs, xm, xe, xsn, xmn, N, bp, prm, K != nullptr, pr);
       if (!pr.admissible) {
         res.admissible = false;
+        PetscInfo(nullptr, "contact: face %d (particle %d, body %d) past the barrier of face %d (particle %d, body %d): penetration %g, halo %g\n",
+                  f, ps, surf_->body(f), best, pm, surf_->body(best), pr.pen, law.t);
         continue;
       }
       for (int a = 0; a < nfn; ++a) idx[a] = fs[a], idx[nfn + a] = fm[a];
@@ -244,7 +249,7 @@ void ParticleContact<dim>::masterFace(int g, const double *x, MasterFace<double,
 template <int dim>
 template <int nfn>
 int ParticleContact<dim>::findMaster(int f, const double *xq, double nsx, double nsy, const double *x,
-                                     Projection &bp) const
+                                     Projection &bp, const double *xqn, const double *xn) const
 {
   broad_.query(xq, xq, cand_);
   int best = -1;
@@ -254,11 +259,25 @@ int ParticleContact<dim>::findMaster(int f, const double *xq, double nsx, double
     masterFace<nfn>(g, x, mf);
     const Projection p = ProjectOnFace<nfn>(xq, mf);
     if (!p.valid || p.n[0] * nsx + p.n[1] * nsy >= 0.0) continue;  // faces must oppose
-    // A point deeper than the halo behind a face of its own particle is on the far side of a piece
-    // (a fragment a few elements thick), not in contact with it: the barrier keeps real contacts
-    // above that depth (measured on the brittle impact: an outer face projected through its own
-    // two-triangle fragment onto a crack face, gap -8 halos, and stopped the run).
-    if (p.gap <= -set_.halo && surf_->faceParticle[f] == surf_->faceParticle[g]) continue;
+    // A point deeper than the halo behind a face of its own fragment is on the far side of it (a
+    // piece a few elements thick), not in contact with it: the barrier keeps real contacts above
+    // that depth (measured on the brittle impact: an outer face projected through its own
+    // two-triangle fragment onto a crack face, gap -8 halos, and stopped the run). Separate
+    // fragments of one particle are separate bodies: between them the barrier holds as between
+    // particles.
+    if (p.gap <= -set_.halo && surf_->body(f) == surf_->body(g)) continue;
+    // A point can pass a barrier only by moving through the halo. One that is past it now but
+    // was not within a halo of the face at the committed state (its projection was off the face,
+    // or already as deep) has not pressed through it: the face has turned or slid onto it (faces of
+    // two fragments meeting in a notch), and it is not a contact. Measured on case 2 at
+    // f_t = 20 MPa: without this, a point of one fragment projected 1.3 halos deep onto the next
+    // fragment's face as soon as it moved at all, and no increment could be taken.
+    if (p.gap <= -set_.halo && xqn) {
+      MasterFace<double, nfn> mn;
+      masterFace<nfn>(g, xn, mn);
+      const Projection pn = ProjectOnFace<nfn>(xqn, mn);
+      if (!pn.valid || pn.gap <= -set_.halo) continue;
+    }
     // The nearer projection (at a shared node both faces give the same point and normal).
     if (best < 0 || p.dist < bp.dist) {
       best = g;

@@ -114,7 +114,10 @@ class ParticleContact {
  private:
   // Nearest admissible opposing master face for a point of face f with outward normal (nsx, nsy).
   template <int nfn>
-  int findMaster(int f, const double *xq, double nsx, double nsy, const double *x, struct Projection &bp) const;
+  // xqn, xn: the slave point and all nodes at the committed state (optional; see the barrier rule
+  // in the definition).
+  int findMaster(int f, const double *xq, double nsx, double nsy, const double *x, struct Projection &bp,
+                 const double *xqn = nullptr, const double *xn = nullptr) const;
   // The nodes of master face g's neighbours that shape its smoothed normal (ContactPair.hh order;
   // -1 at an open end), and the face itself with that normal field at coordinates x.
   template <int nfn>

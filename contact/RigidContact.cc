@@ -100,7 +100,7 @@ PetscErrorCode RigidContact<dim>::evaluate(const double *x, double t, double *R,
           // to K only (the slope of the law continued to openings is smaller, and an estimate
           // with it let the next impact of a bouncing disc run at 1.1x its stable step).
           if (probe_ && K && g < law.t) {
-            double p, dp;
+            double p = 0.0, dp = 0.0;
             law.pressure(0.0, p, dp);
             const double dS = surf_->dS[(size_t)f * nqp + q];
             touched = true;

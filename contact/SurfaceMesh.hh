@@ -26,10 +26,14 @@ struct SurfaceMesh {
   // Per node: the same key for the copies of one vertex of a split (brittle) particle mesh, so
   // faces meeting at a copied vertex count as neighbours (empty: each node is its own key).
   std::vector<int> nodeKey;
+  // Per face: the fragment it bounds (solver/CohesiveZone.cc, renewed whenever a link fails; empty:
+  // each particle is one body). Pieces of one broken particle meet as separate bodies.
+  std::vector<int> faceBody;
 
   int numFaces() const { return static_cast<int>(faceParticle.size()); }
   bool isActive(int f) const { return active.empty() || active[f]; }
   int key(int node) const { return nodeKey.empty() ? node : nodeKey[node]; }
+  int body(int f) const { return faceBody.empty() ? faceParticle[f] : faceBody[f]; }
 };
 
 }  // namespace compax

@@ -30,7 +30,14 @@ kinematics: finite
 solver_mode: explicit
 explicit_mass_scaling_dt: 2e-5
 explicit_mass_scaling_local: true
+# The increment from the Gershgorin bound of M^-1 K (the bound the per-node masses are set by), not
+# a power iteration: never above the stable limit, and no power iterations (measured on case 2 at
+# f_t = 20 together with the links' closed-form forces: 5.5 ms a step against 15 ms).
+explicit_dt_estimate: gershgorin
 explicit_output_every: 500
+
+# Link stiffness alpha = 10, as case 2 (case2_brittle_hard.yaml says why).
+fracture_stiffness: 10
 
 rigid_bodies: left,right,bottom,punch
 rigid_left_segment: 0,2.9,0,-0.2
@@ -41,10 +48,11 @@ rigid_bottom_segment: -0.2,0,2.7,0
 rigid_bottom_normal: 0,1
 rigid_punch_segment: 2.7,2.5,-0.2,2.5
 rigid_punch_normal: 0,-1
-rigid_punch_times: 0,1
-# Travel beyond what density 0.92 needs (about 0.37 mm if the particles kept their area): the run
-# ends at the density.
-rigid_punch_uy: 0,-0.5
+# From rest to 0.5 mm/s over the first 0.05 s, then steady, as case 2 (case2_brittle_hard.yaml
+# says why). Travel beyond what density 0.92 needs (about 0.37 mm if the particles kept their
+# area): the run ends at the density.
+rigid_punch_times: 0,0.005,0.01,0.015,0.02,0.025,0.03,0.035,0.04,0.045,0.05,1
+rigid_punch_uy: 0,-0.000125,-0.0005,-0.001125,-0.002,-0.003125,-0.0045,-0.006125,-0.008,-0.010125,-0.0125,-0.4875
 
 die_walls: left,right,bottom,punch
 stop_relative_density: 0.92

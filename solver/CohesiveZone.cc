@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 #include "solver/Options.hh"
 
@@ -75,7 +76,18 @@ PetscErrorCode CohesiveZone<dim>::setup(MPI_Comm comm, Discretization<dim> *disc
   released_.assign(nl, 0);
   brittleCell_.assign(disc->numCells(), 0);
   for (int l = 0; l < nl; ++l) brittleCell_[disc->linkCells()[2 * l]] = brittleCell_[disc->linkCells()[2 * l + 1]] = 1;
+  // A face's cell through its first node: in a split particle every node belongs to one cell; in
+  // an unsplit one any of its cells gives the particle's single fragment.
+  {
+    const int nen = disc->nodesPerCell();
+    std::vector<int> nodeCell(disc->numNodes(), -1);
+    for (int c = 0; c < disc->numCells(); ++c)
+      for (int a = 0; a < nen; ++a) nodeCell[disc->cellNodes()[(size_t)c * nen + a]] = c;
+    faceCell_.resize(s.numFaces());
+    for (int f = 0; f < s.numFaces(); ++f) faceCell_[f] = nodeCell[s.faceNodes[(size_t)f * s.nfn]];
+  }
   findFragments();
+  updateBodies();
   PetscFunctionReturn(0);
 }
 
@@ -119,7 +131,8 @@ PetscErrorCode CohesiveZone<dim>::evaluateT(const double *x, double *R, Mat K, R
       const double *N = &s.N[(size_t)q * nfn], *dN = &s.dN[(size_t)q * nfn];
       const double w = w_[gq];
       double dnv, dsv;
-      if (K) {
+      // The probe needs no Hessians (it replaces the links' tangent by K0 I).
+      if (K && !probe_) {
         A2 xv[nn][2], dn, ds, n[2], tau[2];
         for (int a = 0; a < nn; ++a)
           for (int d = 0; d < 2; ++d) {
@@ -136,12 +149,25 @@ PetscErrorCode CohesiveZone<dim>::evaluateT(const double *x, double *R, Mat K, R
           Hs.row(i) = ds.derivatives()(i).derivatives().transpose();
         }
       } else {
-        A1 xv[nn][2], dn, ds, n[2], tau[2];
+        // Forces only (explicit steps, residuals): the gradients in closed form, 4x cheaper than
+        // the automatic ones (measured on case 2, brittle). With the gap Δ = x_B − x_A and the
+        // mid-line tangent t (τ = t/|t|, n = (τ_y, −τ_x)), dn = Δ·n and ds = Δ·τ, and a change dt
+        // turns the frame by (n·dt)/|t|: d(dn) = n·dΔ − ds (n·dt)/|t|, d(ds) = τ·dΔ + dn (n·dt)/|t|.
+        double xv[nn][2], n[2], tau[2];
         for (int a = 0; a < nn; ++a)
-          for (int d = 0; d < 2; ++d) xv[a][d] = A1(x[(size_t)nodes[a] * dim + d], nd, 2 * a + d);
-        LinkOpening<A1, nfn>(xv, N, dN, dn, ds, n, tau);
-        dnv = dn.value(), dsv = ds.value();
-        gn = dn.derivatives(), gs = ds.derivatives();
+          for (int d = 0; d < 2; ++d) xv[a][d] = x[(size_t)nodes[a] * dim + d];
+        LinkOpening<double, nfn>(xv, N, dN, dnv, dsv, n, tau);
+        double tg[2] = {0.0, 0.0};
+        for (int a = 0; a < nfn; ++a)
+          for (int d = 0; d < 2; ++d) tg[d] += 0.5 * dN[a] * (xv[a][d] + xv[nfn + a][d]);
+        const double len = std::sqrt(tg[0] * tg[0] + tg[1] * tg[1]);
+        for (int a = 0; a < nn; ++a) {
+          const double sgn = a < nfn ? -1.0 : 1.0, Na = sgn * N[a % nfn], rot = 0.5 * dN[a % nfn] / len;
+          for (int d = 0; d < 2; ++d) {
+            gn(2 * a + d) = Na * n[d] - dsv * rot * n[d];
+            gs(2 * a + d) = Na * tau[d] + dnv * rot * n[d];
+          }
+        }
       }
       // Φ = Φn(δn) + ½ S_old δs² (materials/CohesiveLaw.hh): forces are its gradient, the tangent
       // its Hessian, frame rotation included (symmetric).
@@ -219,12 +245,14 @@ void CohesiveZone<dim>::commit(const double *x, int &newlyFailed, const std::fun
     // the link stays, resisting closure, and is tried again at the next accepted state).
     disc_->setFaceActive(disc_->linkFaces()[2 * l], true);
     disc_->setFaceActive(disc_->linkFaces()[2 * l + 1], true);
+    released_[l] = 1;
+    updateBodies();
     if (admit && !admit(l)) {
+      released_[l] = 0;
+      updateBodies();
       disc_->setFaceActive(disc_->linkFaces()[2 * l], false);
       disc_->setFaceActive(disc_->linkFaces()[2 * l + 1], false);
-      continue;
     }
-    released_[l] = 1;
   }
   dissipationN_ = 0.0;
   for (int l = 0; l < nl; ++l)
@@ -274,6 +302,37 @@ void CohesiveZone<dim>::findFragments()
   }
   brokenParticles_ = 0;
   for (int p : pieces) brokenParticles_ += p > 1;
+}
+
+template <int dim>
+void CohesiveZone<dim>::updateBodies()
+{
+  // The bodies contact tells apart: pieces over the links not yet released (a failed link whose
+  // faces are not in contact still holds its two sides in one body). So a piece becomes a body of
+  // its own only together with its crack faces, and the release's admissibility check sees both:
+  // with bodies from failed links, points that were legitimately behind a face of their own piece
+  // were past a barrier the moment the piece split off, and no increment could be taken.
+  const int nc = disc_->numCells(), nl = disc_->numLinks();
+  std::vector<int> parent(nc);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto root = [&](int c) {
+    while (parent[c] != c) c = parent[c] = parent[parent[c]];
+    return c;
+  };
+  const std::vector<int> &cp = disc_->cellParticle();
+  std::vector<int> firstCell(disc_->numParticles(), -1);
+  for (int c = 0; c < nc; ++c) {
+    if (firstCell[cp[c]] < 0) firstCell[cp[c]] = c;
+    if (!brittleCell_[c]) parent[root(c)] = root(firstCell[cp[c]]);
+  }
+  for (int l = 0; l < nl; ++l)
+    if (!released_[l]) {
+      const int a = root(disc_->linkCells()[2 * l]), b = root(disc_->linkCells()[2 * l + 1]);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+  std::vector<int> body(faceCell_.size());
+  for (size_t f = 0; f < body.size(); ++f) body[f] = root(faceCell_[f]);
+  disc_->setFaceBodies(std::move(body));
 }
 
 template <int dim>

@@ -73,6 +73,7 @@ class CohesiveZone {
   template <int nfn>
   void openings(int l, const double *x, double *dn) const;
   void findFragments();
+  void updateBodies();
 
   Discretization<dim> *disc_ = nullptr;
   std::vector<CohesiveLaw> laws_;        // per link
@@ -82,6 +83,7 @@ class CohesiveZone {
   std::vector<double> w_;                // per link Gauss point: reference weight
   std::vector<char> brittleCell_;
   std::vector<int> fragment_;
+  std::vector<int> faceCell_;            // per surface face: a cell it bounds
   bool probe_ = false;
   double dissipationN_ = 0.0, storedN_ = 0.0, trialStored_ = 0.0;
   int failedCount_ = 0, brittlePieces_ = 0, brokenParticles_ = 0;

@@ -50,6 +50,7 @@ class Discretization {
   const SurfaceMesh &surface() const { return surface_; }
   // Face activity changes when cohesive links fail (solver/CohesiveZone.hh).
   void setFaceActive(int f, bool on) { surface_.active[f] = on; }
+  void setFaceBodies(std::vector<int> body) { surface_.faceBody = std::move(body); }
   // Cohesive links: per link nfn nodes of side A then the nfn facing nodes of side B in A's order;
   // the surface faces of the two sides (A oriented with A on its left, B with B on its left); the
   // two cells.

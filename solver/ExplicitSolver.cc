@@ -43,6 +43,13 @@ PetscErrorCode ExplicitSolver<dim>::ReadSettings(MPI_Comm comm, ExplicitSettings
                              "instead of one factor for all masses",
                              nullptr, local, &local, nullptr));
   s.massScalingLocal = local;
+  const char *estimates[] = {"power", "gershgorin"};
+  PetscInt estimate = s.gershgorin ? 1 : 0;
+  PetscCall(PetscOptionsEList("-dt_estimate",
+                              "omega_max from a power iteration (sharp, approached from below) or from the "
+                              "Gershgorin row sums of M^-1 K (an upper bound: never above the stable limit)",
+                              nullptr, estimates, 2, estimates[estimate], &estimate, nullptr));
+  s.gershgorin = estimate == 1;
   PetscCall(PetscOptionsReal("-damping_mass", "Mass-proportional damping alpha: force -alpha M v (1/s)",
                              nullptr, s.dampingMass, &s.dampingMass, nullptr));
   PetscCall(PetscOptionsReal("-damping_local",
@@ -127,7 +134,7 @@ PetscErrorCode ExplicitSolver<dim>::estimateDt()
   double omega;
   PetscFunctionBeginUser;
   model_->setTrialTime(model_->committedTime());
-  PetscCall(stable_.estimate(*model_, U_, m_, omega));
+  PetscCall(stable_.estimate(*model_, U_, m_, omega, set_.gershgorin));
   // Shrink at once, grow only after -explicit_dt_every steps without shrinking: a point that left
   // contact in this step may be back in the next (measured on a bouncing disc: estimates taken
   // between contacts allowed 1.7x the stable step of the next one, and the contact diverged).

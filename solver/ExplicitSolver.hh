@@ -35,6 +35,7 @@ struct ExplicitSettings {
   double dt = 0.0;              // -explicit_dt: fixed increment (0: the estimate)
   double massScalingDt = 0.0;   // -explicit_mass_scaling_dt (0: off)
   bool massScalingLocal = false;  // -explicit_mass_scaling_local: per node, not one factor
+  bool gershgorin = false;      // -explicit_dt_estimate gershgorin: row-sum bound, not power iteration
   double dampingMass = 0.0;     // -explicit_damping_mass α (1/s)
   double dampingLocal = -1.0;   // -explicit_damping_local β (< 0: the mode's default)
   int estimateEvery = 10;       // -explicit_dt_every

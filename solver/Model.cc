@@ -281,7 +281,7 @@ PetscErrorCode Model<dim>::evaluate(Vec U, double *R, Mat K)
   PetscCall(rigid_.evaluate(x_.data(), time_, R, K, contact_));
   if (particles_.active()) {
     particles_.setStepTime(time_ - timeN_);
-    PetscCall(particles_.evaluate(x_.data(), particles_.usesCommitted() ? xn_.data() : nullptr, R, K, pcontact_));
+    PetscCall(particles_.evaluate(x_.data(), xn_.data(), R, K, pcontact_));
   }
   PetscCall(PetscLogEventEnd(evContact, 0, 0, 0, 0));
   PetscCall(PetscTime(&t2));
@@ -384,25 +384,24 @@ PetscErrorCode Model<dim>::commit(Vec U, bool reevaluate)
     forceN_[b] = contact_.bodyForce[b];
   }
   points_.histOld = points_.histNew;
-  if (particles_.active()) {
-    particles_.commit();
-    xn_ = x_;
-  }
+  if (particles_.active()) particles_.commit();
   lastFailed_ = 0;
   if (cohesive_.active()) {
     // A crack face joins contact only if no point is past a halo barrier with it (measured on the
     // brittle impact: without the check, a face released beside a third fragment stopped the
-    // explicit stage at once).
+    // explicit stage at once). The check sees the step's start as the committed state (xn_ is
+    // renewed after it), as the step's own evaluations did.
     auto admit = [this](int) {
       typename ParticleContact<dim>::Result r;
       typename RigidContact<dim>::Result rr;
-      if (particles_.evaluate(x_.data(), particles_.usesCommitted() ? xn_.data() : nullptr, nullptr, nullptr, r) ||
+      if (particles_.evaluate(x_.data(), xn_.data(), nullptr, nullptr, r) ||
           rigid_.evaluate(x_.data(), time_, nullptr, nullptr, rr))
         return false;
       return r.admissible && rr.admissible;
     };
     cohesive_.commit(x_.data(), lastFailed_, admit);
   }
+  if (particles_.active()) xn_ = x_;
   strainN_ = cellTotals_.strainEnergy + (cohesive_.active() ? cohesive_.stored() : 0.0);
   contactEnergyN_ = contact_.energy + pcontact_.energy;
   timeN_ = time_;

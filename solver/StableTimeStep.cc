@@ -1,5 +1,6 @@
 #include "solver/StableTimeStep.hh"
 
+#include <algorithm>
 #include <cmath>
 
 namespace compax {
@@ -15,7 +16,7 @@ StableTimeStep<dim>::~StableTimeStep()
 
 template <int dim>
 PetscErrorCode StableTimeStep<dim>::estimate(Model<dim> &model, Vec U, const std::vector<double> &m,
-                                             double &omega)
+                                             double &omega, bool gershgorin)
 {
   PetscScalar *a;
   PetscInt n;
@@ -41,6 +42,17 @@ PetscErrorCode StableTimeStep<dim>::estimate(Model<dim> &model, Vec U, const std
     a[i] = 1.0 / std::sqrt(m[i]);
   }
   PetscCall(VecRestoreArray(s_, &a));
+  if (gershgorin) {
+    std::vector<double> rows;
+    PetscCall(rowAbsSums(rows));
+    double lam = 0.0;
+    for (PetscInt i = 0; i < n; ++i) lam = std::max(lam, rows[i] / m[i]);
+    PetscCheck(std::isfinite(lam) && lam > 0.0, PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED,
+               "stable time step: the Gershgorin bound of M^-1 K came out %g", lam);
+    its_ = 0;
+    omega = std::sqrt(lam);
+    PetscFunctionReturn(0);
+  }
   // Start: the last eigenvector (the stiffest mode moves little between estimates) plus a fresh
   // pseudo-random vector of equal weight, so a newly stiffest spot (a contact just formed) has a
   // component to grow from. Deterministic (xorshift) so runs are reproducible.

@@ -22,8 +22,13 @@ template <int dim>
 class StableTimeStep {
  public:
   ~StableTimeStep();
-  // ω_max of M⁻¹K at U (the model's trial time), M the lumped mass per dof (dim per node).
-  PetscErrorCode estimate(Model<dim> &model, Vec U, const std::vector<double> &massPerDof, double &omega);
+  // ω_max of M⁻¹K at U (the model's trial time), M the lumped mass per dof (dim per node). With
+  // gershgorin, the bound max_i Σ_j |K_ij| / m_i instead of the power iteration: every eigenvalue
+  // of M⁻¹K lies in a Gershgorin disc of its rows, so the bound is never below ω_max², for any
+  // tangent (unsymmetric contact terms included) and however localized the stiffest mode. It is
+  // what per-node mass scaling sets the masses by, so with it the increment is the target.
+  PetscErrorCode estimate(Model<dim> &model, Vec U, const std::vector<double> &massPerDof, double &omega,
+                          bool gershgorin = false);
   int lastIterations() const { return its_; }
   // Per dof: Σ_j |K_ij| of the tangent of the last estimate (for per-node mass scaling).
   PetscErrorCode rowAbsSums(std::vector<double> &rows) const;

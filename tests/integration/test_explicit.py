@@ -191,6 +191,29 @@ def test_stable_dt_estimate(tmp_path):
     assert max(h["energy_error"]) < 0.01
 
 
+def test_gershgorin_estimate_is_safe(tmp_path):
+    """-explicit_dt_estimate gershgorin bounds omega_max from above: from the same state its first
+    increment is at most the power iteration's, and at the full limit (safety 1.0, where the power
+    estimate needs 0.9) the bouncing disc runs through all its impacts with the energy within 1%."""
+    short = ["-load_t_end", 1e-6, *NO_FIELDS]
+    first = {}
+    for est in ("power", "gershgorin"):
+        d = tmp_path / est
+        compax_run.run(BOUNCE, d, *short, "-explicit_dt_estimate", est)
+        first[est] = compax_run.history(d)["load_dt"][0]
+    print(f"first increment: power {first['power']:.4g} s, gershgorin {first['gershgorin']:.4g} s")
+    # The power iteration approaches omega_max from below to 1e-4 (StableTimeStep.cc).
+    assert first["gershgorin"] <= first["power"] * (1 + 1e-4)
+    d = tmp_path / "full"
+    compax_run.run(BOUNCE, d, *NO_FIELDS, "-explicit_dt_estimate", "gershgorin", "-explicit_dt_safety", 1.0)
+    h = compax_run.history(d)
+    n = impacts(h, "top") + impacts(h, "bottom")
+    drift = np.abs(total_energy(h) - h["E_kin"][0]) / h["E_kin"][0]
+    print(f"gershgorin, safety 1.0: {n} impacts, max energy drift {drift.max():.3g}")
+    assert n >= 10
+    assert drift.max() < 0.01
+
+
 def test_explicit_matches_implicit_on_plastic_disc(plastic_implicit, plastic_explicit):
     """With mass scaling slow enough to be quasi-static (E_kin below 1% of E_strain + D_plastic over
     the last 80% of the run), the explicit top-platen force follows the implicit curve within 3%

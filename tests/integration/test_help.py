@@ -89,6 +89,8 @@ OPTIONS = [
      "0"),
     ("explicit_mass_scaling_local", "Mass scaling per node, from its own stiffness (row sum of the tangent), "
      "instead of one factor for all masses", "false"),
+    ("explicit_dt_estimate", "omega_max from a power iteration (sharp, approached from below) or from the "
+     "Gershgorin row sums of M^-1 K (an upper bound: never above the stable limit)", "power"),
     ("explicit_damping_mass", "Mass-proportional damping alpha: force -alpha M v (1/s)", "0"),
     ("explicit_damping_local", "Local non-viscous damping beta in [0,1): force -beta |f| sign(v) per dof "
      "(default 0 with -solver_mode explicit, 0.3 in hybrid explicit stages)", "-1"),

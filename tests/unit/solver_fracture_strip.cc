@@ -181,7 +181,8 @@ TEST(CohesiveZoneTangent, MatchesFiniteDifferencesInARotatedOpenState)
 {
   // Requirement: the tangent of the links is the exact derivative of their forces, frame rotation
   // included, on the softening branch: the strip is turned by 30 degrees and its crack opened to
-  // mid-softening (as the trial state of a step from the virgin history). Central differences with
+  // mid-softening, and slid by a third of that (as the trial state of a step from the virgin
+  // history): the slip makes the frame-rotation terms of both openings count. Central differences with
   // step 1e-9 mm on link openings ~1e-2 mm: truncation O(step²) is nil on these smooth branches,
   // round-off ~1e-16·|f|/1e-9; the columns of the links must agree to 1e-5.
   StripModel sm(0.25, 1);
@@ -189,10 +190,21 @@ TEST(CohesiveZoneTangent, MatchesFiniteDifferencesInARotatedOpenState)
   Model<2> &m = sm.model;
   const std::vector<double> &X = m.disc().X();
   const int n = m.disc().numDofs();
-  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6), open = 0.01;
+  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6), open = 0.01, slide = open / 3;
+  // Every cell has its own node copies: those of the cells right of the crack line x = 0 move, so
+  // the links on x = 0 open and slide (and only they: all other links join two cells of one side).
+  const Discretization<2> &disc = m.disc();
+  const int nen = disc.nodesPerCell();
+  std::vector<char> right(n / 2, 0);
+  for (int e = 0; e < disc.numCells(); ++e) {
+    double xc = 0.0;
+    for (int a = 0; a < nen; ++a) xc += X[2 * disc.cellNodes()[(size_t)e * nen + a]] / nen;
+    if (xc > 0.0)
+      for (int a = 0; a < nen; ++a) right[disc.cellNodes()[(size_t)e * nen + a]] = 1;
+  }
   Eigen::VectorXd u(n);
   for (int i = 0; i < n / 2; ++i) {
-    const double x = X[2 * i] + (X[2 * i] > 0 ? open : 0.0), y = X[2 * i + 1];
+    const double x = X[2 * i] + (right[i] ? open : 0.0), y = X[2 * i + 1] + (right[i] ? slide : 0.0);
     u(2 * i) = c * x - s * y - X[2 * i];
     u(2 * i + 1) = s * x + c * y - X[2 * i + 1];
   }
