@@ -30,6 +30,11 @@ explicit_mass_scaling_local: true
 # a power iteration: never above the stable limit, and no power iterations (measured on case 2 at
 # f_t = 20 together with the links' closed-form forces: 5.5 ms a step against 15 ms).
 explicit_dt_estimate: gershgorin
+
+# Local non-viscous damping 0.1 (its work is D_damping). Undamped, the run diverged at t = 0.1975 s
+# (density 0.82) as fragments came loose; with it the energy balance closed within 1.1% to
+# density 0.848, where it still diverged (docs/fracture.md, "Not done yet").
+explicit_damping_local: 0.1
 explicit_output_every: 500
 
 # Link stiffness alpha = 10 instead of the default 50: the links then add about 10% to the

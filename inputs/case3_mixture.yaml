@@ -34,6 +34,9 @@ explicit_mass_scaling_local: true
 # a power iteration: never above the stable limit, and no power iterations (measured on case 2 at
 # f_t = 20 together with the links' closed-form forces: 5.5 ms a step against 15 ms).
 explicit_dt_estimate: gershgorin
+
+# Local non-viscous damping 0.1, as case 2 (case2_brittle_hard.yaml says why).
+explicit_damping_local: 0.1
 explicit_output_every: 500
 
 # Link stiffness alpha = 10, as case 2 (case2_brittle_hard.yaml says why).

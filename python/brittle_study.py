@@ -56,6 +56,9 @@ def features(outdir, window):
     u, f, h = punch_curve(outdir)
     c, m = force_curve.window_means(np.concatenate([[0.0], u]), np.concatenate([[0.0], f]), window)
     peak = force_curve.first_peak(c, m) or {}
+    # The largest mean and the deepest drop after it, whatever its size (where the curve peaks).
+    k = int(np.argmax(m))
+    j = k + int(np.argmin(m[k:]))
     summ = json.load(open(pathlib.Path(outdir) / "summary.json"))
     w = np.asarray(h["W_ext"])
     late = u >= 0.1 * u.max()
@@ -63,6 +66,8 @@ def features(outdir, window):
     return {"peak_travel": peak.get("peak_travel"), "peak_force": peak.get("peak_force"),
             "trough_travel": peak.get("trough_travel"), "trough_force": peak.get("trough_force"),
             "drop": peak.get("drop"), "rerise_travel": peak.get("rerise_travel"),
+            "max_travel": float(c[k]), "max_force": float(m[k]), "min_after_max_travel": float(c[j]),
+            "drop_after_max": float(1.0 - m[j] / m[k]) if m[k] > 0 else 0.0,
             "final_travel": float(u.max()), "final_density": float(h["relative_density"][-1]),
             "n_fragments": summ.get("n_fragments"), "n_broken_particles": summ.get("n_broken_particles"),
             "D_fracture": summ.get("D_fracture"), "max_kinetic_over_work": ratio,
@@ -129,8 +134,9 @@ def fracture_sequence(outdir, feat, out, stem):
     u, _, h = punch_curve(outdir)
     _, _, steps = compax_io.read_series(pathlib.Path(outdir) / "fields.xdmf")
     times = np.array([s[0] for s in steps])
-    marks = [("before", 0.5 * (feat["peak_travel"] or u.max())), ("peak", feat["peak_travel"]),
-             ("trough", feat["trough_travel"]), ("end", u.max())]
+    top = feat["peak_travel"] if feat["peak_travel"] is not None else feat["max_travel"]
+    low = feat["trough_travel"] if feat["trough_travel"] is not None else feat["min_after_max_travel"]
+    marks = [("before", 0.5 * top), ("peak", top), ("trough", low), ("end", u.max())]
     for k, (name, travel) in enumerate(marks):
         if travel is None:
             continue
@@ -157,9 +163,10 @@ def case2(a, extra, jobs):
     plot_curves(runs, [f"f_t = {s} MPa" for s in strengths], out,
                 "Case 2: hard ductile + brittle, by tensile strength", a.window)
     for r in rows:
-        print(f"f_t {r['tensile_strength']:g} MPa: peak {r['peak_force']} N/mm at {r['peak_travel']} mm, "
-              f"drop {r['drop']}, re-rise at {r['rerise_travel']} mm, {r['n_fragments']} fragments, "
-              f"{r['wall_time']:.0f} s")
+        print(f"f_t {r['tensile_strength']:g} MPa: largest force {r['max_force']:.1f} N/mm at "
+              f"{r['max_travel']:.4f} mm, then down by {100 * r['drop_after_max']:.1f}%; first peak with a 30% "
+              f"drop: {r['peak_travel']} mm; {r['n_fragments']} fragments; to density {r['final_density']:.3f}"
+              f" in {r['wall_time']:.0f} s" + (f" ({r['error']})" if r["error"] else ""))
     return rows
 
 
@@ -217,9 +224,11 @@ def main(argv=None):
     ap.add_argument("--window", type=float, default=0.004, help="travel window of the force means (mm)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="runs at a time (default: all cores)")
     ap.add_argument("--exe", default=str(ROOT / "build" / "compax"), help="compax executable")
-    ap.add_argument("options", nargs=argparse.REMAINDER, help="compax options after --")
-    a = ap.parse_args(argv)
-    extra = [o for o in a.options if o != "--"]
+    argv = sys.argv[1:] if argv is None else list(argv)
+    # Everything after "--" goes to compax unparsed (its options start with '-' too).
+    cut = argv.index("--") if "--" in argv else len(argv)
+    a = ap.parse_args(argv[:cut])
+    extra = argv[cut + 1:]
     if a.jobs < 1:
         ap.error("--jobs must be at least 1")
     return case2(a, extra, a.jobs) if a.case == "case2" else case3(a, extra, a.jobs)

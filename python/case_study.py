@@ -37,8 +37,12 @@ def main(argv=None):
     ap.add_argument("case", choices=sorted(CASES), help="which study")
     ap.add_argument("--out", help="output directory (default out/<case>)")
     ap.add_argument("--exe", default=str(ROOT / "build" / "compax"), help="compax executable")
-    ap.add_argument("options", nargs=argparse.REMAINDER, help="compax options after --")
-    a = ap.parse_args(argv)
+    argv = sys.argv[1:] if argv is None else list(argv)
+    # Everything after "--" goes to compax (an argparse remainder after the positional case would
+    # also swallow --out and --exe).
+    cut = argv.index("--") if "--" in argv else len(argv)
+    a = ap.parse_args(argv[:cut])
+    a.options = argv[cut:]
     out = pathlib.Path(a.out or ROOT / "out" / a.case)
     runs = CASES[a.case]
     args = ["--scenes"] + [str(ROOT / "inputs" / f) for _, f in runs]
