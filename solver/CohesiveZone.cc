@@ -233,6 +233,7 @@ void CohesiveZone<dim>::commit(const double *x, int &newlyFailed, const std::fun
   kOld_ = kNew_;
   shearOld_ = shearNew_;
   std::vector<double> dn(nqp);
+  std::vector<int> ready;  // failed links, open at every point: their faces may join contact
   for (int l = 0; l < nl; ++l) {
     bool all = true;
     for (int q = 0; q < nqp; ++q) all = all && laws_[l].failed(kOld_[(size_t)l * nqp + q]);
@@ -240,18 +241,28 @@ void CohesiveZone<dim>::commit(const double *x, int &newlyFailed, const std::fun
     if (!failed_[l] || released_[l]) continue;
     if (disc_->surface().nfn == 2) openings<2>(l, x, dn.data());
     else openings<3>(l, x, dn.data());
-    if (*std::min_element(dn.begin(), dn.end()) < 0.0) continue;
-    // The faces join the contact surfaces unless another surface is already deep in them (then
-    // the link stays, resisting closure, and is tried again at the next accepted state).
-    disc_->setFaceActive(disc_->linkFaces()[2 * l], true);
-    disc_->setFaceActive(disc_->linkFaces()[2 * l + 1], true);
-    released_[l] = 1;
+    if (*std::min_element(dn.begin(), dn.end()) >= 0.0) ready.push_back(l);
+  }
+  // The faces join the contact surfaces unless another surface is already deep in them (then
+  // the link stays, resisting closure, and is tried again at the next accepted state). All ready
+  // links are tried together first, and one by one only if that fails: each try is a contact
+  // evaluation of the whole model (measured on case 3, 25 brittle discs: tens of releases a step).
+  auto release = [&](int l, bool on) {
+    disc_->setFaceActive(disc_->linkFaces()[2 * l], on);
+    disc_->setFaceActive(disc_->linkFaces()[2 * l + 1], on);
+    released_[l] = on;
+  };
+  if (!ready.empty()) {
+    for (int l : ready) release(l, true);
     updateBodies();
-    if (admit && !admit(l)) {
-      released_[l] = 0;
+    if (admit && !admit(ready[0])) {
+      for (int l : ready) release(l, false);
+      for (int l : ready) {
+        release(l, true);
+        updateBodies();
+        if (!admit(l)) release(l, false);
+      }
       updateBodies();
-      disc_->setFaceActive(disc_->linkFaces()[2 * l], false);
-      disc_->setFaceActive(disc_->linkFaces()[2 * l + 1], false);
     }
   }
   dissipationN_ = 0.0;
