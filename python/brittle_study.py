@@ -12,7 +12,8 @@
       the paper's Fig. 10), mixture.csv (per count: ductile volume fraction, broken brittle
       particles, peak drop, wall time) and suppression.png (broken brittle particles and peak drop
       against the ductile volume fraction, with the suppression fraction marked), and prints the
-      suppression fraction: the smallest ductile fraction from which on no brittle particle breaks.
+      suppression fraction: the smallest ductile fraction from which on no brittle particle breaks,
+      counted at the highest relative density that every run with brittle particles reaches.
 
 A brittle particle is broken when it is in two or more pieces (summary.json, n_broken_particles).
 A run that stops on an error keeps its output: its figures are those reached, and the error line
@@ -170,11 +171,22 @@ def case2(a, extra, jobs):
     return rows
 
 
-def suppression_fraction(rows):
+def broken_at(outdir, density):
+    """Broken brittle particles at the first record at or above a relative density (the last
+    record if the run stopped below it)."""
+    h = compax_io.read_history(pathlib.Path(outdir) / "history.csv")
+    if "n_broken_particles" not in h:
+        return 0  # no brittle particles in the run
+    rd, nb = np.asarray(h["relative_density"]), np.asarray(h["n_broken_particles"])
+    i = np.nonzero(rd >= density)[0]
+    return int(nb[i[0]] if len(i) else nb[-1])
+
+
+def suppression_fraction(rows, key="broken_at_reference"):
     """Smallest ductile fraction from which on (in every run at or above it) no brittle particle broke."""
     found = None
     for r in sorted(rows, key=lambda r: -r["ductile_fraction"]):
-        if r["n_broken_particles"] != 0:
+        if r[key] != 0:
             break
         found = r["ductile_fraction"]
     return found
@@ -191,12 +203,23 @@ def case3(a, extra, jobs):
         feat = features(d, a.window)
         # All discs have one radius, so the ductile volume fraction is the count over 25.
         rows.append({"n_ductile": c, "ductile_fraction": c / 25.0, **feat, "error": e})
+    # Runs stop at different densities (the end density, or an error), and brittle particles keep
+    # breaking as the powder densifies: they are compared at the highest density every run with
+    # brittle particles reaches.
+    brittle = [r for r in rows if r["n_ductile"] < 25]
+    reference = min(r["final_density"] for r in brittle)
+    for r, d in zip(rows, runs):
+        r["reference_density"] = reference
+        r["broken_at_reference"] = broken_at(d, reference)
     write_csv(out / "mixture.csv", rows)
     plot_curves(runs, [f"{c} ductile" for c in counts], out, "Case 3: soft ductile among brittle", a.window)
-    frac = suppression_fraction([r for r in rows if r["n_ductile"] < 25])
+    frac = suppression_fraction(brittle)
     fig, ax = plt.subplots(figsize=(6.4, 4.6))
     x = [r["ductile_fraction"] for r in rows]
-    ax.plot(x, [r["n_broken_particles"] for r in rows], "o-", label="broken brittle particles")
+    ax.plot(x, [r["broken_at_reference"] for r in rows], "o-",
+            label=f"broken brittle particles at density {reference:.3f}")
+    ax.plot(x, [r["n_broken_particles"] for r in rows], "^:", color="C0", alpha=0.5,
+            label="broken at the end of each run")
     ax.set_xlabel("ductile volume fraction")
     ax.set_ylabel("broken brittle particles")
     ax2 = ax.twinx()
@@ -209,9 +232,10 @@ def case3(a, extra, jobs):
     fig.tight_layout()
     save(fig, out / "suppression.png")
     for r in rows:
-        print(f"n_ductile {r['n_ductile']:2d} ({100 * r['ductile_fraction']:.0f}%): "
-              f"{r['n_broken_particles']} broken, drop {r['drop']}, {r['wall_time']:.0f} s")
-    print("suppression fraction:", "none found" if frac is None else f"{frac:.2f}")
+        print(f"n_ductile {r['n_ductile']:2d} ({100 * r['ductile_fraction']:.0f}%): {r['broken_at_reference']} "
+              f"broken at density {reference:.3f}, {r['n_broken_particles']} at its end (density "
+              f"{r['final_density']:.3f}), {r['wall_time']:.0f} s" + (f" ({r['error']})" if r["error"] else ""))
+    print(f"suppression fraction (at density {reference:.3f}):", "none found" if frac is None else f"{frac:.2f}")
     return rows, frac
 
 
