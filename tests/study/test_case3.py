@@ -18,11 +18,11 @@ import pathlib
 import subprocess
 import sys
 
-import compax_run
-
 ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "tests" / "integration"))
 sys.path.insert(0, str(ROOT / "python"))
 import brittle_study  # noqa: E402
+import compax_run  # noqa: E402
 
 
 def test_ductile_particles_suppress_brittle_failure(tmp_path):
