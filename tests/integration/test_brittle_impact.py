@@ -27,7 +27,7 @@ def run(tmp_path_factory):
 
 def test_disc_shatters_and_fragments_separate(run):
     """The disc breaks into many pieces whose areas add up to the disc's, and they move apart: the
-    spread of the nodes grows by more than the contact halo (measured: 65 pieces)."""
+    spread of the nodes grows by more than the contact halo (measured: 59 pieces)."""
     out, h, s = run
     assert s["status"] == "completed"
     assert s["n_fragments"] >= 10 and s["n_broken_particles"] == 1
