@@ -1,4 +1,4 @@
-"""Case study 3 (issue 6; the paper's Figs 9-10), a study (ctest label `study`, about 25 minutes on
+"""Case study 3 (issue 6; the paper's Figs 9-10), a study (ctest label `study`; measured 987 s on
 two cores): requirement "with no ductile particles brittle failure occurs; at and above the
 suppression fraction it does not; the fraction found is reported".
 
