@@ -276,8 +276,10 @@ void CohesiveZone<dim>::commit(const double *x, int &newlyFailed, const std::fun
 }
 
 template <int dim>
-void CohesiveZone<dim>::findFragments()
+std::vector<int> CohesiveZone<dim>::pieceRoots(const std::vector<char> &cut) const
 {
+  // Union–find over the cells: cells of a particle without links (not brittle) are one piece;
+  // brittle cells join over the links that are not cut.
   const int nc = disc_->numCells(), nl = disc_->numLinks();
   std::vector<int> parent(nc);
   std::iota(parent.begin(), parent.end(), 0);
@@ -289,8 +291,6 @@ void CohesiveZone<dim>::findFragments()
     a = root(a), b = root(b);
     if (a != b) parent[std::max(a, b)] = std::min(a, b);
   };
-  // Cells of a particle without links (not brittle) are one body; brittle cells join over the links
-  // that have not failed.
   const std::vector<int> &cp = disc_->cellParticle();
   std::vector<int> firstCell(disc_->numParticles(), -1);
   for (int c = 0; c < nc; ++c) {
@@ -298,13 +298,24 @@ void CohesiveZone<dim>::findFragments()
     if (!brittleCell_[c]) join(c, firstCell[cp[c]]);
   }
   for (int l = 0; l < nl; ++l)
-    if (!failed_[l]) join(disc_->linkCells()[2 * l], disc_->linkCells()[2 * l + 1]);
+    if (!cut[l]) join(disc_->linkCells()[2 * l], disc_->linkCells()[2 * l + 1]);
+  for (int c = 0; c < nc; ++c) parent[c] = root(c);
+  return parent;
+}
+
+template <int dim>
+void CohesiveZone<dim>::findFragments()
+{
+  // Fragments: pieces over the links that have not failed.
+  const std::vector<int> roots = pieceRoots(failed_);
+  const int nc = disc_->numCells();
+  const std::vector<int> &cp = disc_->cellParticle();
   fragment_.assign(nc, -1);
   std::vector<int> id(nc, -1), pieces(disc_->numParticles(), 0);
   int next = 0;
   brittlePieces_ = 0;
   for (int c = 0; c < nc; ++c) {
-    const int r = root(c);
+    const int r = roots[c];
     if (id[r] < 0) {
       id[r] = next++;
       if (brittleCell_[c]) brittlePieces_++, pieces[cp[c]]++;
@@ -323,26 +334,9 @@ void CohesiveZone<dim>::updateBodies()
   // its own only together with its crack faces, and the release's admissibility check sees both:
   // with bodies from failed links, points that were legitimately behind a face of their own piece
   // were past a barrier the moment the piece split off, and no increment could be taken.
-  const int nc = disc_->numCells(), nl = disc_->numLinks();
-  std::vector<int> parent(nc);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto root = [&](int c) {
-    while (parent[c] != c) c = parent[c] = parent[parent[c]];
-    return c;
-  };
-  const std::vector<int> &cp = disc_->cellParticle();
-  std::vector<int> firstCell(disc_->numParticles(), -1);
-  for (int c = 0; c < nc; ++c) {
-    if (firstCell[cp[c]] < 0) firstCell[cp[c]] = c;
-    if (!brittleCell_[c]) parent[root(c)] = root(firstCell[cp[c]]);
-  }
-  for (int l = 0; l < nl; ++l)
-    if (!released_[l]) {
-      const int a = root(disc_->linkCells()[2 * l]), b = root(disc_->linkCells()[2 * l + 1]);
-      if (a != b) parent[std::max(a, b)] = std::min(a, b);
-    }
+  const std::vector<int> roots = pieceRoots(released_);
   std::vector<int> body(faceCell_.size());
-  for (size_t f = 0; f < body.size(); ++f) body[f] = root(faceCell_[f]);
+  for (size_t f = 0; f < body.size(); ++f) body[f] = roots[faceCell_[f]];
   disc_->setFaceBodies(std::move(body));
 }
 

@@ -72,6 +72,8 @@ class CohesiveZone {
   PetscErrorCode evaluateT(const double *x, double *R, Mat K, Result &res);
   template <int nfn>
   void openings(int l, const double *x, double *dn) const;
+  // Per cell: the root cell of its piece, the pieces joined over the links not cut.
+  std::vector<int> pieceRoots(const std::vector<char> &cut) const;
   void findFragments();
   void updateBodies();
 

@@ -245,6 +245,8 @@ def test_sub_solver_options_are_accepted(tmp_path, materials):
     (["-explicit_dt_safety", "3"], "-explicit_dt_safety = 3 must be in (0, 2]"),
     (["-explicit_dt", "-1e-9"], "-explicit_dt = -1e-09 must be non-negative"),
     (["-explicit_damping_local", "1.5"], "-explicit_damping_local = 1.5 must be below 1"),
+    (["-explicit_dt_estimate", "guess"],
+     "Unknown option guess for -explicit_dt_estimate. Available options: power gershgorin"),
     (["-hybrid_advance_steps", "0"], "-hybrid_advance_steps = 0 must be at least 1"),
     (["-hybrid_span_growth", "0.5"], "-hybrid_span_growth = 0.5 must be at least 1 and finite"),
     (["-hybrid_recurrence_steps", "-1"], "-hybrid_recurrence_steps = -1 must be non-negative"),
@@ -254,7 +256,7 @@ def test_sub_solver_options_are_accepted(tmp_path, materials):
         "negative_time", "no_steps", "negative_wall_time", "quadrature", "grading", "order", "diagonal_without_symmetric",
         "elist", "empty_output_dir",
         "negative_damping", "infinite_damping", "negative_tangent_regularization", "solver_mode",
-        "explicit_safety", "explicit_dt", "local_damping", "advance_steps", "span_growth", "recurrence_steps",
+        "explicit_safety", "explicit_dt", "local_damping", "dt_estimate", "advance_steps", "span_growth", "recurrence_steps",
         "velocity_count"])
 def test_bad_values(outdir, materials, args, message):
     """A value that does not parse or is out of range is refused with the option named, never run

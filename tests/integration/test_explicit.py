@@ -163,6 +163,14 @@ def test_head_on_collision_conserves_momentum(collision):
     assert gap > 0.02
 
 
+def bounce_run(d, *options):
+    """The full bouncing disc with options: (history, number of impacts, relative energy drift)."""
+    compax_run.run(BOUNCE, d, *NO_FIELDS, *options)
+    h = compax_run.history(d)
+    n = impacts(h, "top") + impacts(h, "bottom")
+    return h, n, np.abs(total_energy(h) - h["E_kin"][0]) / h["E_kin"][0]
+
+
 def test_stable_dt_estimate(tmp_path):
     """The stable increment estimate is sharp: 1.1 times it diverges (reported as such), 0.9 times
     it runs through several impacts with the energy conserved within 1%."""
@@ -180,11 +188,7 @@ def test_stable_dt_estimate(tmp_path):
     # open points near a platen are probed at the touch stiffness k/t (with the law's smaller slope
     # at the opening, the energy reached +67% by the 15th impact), and the estimate is renewed
     # every 10 steps (every 25: +3%).
-    d = tmp_path / "s0.9"
-    compax_run.run(BOUNCE, d, *NO_FIELDS, "-explicit_dt_safety", 0.9)
-    h = compax_run.history(d)
-    n = impacts(h, "top") + impacts(h, "bottom")
-    drift = np.abs(total_energy(h) - h["E_kin"][0]) / h["E_kin"][0]
+    h, n, drift = bounce_run(tmp_path / "s0.9", "-explicit_dt_safety", 0.9)
     print(f"safety 0.9: {n} impacts, max energy drift {drift.max():.3g}")
     assert n >= 10
     assert drift.max() < 0.01
@@ -204,11 +208,7 @@ def test_gershgorin_estimate_is_safe(tmp_path):
     print(f"first increment: power {first['power']:.4g} s, gershgorin {first['gershgorin']:.4g} s")
     # The power iteration approaches omega_max from below to 1e-4 (StableTimeStep.cc).
     assert first["gershgorin"] <= first["power"] * (1 + 1e-4)
-    d = tmp_path / "full"
-    compax_run.run(BOUNCE, d, *NO_FIELDS, "-explicit_dt_estimate", "gershgorin", "-explicit_dt_safety", 1.0)
-    h = compax_run.history(d)
-    n = impacts(h, "top") + impacts(h, "bottom")
-    drift = np.abs(total_energy(h) - h["E_kin"][0]) / h["E_kin"][0]
+    h, n, drift = bounce_run(tmp_path / "full", "-explicit_dt_estimate", "gershgorin", "-explicit_dt_safety", 1.0)
     print(f"gershgorin, safety 1.0: {n} impacts, max energy drift {drift.max():.3g}")
     assert n >= 10
     assert drift.max() < 0.01
