@@ -60,11 +60,13 @@ def run(scene, options, check=True):
             "returncode": proc.returncode, "stdout": proc.stdout, "stderr": proc.stderr}
 
 
-def curve(h, body, implicit_only=False):
+def curve(h, body, quasi_static_only=False):
+    """(travel, force); quasi_static_only keeps the implicit and stabilized rows (the balanced
+    states), not the explicit transients between them."""
     u = -np.asarray(h[f"{body}_uy"])
     f = -np.asarray(h[f"{body}_fy"])
-    if implicit_only:
-        keep = np.array([s == "implicit" for s in h["stage"]])
+    if quasi_static_only:
+        keep = np.array([s != "explicit" for s in h["stage"]])
         u, f = u[keep], f[keep]
     return np.concatenate([[0.0], u]), np.concatenate([[0.0], f])
 
@@ -95,9 +97,9 @@ def energy_error(h):
     return float(err[rows].max()) if rows.any() else float("nan")
 
 
-def row(scene, label, m, ref_curve, body, window, implicit_only=False):
+def row(scene, label, m, ref_curve, body, window, quasi_static_only=False):
     s, h = m["summary"], m["history"]
-    c = curve(h, body, implicit_only)
+    c = curve(h, body, quasi_static_only)
     point, win = deviations(ref_curve, c, window)
     return {"scene": scene, "run": label, "status": s["status"], "travel": float(c[0].max()),
             "steps": s["steps"], "explicit_steps": s.get("explicit_steps", 0),
@@ -115,7 +117,7 @@ def disc_study():
     m = run(scene, DISC + ["-solver_mode", "implicit"])
     rows.append(row("plastic disc", "implicit", m, rc, "top", WINDOW["disc"]))
     m = run(scene, DISC + ["-solver_mode", "hybrid"])
-    rows.append(row("plastic disc", "hybrid", m, rc, "top", WINDOW["disc"], implicit_only=True))
+    rows.append(row("plastic disc", "hybrid", m, rc, "top", WINDOW["disc"], quasi_static_only=True))
     for dt in DISC_MASS_SCALING:
         m = run(scene, DISC + ["-solver_mode", "explicit", "-explicit_mass_scaling_dt", dt,
                                "-explicit_output_every", 20])
@@ -132,9 +134,13 @@ def rearrangement_study():
     rc = curve(ref["history"], "punch")
     w = WINDOW["rearrangement"]
     rows = [row("rearrangement", "explicit, no mass scaling (reference)", ref, rc, "punch", w),
-            row("rearrangement", "hybrid", hyb, rc, "punch", w, implicit_only=True)]
+            row("rearrangement", "hybrid", hyb, rc, "punch", w, quasi_static_only=True)]
     m = run(scene, NOFIELDS + ["-solver_mode", "implicit"], check=False)
     rows.append(row("rearrangement", "implicit", m, rc, "punch", w))
+    m = run(scene, NOFIELDS + ["-solver_mode", "implicit", "-solver_stabilization", "1e-6"])
+    rows.append(row("rearrangement", "implicit, stabilization 1e-6", m, rc, "punch", w))
+    m = run(scene, NOFIELDS + ["-solver_mode", "hybrid", "-hybrid_stabilization", "0"])
+    rows.append(row("rearrangement", "hybrid, no stabilized stages", m, rc, "punch", w, quasi_static_only=True))
     for dt in REAR_MASS_SCALING:
         m = run(scene, NOFIELDS + ["-solver_mode", "explicit", "-explicit_mass_scaling_dt", dt,
                                    "-explicit_output_every", 20])

@@ -125,13 +125,32 @@ PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
   // α·E/L² per unit volume (L the particle diameter). It removes the rigid-body modes of
   // particles that float or touch at one point; at a converged step it exerts α·E/L²·Δu, so its
   // effect on equilibrium is of relative order α (checked by a test).
-  regSpring_.assign(disc_.numNodes(), 0.0);
+  // It and the stabilisation below act per node with the weight E/L²·V (V the node's volume). The
+  // spring keeps its own order of operations: the symmetric mixture cell's isostatic path is a
+  // bifurcation point, and a last-bit change of the springs there broke σx = σy by 12% (measured).
+  std::vector<double> weight(disc_.numNodes());
+  regSpring_.resize(weight.size());
   for (int n = 0; n < disc_.numNodes(); ++n) {
     const int k = disc_.nodeParticle()[n];
-    const double L = 2.0 * scene.particles[k].radius;
-    regSpring_[n] = scene.load.regularization * materials_[particleMaterial_[k]]->youngsModulus() /
-                    (L * L) * disc_.nodeVolume()[n];
+    const double L = 2.0 * scene.particles[k].radius, E = materials_[particleMaterial_[k]]->youngsModulus();
+    weight[n] = E / (L * L) * disc_.nodeVolume()[n];
+    regSpring_[n] = scene.load.regularization * E / (L * L) * disc_.nodeVolume()[n];
   }
+  // Viscous stabilisation (as Abaqus' *STATIC, STABILIZE): a dashpot c = η·E/L²·V·T per node
+  // (T the load duration), which a step of length Δt sees as a spring c/Δt to its last accepted
+  // position. Why a dashpot and not a larger spring: at a lost static path (the case-1 columns of
+  // frictionless discs buckle sideways near density 0.80: the failing Newton correction is a
+  // lateral slide of the disc contacts, 3.4e-4 mm against 1e-7 mm of step motion) the load steps
+  // shrink, and c/Δt then grows until it outweighs the negative stiffness of the unstable mode, so
+  // Newton converges again and the mode creeps on at the rate the dashpots allow. On a stable path
+  // the force is c times the velocity, a drag of about η·E/L²·V·T·v / F (measured 0.017% of the
+  // force on the soft plastic disc at η = 1e-6: tests/integration/test_stabilization.py).
+  stabWeight_ = weight;
+  stabTime_ = scene.load.t_end;
+  for (const auto &b : bodies_)
+    if (scene.load.t_end <= 0.0) stabTime_ = std::max(stabTime_, b.endTime());
+  setStabilization(scene.load.stabilization);
+  stabilized_ = scene.load.stabilization > 0.0;
   PetscCall(createVector(&Un_));
   forceN_.assign(bodies_.size(), BodyVec::Zero());
   time_ = timeN_ = 0.0;
@@ -171,6 +190,14 @@ PetscErrorCode Model<dim>::updateContactPattern(Vec U, bool &changed)
   changed = !std::includes(pairs_.begin(), pairs_.end(), pairs.begin(), pairs.end());
   if (changed) pairs_ = std::move(pairs);
   PetscFunctionReturn(0);
+}
+
+template <int dim>
+void Model<dim>::setStabilization(double eta)
+{
+  stabCoef_.assign(stabWeight_.size(), 0.0);
+  for (size_t n = 0; n < stabWeight_.size(); ++n) stabCoef_[n] = eta * stabTime_ * stabWeight_[n];
+  if (eta <= 0.0) stabCoef_.clear();
 }
 
 template <int dim>
@@ -288,16 +315,23 @@ PetscErrorCode Model<dim>::evaluate(Vec U, double *R, Mat K)
   assemblyTime += t1 - t0;
   contactTime += t2 - t1;
   PetscCall(VecGetArrayRead(Un_, &un));
-  regEnergy_ = 0.0;
-  for (int n = 0; n < disc_.numNodes(); ++n)
+  regEnergy_ = stabEnergy_ = 0.0;
+  double stabForce2 = 0.0;
+  const double stepTime = time_ - timeN_;
+  const bool stab = regularize_ && stabilized_ && !stabCoef_.empty() && stepTime > 0.0;
+  for (int n = 0; n < disc_.numNodes() && regularize_; ++n) {
+    const double ks = stab ? stabCoef_[n] / stepTime : 0.0, k = regSpring_[n] + ks;
     for (int i = 0; i < dim; ++i) {
       const PetscInt row = n * dim + i;
       const double d = u[row] - un[row];
-      if (!regularize_) continue;
       regEnergy_ += 0.5 * regSpring_[n] * d * d;
-      if (R) R[row] += regSpring_[n] * d;
-      if (K && regSpring_[n] > 0.0) PetscCall(MatSetValue(K, row, row, regSpring_[n], ADD_VALUES));
+      stabEnergy_ += 0.5 * ks * d * d;
+      stabForce2 += ks * d * ks * d;
+      if (R) R[row] += k * d;
+      if (K && k > 0.0) PetscCall(MatSetValue(K, row, row, k, ADD_VALUES));
     }
+  }
+  stabForce_ = std::sqrt(stabForce2);
   PetscCall(VecRestoreArrayRead(Un_, &un));
   PetscCall(VecRestoreArrayRead(U, &u));
   if (K) {
@@ -325,7 +359,7 @@ PetscErrorCode Model<dim>::objective(Vec U, double &f)
   PetscFunctionBeginUser;
   PetscCall(evaluate(U, nullptr, nullptr));
   // With damping, its incremental potential (0 without) keeps R the gradient of f.
-  f = admissible() ? cellTotals_.incrementalEnergy + contact_.energy + pcontact_.energy + regEnergy_ +
+  f = admissible() ? cellTotals_.incrementalEnergy + contact_.energy + pcontact_.energy + regEnergy_ + stabEnergy_ +
                        contact_.dampingPotential + pcontact_.dampingPotential + (cohesive_.active() ? cres_.potential : 0.0)
                    : PETSC_INFINITY;
   PetscFunctionReturn(0);
@@ -376,6 +410,8 @@ PetscErrorCode Model<dim>::commit(Vec U, bool reevaluate)
   if (reevaluate) PetscCall(evaluate(U, nullptr, nullptr));
   PetscCheck(admissible(), PETSC_COMM_SELF, PETSC_ERR_PLIB, "committing an inadmissible state");
   dampingN_ += contact_.dampingDissipation + pcontact_.dampingDissipation;
+  // The dashpot force (c/Δt)Δu is constant over the step: its work is (c/Δt)Δu², twice the energy.
+  stabN_ += 2.0 * stabEnergy_;
   particleFrictionN_ += pcontact_.frictionDissipation;
   PetscCall(rigid_.commit(x_.data(), time_));
   for (size_t b = 0; b < bodies_.size(); ++b) {

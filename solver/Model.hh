@@ -86,6 +86,16 @@ class Model {
   // Energy dissipated by normal contact damping (rigid and particle contact) since the start:
   // Σ over accepted steps of Σ∫ p_d (x − x_n) dS (N·mm/mm; 0 without -contact_damping).
   double dampingDissipation() const { return dampingN_; }
+  // Work of the stabilising dashpots (-solver_stabilization) since the start (N·mm/mm).
+  double stabilizationDissipation() const { return stabN_; }
+  // Viscous stabilisation: the dashpot coefficient η (0: none; η·E/L²·V·T per node, see setup) and
+  // whether the dashpots act (the hybrid controller's stabilised stages switch them).
+  void setStabilization(double eta);
+  void setStabilized(bool on) { stabilized_ = on && !stabCoef_.empty(); }
+  bool stabilized() const { return stabilized_; }
+  bool stabilizationAvailable() const { return !stabCoef_.empty(); }
+  // |dashpot forces| (2-norm, N/mm) at the last evaluation.
+  double stabilizationForce() const { return stabForce_; }
   // Everything contact has dissipated since the start: friction against rigid bodies and between
   // particles, and normal damping (N·mm/mm).
   double contactDissipation() const { return frictionDissipation() + particleFrictionN_ + dampingN_; }
@@ -133,6 +143,12 @@ class Model {
   std::vector<double> regSpring_;  // per node: regularising spring stiffness
   std::vector<double> x_;          // scratch: current coordinates
   double regEnergy_ = 0.0;         // energy of the regularizing springs at the last evaluation
+  std::vector<double> stabWeight_, stabCoef_;  // per node: E/L²·V, and the dashpot c (empty: off)
+  double stabTime_ = 0.0;          // T of the dashpots (the load duration)
+  bool stabilized_ = false;
+  double stabForce_ = 0.0;
+  double stabEnergy_ = 0.0;        // ½ Σ (c/Δt) Δu² at the last evaluation: half the dashpots' work
+  double stabN_ = 0.0;             // dashpot work over the accepted steps
   Kinematics kin_ = Kinematics::Finite;
   Vec Un_ = nullptr;
   double time_ = 0.0, timeN_ = 0.0;

@@ -322,9 +322,28 @@ PetscErrorCode QuasiStaticSolver<dim>::run(const AcceptedFn &accepted)
       if (fails++ == 0) dtGood = dt;
       const double next = dt * load_.cutback;
       // A nearly singular tangent on a second attempt: the path is lost, cutting on cannot help.
-      if (lost_ && (fails > lostCutbacks_ || next < load_.dt_min || (singular_ && fails >= 2))) {
+      const bool lostPath = fails > lostCutbacks_ || next < load_.dt_min || (singular_ && fails >= 2);
+      if (lost_ && lostPath && stabStages_ && !model_->stabilized()) {
+        // First remedy: the same step again with the dashpots on (the cheap one: a stabilised
+        // step costs what a Newton step costs, an explicit stage thousands of steps).
+        stats_.stageSwitches++;
+        stats_.stage = "stabilized";
+        model_->setStabilized(true);
+        stabMin_ = plainSince_ >= 0 && plainSince_ < kStabMinSteps ? 4 * stabMin_ : kStabMinSteps;
+        stabSteps_ = 0;
+        PetscCall(PetscPrintf(PetscObjectComm((PetscObject)U_),
+                              "compax: t = %.6g: load step failed %d times (%s): the static path is lost, "
+                              "switching to the stabilized stage\n", t, fails, why.c_str()));
+        dt = dtGood;
+        fails = 0;
+        continue;
+      }
+      if (lost_ && lostPath) {
         std::ostringstream s;
         s << "load step at t = " << t << " failed " << fails << " times (" << why << ")";
+        if (model_->stabilized()) s << " with the dashpots on";
+        model_->setStabilized(false);
+        stats_.stage = "implicit";
         std::string stop;
         PetscCall(lost_(s.str(), dtGood, stop));
         if (!stop.empty()) {
@@ -362,6 +381,20 @@ PetscErrorCode QuasiStaticSolver<dim>::run(const AcceptedFn &accepted)
     if (!stop.empty()) {
       stats_.stopReason = StopReason(stop);
       PetscFunctionReturn(0);
+    }
+    if (plainSince_ >= 0 && !model_->stabilized()) plainSince_++;
+    if (stabStages_ && model_->stabilized() && ++stabSteps_ >= stabMin_) {
+      double fsum = 0.0;
+      for (const auto &f : model_->bodyForce()) fsum += f.norm();
+      if (model_->stabilizationForce() <= stabReturnTol_ * fsum) {
+        plainSince_ = 0;
+        model_->setStabilized(false);
+        stats_.stage = "implicit";
+        stats_.stageSwitches++;
+        PetscCall(PetscPrintf(PetscObjectComm((PetscObject)U_),
+                              "compax: t = %.6g: dashpot forces %.3g of the rigid-body forces, back to Newton\n",
+                              t, model_->stabilizationForce() / std::max(fsum, 1e-300)));
+      }
     }
     if (model_->committedTime() != t) {
       // The callback ran an explicit stage (a requested switch): go on from where it left the model.

@@ -63,6 +63,18 @@ class QuasiStaticSolver {
     lost_ = std::move(fn);
     lostCutbacks_ = maxCutbacks;
   }
+  // Stabilised stages (hybrid): a lost path first switches the model's dashpots on
+  // (Model::setStabilized) and retries the step as a `stabilized` stage; after at least
+  // kStabMinSteps accepted steps, one whose dashpot forces are at most `returnTol` of the
+  // rigid-body forces (the state balances without them) ends it. A path lost again within
+  // kStabMinSteps plain steps of that is the same instability not yet passed: the next stage's
+  // minimum length is 4 times the last one's. Only a path lost while stabilised goes to the
+  // lost-path handler.
+  void enableStabilizedStages(double returnTol)
+  {
+    stabStages_ = true;
+    stabReturnTol_ = returnTol;
+  }
   // Newton at the committed time from the committed state (a hand-back from an explicit stage):
   // commits the balanced state when it converges.
   PetscErrorCode resume(bool &ok);
@@ -94,6 +106,12 @@ class QuasiStaticSolver {
   LostFn lost_;
   bool singular_ = false;  // the last failed solve's correction dwarfed the step's motion
   int lostCutbacks_ = 0;
+  bool stabStages_ = false;
+  double stabReturnTol_ = 0.0;
+  static constexpr int kStabMinSteps = 10;
+  int stabSteps_ = 0;          // accepted steps of the current stabilised stage
+  int stabMin_ = kStabMinSteps;  // its minimum length
+  int plainSince_ = -1;        // accepted plain steps since the last stabilised stage ended (-1: none)
 };
 
 }  // namespace compax

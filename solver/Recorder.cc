@@ -110,7 +110,7 @@ PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
     // D_damping + D_fracture, its defect relative to the larger of the two sides (so it is bounded
     // and defined at the start). E_strain includes the elastic energy of the cohesive links.
     const double Ek = st.kineticEnergy, Dp = m.plasticDissipation(), Dc = m.contactDissipation();
-    const double Dd = st.dampingDissipation, W = st.initialKinetic + m.externalWork();
+    const double Dd = st.dampingDissipation + m.stabilizationDissipation(), W = st.initialKinetic + m.externalWork();
     const double stored = Ek + m.strainEnergy() + m.contactEnergy() + Dp + Dc + Dd + m.fractureDissipation();
     const double scale = std::max({std::abs(W), stored, 1e-300});
     row.push_back(Num(Ek));

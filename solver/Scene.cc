@@ -323,6 +323,11 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
                              "Spring to the last accepted state, relative to E/L^2 per unit volume: "
                              "removes the rigid modes of floating particles",
                              nullptr, load.regularization, &load.regularization, nullptr));
+  PetscCall(PetscOptionsReal("-solver_stabilization",
+                             "Viscous stabilisation eta of quasi-static steps: a dashpot eta*E/L^2*V*t_end "
+                             "from each node to its last accepted position; carries Newton through "
+                             "instabilities (0: off; its work is D_damping)",
+                             nullptr, load.stabilization, &load.stabilization, nullptr));
   PetscCall(OptionsStringList(PetscOptionsObject, "-rigid_bodies", "Names of the rigid bodies",
                               nullptr, rigidBodies, nullptr));
   const std::string defDir = "out/" + name;
@@ -409,6 +414,9 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
   PetscCheck(load.regularization >= 0.0 && std::isfinite(load.regularization), comm,
              PETSC_ERR_USER_INPUT, "-solver_regularization = %s must be non-negative and finite",
              Num(load.regularization).c_str());
+  PetscCheck(load.stabilization >= 0.0 && std::isfinite(load.stabilization), comm,
+             PETSC_ERR_USER_INPUT, "-solver_stabilization = %s must be non-negative and finite",
+             Num(load.stabilization).c_str());
   for (size_t w = 0; w < die.walls.size(); ++w) {
     PetscCheck(std::find(rigidBodies.begin(), rigidBodies.end(), die.walls[w]) != rigidBodies.end(),
                comm, PETSC_ERR_USER_INPUT, "-die_walls: '%s' is not a rigid body (-rigid_bodies: %s)",

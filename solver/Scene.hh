@@ -67,6 +67,8 @@ struct LoadSettings {
   int easy_its = 4, max_steps = 100000;
   double max_wall_time = 0.0;  // s; a run stops cleanly after the first step past it (0: off)
   double regularization = 1e-8;
+  // Viscous stabilisation of quasi-static steps, η (0: off): Model's node dashpots.
+  double stabilization = 0.0;
   double entry_factor = 3.0, entry_floor = 0.005;  // contact entry control (0: off)
   bool energy_linesearch = false;  // line search on the incremental potential instead of |R|
 };

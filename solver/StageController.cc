@@ -56,8 +56,14 @@ PetscErrorCode StageController<dim>::setFromOptions(MPI_Comm comm)
   PetscCall(PetscOptionsReal("-hybrid_span_growth",
                              "Load span of a recurring explicit stage relative to the previous stage's",
                              nullptr, hy_.spanGrowth, &hy_.spanGrowth, nullptr));
+  PetscCall(PetscOptionsReal("-hybrid_stabilization",
+                             "Dashpot coefficient eta of the stabilized stages that a lost path tries "
+                             "before an explicit stage (as -solver_stabilization; 0: straight to explicit)",
+                             nullptr, hy_.stabilization, &hy_.stabilization, nullptr));
   PetscOptionsEnd();
   mode_ = (SolverMode)mode;
+  PetscCheck(hy_.stabilization >= 0.0 && std::isfinite(hy_.stabilization), comm, PETSC_ERR_USER_INPUT,
+             "-hybrid_stabilization = %s must be non-negative and finite", FormatReals({hy_.stabilization}).c_str());
   PetscCheck(hy_.recurrenceSteps >= 0, comm, PETSC_ERR_USER_INPUT,
              "-hybrid_recurrence_steps = %d must be non-negative", hy_.recurrenceSteps);
   PetscCheck(hy_.spanGrowth >= 1.0 && std::isfinite(hy_.spanGrowth), comm, PETSC_ERR_USER_INPUT,
@@ -86,6 +92,15 @@ PetscErrorCode StageController<dim>::setup(Model<dim> *model, const LoadSettings
   model_ = model;
   load_ = load;
   PetscCall(qs_.setup(model, load, forceScale));
+  // Stabilised stages, unless -solver_stabilization already keeps the dashpots on throughout, or
+  // the scene has brittle particles: the energy a crack releases belongs to the explicit stage (its
+  // fragments fly and hit), which the dashpots would absorb instead.
+  if (mode_ == SolverMode::Hybrid && hy_.stabilization > 0.0 && !model->stabilized() &&
+      !model->fracture().active()) {
+    model->setStabilization(hy_.stabilization);
+    model->setStabilized(false);
+    qs_.enableStabilizedStages(hy_.residualTol);
+  }
   // Hybrid stages are there to find the next static state: damped unless asked otherwise (local
   // damping 0.3 removes about half the kinetic energy of a free oscillation per cycle).
   PetscCall(ex_.setup(model, exSet_, mode_ == SolverMode::Hybrid ? 0.3 : 0.0, &qs_.stats()));

@@ -16,6 +16,14 @@
 // balance whenever it is held, so it settles at once, and Newton fails again one small step
 // later): that stage carries the load -hybrid_span_growth times as far as the previous one. Every
 // stage change is logged.
+//
+// Before any of that, a lost path is first retried as a stabilised stage (-hybrid_stabilization
+// η > 0): Newton with the model's dashpots on (Model::setStabilization), which carries it through
+// instabilities that only need the motion of a mechanism to be damped (a buckling column, a
+// particle sliding into a void) at the cost of Newton steps instead of thousands of explicit ones;
+// the stage ends at the first accepted step whose dashpot forces are below -hybrid_residual_tol
+// of the rigid-body forces. Only a path lost with the dashpots on goes to the explicit stage. Not
+// in scenes with brittle particles: a crack's released energy belongs to the explicit stage.
 #pragma once
 
 #include <petscvec.h>
@@ -38,6 +46,7 @@ struct HybridSettings {
   int maxSteps = 200000;      // settling steps before giving up
   int recurrenceSteps = 5;    // implicit steps after a hand-back within which a lost path recurs
   double spanGrowth = 4.0;    // span of a recurring stage over the previous stage's
+  double stabilization = 1e-6; // η of the stabilised stages (0: none, a lost path goes explicit)
 };
 
 template <int dim>

@@ -63,6 +63,9 @@ OPTIONS = [
      "contact energy) instead of the residual norm", "FALSE"),
     ("solver_regularization", "Spring to the last accepted state, relative to E/L^2 per unit volume: "
      "removes the rigid modes of floating particles", "1e-8"),
+    ("solver_stabilization", "Viscous stabilisation eta of quasi-static steps: a dashpot eta*E/L^2*V*t_end "
+     "from each node to its last accepted position; carries Newton through instabilities (0: off; its "
+     "work is D_damping)", "0."),
     ("rigid_bodies", "Names of the rigid bodies", "none"),
     ("particles_velocity", "Initial velocity vx,vy of each particle, or one for all (mm/s; used by "
      "explicit runs)", "none"),
@@ -83,6 +86,8 @@ OPTIONS = [
     ("hybrid_recurrence_steps", "A path lost again within this many implicit steps of a hand-back continues "
      "the previous explicit stage's instability", "5"),
     ("hybrid_span_growth", "Load span of a recurring explicit stage relative to the previous stage's", "4."),
+    ("hybrid_stabilization", "Dashpot coefficient eta of the stabilized stages that a lost path tries before "
+     "an explicit stage (as -solver_stabilization; 0: straight to explicit)", "1e-06"),
     ("explicit_dt_safety", "Time step as a fraction of the stable 2/omega_max", "0.8"),
     ("explicit_dt", "Fixed explicit time increment (s; 0: the stable estimate)", "0"),
     ("explicit_mass_scaling_dt", "Scale all masses so the stable increment is at least this (s; 0: off)",

@@ -1,10 +1,10 @@
 """Hybrid implicit/explicit solution (issue 5, item 4), a study (ctest label `study`, about 20
 minutes): requirement "where the quasi-static path is lost, -solver_mode hybrid switches to the
 explicit stage and back to Newton and completes the run; its punch force agrees within 5% with an
-always-explicit reference run, and it keeps the energy balance within 2%". The issue's third
-figure, at least 10 times faster than the reference, is not met (measured back to back: 354 s
-explicit, 341 s hybrid, a ratio of 1.04; see
-bench/hybrid.py): the wall times are printed here, not asserted.
+always-explicit reference run, it is at least 10 times faster than that reference, and it keeps
+the energy balance within 2%". The hybrid tries a stabilized stage (Newton with nodal dashpots,
+-hybrid_stabilization) before an explicit one; before those stages it was 1.04 times faster
+(354 s explicit, 341 s hybrid), with them about 12 times (bench/hybrid.py has the record).
 
 Scene: inputs/verification/rearrangement.yaml (a frictionless column of three soft discs buckles and
 rearranges beside a large soft disc that carries the load; see its comment block). -solver_mode
@@ -16,13 +16,18 @@ checked against a second explicit run with 3.8x the mass (-explicit_mass_scaling
 twice the stable increment): inertial effects scale with the mass, so the unscaled run's own error
 is about the difference between the two over 2.8 (test_reference_is_converged).
 
+The 10x figure is a wall-time ratio of two runs made back to back on the same machine, so both see
+the same load; it is a study-label test (never run by ./test.sh), as timing in the default suite
+would be.
+
 Force curves are compared at matching punch travel as means over windows of 0.0025 mm (25 us at
 100 mm/s): the explicit force carries elastic ringing (the large disc's fundamental period is about
 2 D / c = 0.6 us, the small discs' 0.2 us) which a window of 40 or more periods averages out, while
 20 windows over the 0.05 mm travel still resolve the rearrangement (6 windows, 0.005 to 0.02 mm).
 Only windows whose reference mean is above 20% of the largest window mean are compared (the force
-is then well above the ringing). For the hybrid run the curve of its implicit rows is used: they
-are the balanced states; the explicit rows in between are transients at a held punch position.
+is then well above the ringing). For the hybrid run the curve of its implicit and stabilized rows
+is used: they are the (dashpot-)balanced states; the explicit rows in between are transients at a
+held punch position.
 """
 import pathlib
 import re
@@ -43,12 +48,12 @@ FAST = ["-output_fields_every", "100000"]   # fields are not needed; the same in
 EXPLICIT = ["-solver_mode", "explicit", "-explicit_output_every", "20"]
 
 
-def curve(h, implicit_only=False):
+def curve(h, quasi_static_only=False):
     """(travel, force) of the punch, from the origin, as numpy arrays (travel > 0 downwards)."""
     u = -np.asarray(h["punch_uy"])
     f = -np.asarray(h["punch_fy"])
-    if implicit_only:
-        keep = np.array([s == "implicit" for s in h["stage"]])
+    if quasi_static_only:
+        keep = np.array([s != "explicit" for s in h["stage"]])
         u, f = u[keep], f[keep]
     return np.concatenate([[0.0], u]), np.concatenate([[0.0], f])
 
@@ -112,14 +117,14 @@ def test_implicit_alone_stops(implicit):
 
 
 def test_hybrid_completes_and_switches(pair):
-    """-solver_mode hybrid completes the run; its history shows implicit -> explicit -> implicit
-    at least once and the summary counts at least one stage switch."""
+    """-solver_mode hybrid completes the run; its history shows a quasi-static stage (implicit or
+    stabilized) -> explicit -> quasi-static at least once and the summary counts stage switches."""
     h, s = pair["hyb"]
     assert s["status"] == "completed", s["stop_reason"]
     assert s["stage_switches"] >= 1 and s["explicit_steps"] > 0
     st = h["stage"]
-    ups = [i for i in range(1, len(st)) if st[i - 1] == "implicit" and st[i] == "explicit"]
-    assert any("implicit" in st[i:] for i in ups), "no return to Newton after an explicit stage"
+    ups = [i for i in range(1, len(st)) if st[i - 1] != "explicit" and st[i] == "explicit"]
+    assert any(x != "explicit" for i in ups for x in st[i:]), "no return to Newton after an explicit stage"
     out = pair["hyb_stdout"]
     assert re.search(r"compax: t = \S+: .*the static path is lost, switching to the explicit stage", out)
     assert re.search(r"compax: t = \S+: settled after \d+ explicit steps, back to Newton", out)
@@ -149,17 +154,18 @@ def test_hybrid_force_matches_explicit_reference(pair):
     20% of the peak (the requirement's figure)."""
     ref, _ = pair["ref"]
     hyb, _ = pair["hyb"]
-    u, dev = deviation(curve(ref), curve(hyb, implicit_only=True))
+    u, dev = deviation(curve(ref), curve(hyb, quasi_static_only=True))
     print("hybrid vs reference, per window:", " ".join(f"{x:.3f}" for x in dev))
     assert dev.max() <= 0.05, f"max {dev.max():.3f} in the window at {u[dev.argmax()]:.4f} mm"
 
 
-def test_wall_times_for_the_record(pair):
-    """Records the two wall times (summary.json) and their ratio; the run must have been timed."""
+def test_hybrid_is_ten_times_faster(pair):
+    """The explicit reference's wall time (summary.json) is at least 10 times the hybrid's (the
+    requirement's figure; measured 12.5 with the two runs back to back)."""
     (_, sr), (_, sh) = pair["ref"], pair["hyb"]
-    print(f"wall time: explicit {sr['wall_time']:.1f} s, hybrid {sh['wall_time']:.1f} s, "
-          f"ratio {sr['wall_time'] / sh['wall_time']:.2f}")
-    assert sr["wall_time"] > 0 and sh["wall_time"] > 0
+    ratio = sr["wall_time"] / sh["wall_time"]
+    print(f"wall time: explicit {sr['wall_time']:.1f} s, hybrid {sh['wall_time']:.1f} s, ratio {ratio:.2f}")
+    assert ratio >= 10.0
 
 
 def test_hybrid_energy_balance(pair):
