@@ -75,7 +75,7 @@ def deviations(ref, other, window):
     """(pointwise, windowed) force deviation of `other` from `ref` over the travel both reached:
     pointwise max |F - F_ref| / max F_ref (curve_study.deviation), and the largest relative
     deviation of the means over windows of `window` mm whose reference mean exceeds 20% of the
-    largest (as in tests/integration/test_hybrid.py: explicit curves carry elastic ringing)."""
+    largest (as in tests/study/test_hybrid.py: explicit curves carry elastic ringing)."""
     (ur, fr), (uo, fo) = ref, other
     reach = min(ur.max(), uo.max())
     mask = ur <= reach
@@ -190,8 +190,8 @@ Rearrangement: `verification/rearrangement.yaml` (implicit stops when the column
 reference: explicit at the stable increment without mass scaling. Deviations over the travel each
 run reached: pointwise max |F - F_ref| / max F_ref, and the largest relative deviation of the force
 means over windows of {WINDOW['disc']} mm (disc) / {WINDOW['rearrangement']} mm (rearrangement) of
-travel past 20% of the peak (the measure of tests/integration/test_hybrid.py; the explicit curves
-carry elastic ringing). Hybrid curves: the implicit rows (balanced states). Max energy_error: over
+travel past 20% of the peak (the measure of tests/study/test_hybrid.py; the explicit curves
+carry elastic ringing). Hybrid curves: the implicit and stabilized rows (balanced states). Max energy_error: over
 the rows where W_ext exceeds 1% of its final value. Rearrangement speed-up of the hybrid over the
 explicit reference, measured back to back: {speedup:.2f}x (requirement: 10x). Plot:
 `bench/results/hybrid.png`."""

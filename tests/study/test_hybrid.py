@@ -117,20 +117,23 @@ def test_implicit_alone_stops(implicit):
 
 
 def test_hybrid_completes_and_switches(pair):
-    """-solver_mode hybrid completes the run; its history shows a quasi-static stage (implicit or
-    stabilized) -> explicit -> quasi-static at least once and the summary counts stage switches."""
+    """-solver_mode hybrid completes the run; every stage change is logged on stdout (entries to a
+    stabilized or explicit stage, and the ends of stabilized stages: as many as summary.json's
+    stage_switches, at least one), and the history's stage column shows the change from implicit
+    to the stage that took over. Which stage that is depends on the path: since the stabilized
+    stages came in, it is a stabilized one (measured: 7 switches, no explicit step)."""
     h, s = pair["hyb"]
     assert s["status"] == "completed", s["stop_reason"]
-    assert s["stage_switches"] >= 1 and s["explicit_steps"] > 0
-    st = h["stage"]
-    ups = [i for i in range(1, len(st)) if st[i - 1] != "explicit" and st[i] == "explicit"]
-    assert any(x != "explicit" for i in ups for x in st[i:]), "no return to Newton after an explicit stage"
     out = pair["hyb_stdout"]
-    assert re.search(r"compax: t = \S+: .*the static path is lost, switching to the explicit stage", out)
-    assert re.search(r"compax: t = \S+: settled after \d+ explicit steps, back to Newton", out)
-    t = np.asarray(h["time"])
-    print("stage switches:", s["stage_switches"], "first at t =", t[ups[0] - 1], "explicit steps:",
-          s["explicit_steps"])
+    entries = re.findall(r"compax: t = \S+: .*switching to the (stabilized|explicit) stage", out)
+    ends = re.findall(r"compax: t = \S+: dashpot forces \S+ of the rigid-body forces, back to Newton", out)
+    print("stage switches:", s["stage_switches"], "entries:", " ".join(entries), "stabilized ends:", len(ends),
+          "explicit steps:", s["explicit_steps"])
+    assert s["stage_switches"] >= 1 and len(entries) + len(ends) == s["stage_switches"]
+    st = h["stage"]
+    ups = [i for i in range(1, len(st)) if st[i - 1] == "implicit" and st[i] != "implicit"]
+    assert ups, "no switch in the stage column"
+    print("first switch at t =", h["time"][ups[0] - 1], "to", st[ups[0]])
     assert h["time"][-1] == pytest.approx(5.2e-4)
 
 
