@@ -83,9 +83,16 @@ struct MasterFace {
   }
 };
 
-// Faces meeting at more than 30° are not smoothed (cos 30°). The kinks of a discretised circle
-// are far below it (P2, 8 faces per quarter: < 1°), contact flattening adds a few degrees.
-inline constexpr double kCosFeatureAngle = 0.8660254037844386;
+// Faces meeting at less than 30° share the averaged normal at their node, so the normal field is
+// continuous there; faces meeting at more than 45° are corners and keep their own normals;
+// between, the neighbour's weight falls from 1 to 0 as a C¹ ramp in the cosine. The kinks of a
+// discretised circle are far below 30° (P2, 8 faces per quarter: < 1°), contact flattening adds a
+// few degrees. Why a ramp and not one angle: with a single threshold (30° before) the normal at a
+// node, and with it the gap and the force of every point projected near it, jumped when a
+// deforming surface's kink crossed the threshold; within the ramp the two faces' normals at the
+// node differ by an angle that grows from 0 instead.
+inline constexpr double kCosSmoothAngle = 0.8660254037844386;  // cos 30°
+inline constexpr double kCosFeatureAngle = 0.7071067811865476;  // cos 45°
 
 inline double ValueOf(double v) { return v; }
 template <class D>
@@ -118,12 +125,20 @@ void BuildMasterFace(const U (*xf)[2], const U (*xp)[2], const U (*xq)[2], Maste
   FaceEndNormal<U, nfn>(xf, 1.0, mf.e[1]);
   for (int end = 0; end < 2; ++end) {
     const U (*xo)[2] = end == 0 ? xp : xq;
-    U o[2];
-    if (xo) FaceEndNormal<U, nfn>(xo, end == 0 ? 1.0 : -1.0, o);
-    // A corner (faces meeting at more than kFeatureAngle, e.g. a block's) is a feature of the
-    // shape, not a discretisation kink: each face keeps its own normal there.
-    if (!xo || ValueOf(mf.e[end][0] * o[0] + mf.e[end][1] * o[1]) < kCosFeatureAngle)
-      o[0] = mf.e[end][0], o[1] = mf.e[end][1];
+    U o[2] = {mf.e[end][0], mf.e[end][1]};
+    // A corner (faces meeting at more than the feature angle, e.g. a block's) is a feature of the
+    // shape, not a discretisation kink: each face keeps its own normal there (weight 0).
+    if (xo) {
+      U on[2];
+      FaceEndNormal<U, nfn>(xo, end == 0 ? 1.0 : -1.0, on);
+      const U c = mf.e[end][0] * on[0] + mf.e[end][1] * on[1];
+      if (ValueOf(c) >= kCosSmoothAngle) {
+        o[0] = on[0], o[1] = on[1];
+      } else if (ValueOf(c) > kCosFeatureAngle) {
+        const U r = (c - kCosFeatureAngle) / (kCosSmoothAngle - kCosFeatureAngle), w = r * r * (3.0 - 2.0 * r);
+        for (int d = 0; d < 2; ++d) o[d] = w * on[d] + (1.0 - w) * mf.e[end][d];
+      }
+    }
     const U sx = mf.e[end][0] + o[0], sy = mf.e[end][1] + o[1];
     const U ls = sqrt(sx * sx + sy * sy);
     mf.nb[end][0] = sx / ls, mf.nb[end][1] = sy / ls;
