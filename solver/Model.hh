@@ -77,6 +77,13 @@ class Model {
   PetscErrorCode updateContactPattern(Vec U, bool &changed);
   // Committed quantities for output.
   const std::vector<BodyVec> &bodyForce() const { return forceN_; }
+  // Σ |force| over the rigid bodies (N/mm): the scale of the static residual tolerances.
+  double bodyForceSum() const
+  {
+    double s = 0.0;
+    for (const auto &f : forceN_) s += f.norm();
+    return s;
+  }
   double externalWork() const { return workN_; }
   double strainEnergy() const { return strainN_; }
   double contactEnergy() const { return contactEnergyN_; }

@@ -384,8 +384,7 @@ PetscErrorCode QuasiStaticSolver<dim>::run(const AcceptedFn &accepted)
     }
     if (plainSince_ >= 0 && !model_->stabilized()) plainSince_++;
     if (stabStages_ && model_->stabilized() && ++stabSteps_ >= stabMin_) {
-      double fsum = 0.0;
-      for (const auto &f : model_->bodyForce()) fsum += f.norm();
+      const double fsum = model_->bodyForceSum();
       if (model_->stabilizationForce() <= stabReturnTol_ * fsum) {
         plainSince_ = 0;
         model_->setStabilized(false);

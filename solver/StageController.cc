@@ -114,12 +114,11 @@ PetscErrorCode StageController<dim>::setup(Model<dim> *model, const LoadSettings
 template <int dim>
 PetscErrorCode StageController<dim>::settled(bool &yes)
 {
-  double rnorm = 0.0, fsum = 0.0;
+  double rnorm = 0.0;
   PetscFunctionBeginUser;
   const double stored = model_->strainEnergy() + model_->contactEnergy();
   PetscCall(ex_.residualNorm(rnorm));
-  for (const auto &f : model_->bodyForce()) fsum += f.norm();
-  yes = ex_.kineticEnergy() <= hy_.kineticTol * stored && rnorm <= hy_.residualTol * fsum;
+  yes = ex_.kineticEnergy() <= hy_.kineticTol * stored && rnorm <= hy_.residualTol * model_->bodyForceSum();
   PetscFunctionReturn(0);
 }
 
