@@ -1,6 +1,7 @@
 #include "contact/ParticleContact.hh"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "contact/ContactGeometry.hh"
@@ -103,7 +104,12 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
   static_assert(nfn == 2 || nfn == 3, "line faces only");
   const int nf = surf_->numFaces(), nqp = surf_->nqp;
   PetscFunctionBeginUser;
+  // Detection is interleaved with the laws (one projection per slave point), so its share is
+  // summed call by call (two clock reads per slave point, beside a broad-phase query and projections).
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point c0 = Clock::now();
   buildBoxes(x, set_.halo);
+  Clock::duration search = Clock::now() - c0;
   std::fill(gpPressure_.begin(), gpPressure_.end(), 0.0);
   if (hasFriction_) {
     std::copy(tOld_.begin(), tOld_.end(), tNew_.begin());
@@ -139,7 +145,9 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
       for (int a = 0; a < nfn && xn; ++a)
         for (int d = 0; d < 2; ++d) xqn[d] += N[a] * xsn[a][d];
       Projection bp;
+      c0 = Clock::now();
       const int best = findMaster<nfn>(f, xq, nsx, nsy, x, bp, xn ? xqn : nullptr, xn);
+      search += Clock::now() - c0;
       const size_t gq = (size_t)f * nqp + q;
       const bool in = best >= 0 && bp.gap < 0.0;
       if (R && !lastIn_.empty()) {
@@ -217,6 +225,7 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
       }
     }
   }
+  searchTime_ += std::chrono::duration<double>(search).count();
   PetscFunctionReturn(0);
 }
 

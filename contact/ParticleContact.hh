@@ -110,6 +110,9 @@ class ParticleContact {
   // Total length of particle surface in contact with other particles (each contact counted once):
   // nodal gaps against the master found for each face, interpolated along the face.
   double contactWidth(const double *x) const;
+  // Wall time (s) spent in detection by evaluate(): the broad phase and the closest-point
+  // projections of every slave point (a part of the contact time).
+  double searchTime() const { return searchTime_; }
 
  private:
   // Nearest admissible opposing master face for a point of face f with outward normal (nsx, nsy).
@@ -156,6 +159,7 @@ class ParticleContact {
   double stepTime_ = 0.0;
   bool probe_ = false;
   std::vector<double> gpPressure_;  // trial pressure per slave point (output)
+  double searchTime_ = 0.0;
 };
 
 }  // namespace compax

@@ -1,5 +1,6 @@
 # Case study 1, mesh sensitivity (Ransing, Lewis & Gethin 2004, Figs 3-4), mesh level very_fine.
-# very fine: fine everywhere (h_surface 0.01 = R/25, interior 0.02).
+# very fine: the fine mesh refined by 2 everywhere (h_surface 0.01 = R/25, interior 0.04), the
+# reference of the study: its deviation from fine estimates the fine mesh's discretisation error.
 # A hard/soft ductile mixture: 8 hard + 8 soft discs (R = 0.25 mm) in a 4 x 4 square packing in the
 # rigid die [0,2] x [0,2]; left, right and bottom fixed, the punch moves down; frictionless; the
 # run stops at relative density 0.92. Every particle of a type is meshed identically (one template
@@ -15,7 +16,7 @@ particles_radius: 0.25
 particles_material: hard_ductile,soft_ductile,soft_ductile,hard_ductile,soft_ductile,hard_ductile,hard_ductile,soft_ductile,hard_ductile,soft_ductile,soft_ductile,hard_ductile,soft_ductile,hard_ductile,hard_ductile,soft_ductile
 
 mesh_h_surface: 0.01
-mesh_h_interior: 0.02
+mesh_h_interior: 0.04
 mesh_order: 2
 
 kinematics: finite

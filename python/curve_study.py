@@ -6,8 +6,13 @@ one rigid body together and tabulate each curve's maximum deviation from the fin
   curve_study.py --scenes a.yaml b.yaml c.yaml --labels "coarse,fine,very fine" --out out/case1
 
 The deviation is max over the travel of |F - F_ref| / max|F_ref|, with F interpolated on the
-reference run's travel values. Outputs in --out: one directory per run, curves.png, deviation.csv.
-Runs already completed in --out (summary.json present with status completed) are not repeated.
+reference run's travel values. It is given twice: over all rows (`deviation_from_finest`) and
+over the quasi-static rows only (`deviation_quasi_static`): the rows of a hybrid run's explicit
+stages carry the inertia of a mechanism snapping through (the force oscillates about the
+quasi-static curve), while the paper's curves are quasi-static. A run with no quasi-static row
+(-solver_mode explicit) is compared through all its rows in both. Outputs in --out: one directory
+per run, curves.png, deviation.csv. Runs already completed in --out (summary.json present with
+status completed) are not repeated; --jobs runs several at once (longest first).
 """
 import argparse
 import csv
@@ -16,6 +21,7 @@ import os
 import pathlib
 import subprocess
 import sys
+from concurrent.futures import ThreadPoolExecutor
 
 import matplotlib
 
@@ -43,10 +49,16 @@ def run_case(exe, scene, options, outdir):
         sys.exit(f"curve_study.py: error: {' '.join(cmd)} failed: {proc.stderr.strip()}")
 
 
-def curve(outdir, body):
+def curve(outdir, body, quasi_static=False):
+    """(travel, force) of one rigid body from the start; quasi_static: without explicit-stage rows
+    (unless every row is explicit)."""
     h = compax_io.read_history(pathlib.Path(outdir) / "history.csv")
     travel = np.hypot(h[f"{body}_ux"], h[f"{body}_uy"])
     force = np.hypot(h[f"{body}_fx"], h[f"{body}_fy"])
+    if quasi_static and "stage" in h:
+        keep = h["stage"] != "explicit"
+        if keep.any():
+            travel, force = travel[keep], force[keep]
     return np.concatenate([[0.0], travel]), np.concatenate([[0.0], force])
 
 
@@ -67,9 +79,12 @@ def main(argv=None):
     ap.add_argument("--out", required=True, help="output directory")
     ap.add_argument("--exe", default=str(ROOT / "build" / "compax"), help="compax executable")
     ap.add_argument("--title", default="", help="plot title")
+    ap.add_argument("--jobs", type=int, default=1, help="runs at once (default 1; each uses one core)")
     ap.add_argument("options", nargs=argparse.REMAINDER, help="extra compax options after --")
     a = ap.parse_args(argv)
     extra = [o for o in a.options if o != "--"]
+    if a.jobs < 1:
+        ap.error(f"--jobs must be at least 1, got {a.jobs}")
     if bool(a.scene) == bool(a.scenes):
         ap.error("give either --scene with --h-surface, or --scenes")
     if a.scene:
@@ -89,26 +104,34 @@ def main(argv=None):
             sys.exit(f"curve_study.py: error: scene file '{s}' does not exist")
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
-    curves = []
-    for i, (s, opts, label) in enumerate(cases):
-        d = out / f"run{i}"
-        run_case(a.exe, s, opts + extra, d)
-        curves.append(curve(d, a.body))
-    ref = curves[-1]
+    # Finest (last) first: with several jobs the longest run starts at once.
+    with ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        done = [pool.submit(run_case, a.exe, s, opts + extra, out / f"run{i}")
+                for i, (s, opts, _) in reversed(list(enumerate(cases)))]
+        for d in done:
+            d.result()
+    curves = [curve(out / f"run{i}", a.body) for i in range(len(cases))]
+    static = [curve(out / f"run{i}", a.body, quasi_static=True) for i in range(len(cases))]
     rows = []
-    for (s, opts, label), c, i in zip(cases, curves, range(len(cases))):
+    for (s, opts, label), c, q, i in zip(cases, curves, static, range(len(cases))):
         summ = json.load(open(out / f"run{i}" / "summary.json"))
         rows.append({"label": label, "scene": s, "options": " ".join(opts + extra),
-                     "deviation_from_finest": deviation(ref, c), "wall_time": summ["wall_time"],
-                     "steps": summ["steps"], "newton_iterations": summ["newton_iterations"],
-                     "dofs": summ["dofs"], "final_travel": float(c[0][-1])})
-    with open(out / "deviation.csv", "w", newline="") as f:
+                     "deviation_from_finest": deviation(curves[-1], c),
+                     "deviation_quasi_static": deviation(static[-1], q), "wall_time": summ["wall_time"],
+                     "steps": summ["steps"], "explicit_steps": summ.get("explicit_steps", 0),
+                     "newton_iterations": summ["newton_iterations"], "dofs": summ["dofs"],
+                     "final_travel": float(c[0][-1])})
+    with open(out / "deviation.csv.tmp", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
+    os.replace(out / "deviation.csv.tmp", out / "deviation.csv")
     fig, ax = plt.subplots(figsize=(6.4, 4.6))
-    for (_, _, label), (u, fz) in zip(cases, curves):
-        ax.plot(u, fz, label=label)
+    # Quasi-static rows as the curve, all rows (explicit stages included) faint beneath it.
+    for (_, _, label), (u, fz), (us, fs) in zip(cases, curves, static):
+        line, = ax.plot(us, fs, label=label)
+        if len(us) != len(u):
+            ax.plot(u, fz, color=line.get_color(), alpha=0.3, lw=0.6)
     ax.set_xlabel(f"{a.body} travel [mm]")
     ax.set_ylabel(f"{a.body} force [N/mm]")
     ax.set_title(a.title)
@@ -119,7 +142,8 @@ def main(argv=None):
     fig.savefig(tmp, dpi=140)
     os.replace(tmp, out / "curves.png")
     for r in rows:
-        print(f"{r['label']:>24}: deviation {100 * r['deviation_from_finest']:.2f}%  "
+        print(f"{r['label']:>24}: deviation {100 * r['deviation_from_finest']:.2f}% "
+              f"(quasi-static rows {100 * r['deviation_quasi_static']:.2f}%)  "
               f"{r['wall_time']:.1f} s  {r['steps']} steps")
     return rows
 

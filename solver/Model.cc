@@ -188,7 +188,14 @@ PetscErrorCode Model<dim>::updateContactPattern(Vec U, bool &changed)
   particles_.candidatePairs(x_.data(), pairMargin_, pairs);
   std::sort(pairs.begin(), pairs.end());
   changed = !std::includes(pairs_.begin(), pairs_.end(), pairs.begin(), pairs.end());
-  if (changed) pairs_ = std::move(pairs);
+  if (changed) {
+    // A new pattern holds the pairs within kPatternSlack margins, so that the next few steps' pairs
+    // fit in it: each new pattern costs a new matrix and a symbolic factorization (with the
+    // pattern cut to one margin they recurred in 970 of the 1064 solves of case1_mesh_fine).
+    particles_.candidatePairs(x_.data(), kPatternSlack * pairMargin_, pairs);
+    std::sort(pairs.begin(), pairs.end());
+    pairs_ = std::move(pairs);
+  }
   PetscFunctionReturn(0);
 }
 
@@ -308,7 +315,9 @@ PetscErrorCode Model<dim>::evaluate(Vec U, double *R, Mat K)
   PetscCall(rigid_.evaluate(x_.data(), time_, R, K, contact_));
   if (particles_.active()) {
     particles_.setStepTime(time_ - timeN_);
+    const double search0 = particles_.searchTime();
     PetscCall(particles_.evaluate(x_.data(), xn_.data(), R, K, pcontact_));
+    contactSearchTime += particles_.searchTime() - search0;
   }
   PetscCall(PetscLogEventEnd(evContact, 0, 0, 0, 0));
   PetscCall(PetscTime(&t2));

@@ -124,8 +124,9 @@ class Model {
   // Current coordinates x = X + u for an arbitrary displacement vector.
   PetscErrorCode currentCoordinates(Vec U, std::vector<double> &x) const;
 
-  // Time split (seconds) of the evaluations so far.
-  double assemblyTime = 0.0, contactTime = 0.0;
+  // Time split (seconds) of the evaluations so far: cells, contact (its detection part also in
+  // contactSearchTime).
+  double assemblyTime = 0.0, contactTime = 0.0, contactSearchTime = 0.0;
 
  private:
   PetscErrorCode evaluate(Vec U, double *R, Mat K);
@@ -145,6 +146,7 @@ class Model {
   std::vector<std::pair<int, int>> pairs_;  // face pairs held in the tangent's sparsity
   std::vector<double> xn_;                  // committed coordinates (friction slip)
   double pairMargin_ = 0.0;
+  static constexpr double kPatternSlack = 2.0;
   PointStorage points_;
   CellTotals cellTotals_;
   std::vector<double> regSpring_;  // per node: regularising spring stiffness

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <string>
 
 namespace compax {
 
@@ -96,6 +97,33 @@ PetscErrorCode QuasiStaticSolver<dim>::Converged(SNES snes, PetscInt it, PetscRe
   PetscFunctionReturn(0);
 }
 
+// MUMPS defaults of the formulation, where the options do not set them: AMD ordering (ICNTL(7) = 0)
+// and no scaling (ICNTL(8) = 0). Measured on case1_mesh_fine (29k dofs, 40 steps, one run each):
+// symbolic factorization 15 ms against 75 ms with the automatic choice (METIS), numeric 34 ms
+// against 43 ms, the same steps and iterations; at 82k dofs (case1_mesh_very_fine) symbolic 46 against
+// 234 ms, numeric 134 against 161 ms. The pattern changes as contacts form, so the symbolic phase
+// recurs (970 times in the 901 steps of the fine run), and the penalty tangent of a direct
+// factorization with partial pivoting has needed no scaling in any scene of the suite.
+static PetscErrorCode SetMumpsDefaults(PC pc)
+{
+  MatSolverType type;
+  const char *prefix;
+  PetscBool factor;
+  PetscFunctionBeginUser;
+  PetscCall(PetscObjectTypeCompareAny((PetscObject)pc, &factor, PCLU, PCCHOLESKY, ""));
+  if (!factor) PetscFunctionReturn(0);
+  PetscCall(PCFactorGetMatSolverType(pc, &type));
+  if (!type || std::string(type) != MATSOLVERMUMPS) PetscFunctionReturn(0);
+  PetscCall(PCGetOptionsPrefix(pc, &prefix));
+  for (const char *icntl : {"7", "8"}) {
+    const std::string name = std::string("-") + (prefix ? prefix : "") + "mat_mumps_icntl_" + icntl;
+    PetscBool set;
+    PetscCall(PetscOptionsHasName(nullptr, nullptr, name.c_str(), &set));
+    if (!set) PetscCall(PetscOptionsSetValue(nullptr, name.c_str(), "0"));
+  }
+  PetscFunctionReturn(0);
+}
+
 template <int dim>
 PetscErrorCode QuasiStaticSolver<dim>::setup(Model<dim> *model, const LoadSettings &load,
                                              double forceScale)
@@ -139,6 +167,7 @@ PetscErrorCode QuasiStaticSolver<dim>::setup(Model<dim> *model, const LoadSettin
   PetscCall(SNESLineSearchSetPreCheck(ls, PreCheck, this));
   PetscCall(SNESSetConvergenceTest(snes_, Converged, this, nullptr));
   PetscCall(SNESSetFromOptions(snes_));
+  PetscCall(SetMumpsDefaults(pc));
   PetscFunctionReturn(0);
 }
 

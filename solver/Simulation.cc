@@ -156,7 +156,8 @@ PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
   const double wall = end - start;
   std::map<std::string, double> split = {{"meshing", model.disc().meshingTime()},
                                          {"assembly", model.assemblyTime},
-                                         {"contact", model.contactTime},
+                                         {"contact", model.contactTime - model.contactSearchTime},
+                                         {"contact_search", model.contactSearchTime},
                                          {"linear_solve", st.solveTime},
                                          {"output", recorder.outputTime()}};
   double other = wall;

@@ -85,3 +85,11 @@ def test_punch_force_rises_steeply_near_full_density(run):
     print("slopes", s1, s2, s3)
     assert 0 < s1 < s2 < s3
     assert s3 > 1.5 * s1
+
+
+def test_contact_search_time_is_reported_apart(run):
+    """summary.json splits particle-contact detection from the contact laws: on a scene whose
+    particles touch, the search takes measurable time, less than the whole contact evaluation."""
+    _, s = run
+    ts = s["time_split"]
+    assert 0.0 < ts["contact_search"] < ts["contact"] + ts["contact_search"] < s["wall_time"]

@@ -28,7 +28,7 @@ CELL_FIELDS = {"particle_id": (), "material_id": (), "von_mises_cell": (), "stre
 SUMMARY_KEYS = ["scene", "status", "stop_reason", "wall_time", "steps", "newton_iterations",
                 "linear_iterations", "cutbacks", "dofs", "nodes", "cells", "particles", "element_order",
                 "final_time", "time_split"]
-TIME_SPLIT = ["meshing", "assembly", "contact", "linear_solve", "output"]
+TIME_SPLIT = ["meshing", "assembly", "contact", "contact_search", "linear_solve", "output"]
 
 
 def expected_columns(bodies):

@@ -181,3 +181,14 @@ def test_plot_fields_bad_requests_are_exit_2(outdir):
     r = run("plot_fields.py", outdir)
     assert r.returncode == 2 and "fields.h5' does not exist" in r.stderr
     assert len(r.stderr.strip().splitlines()) == 1
+
+
+def test_case_study_bad_arguments_are_exit_2(tmp_path):
+    """The study commands refuse bad arguments before running anything, with one error line."""
+    r = run("case_study.py", "case1", "--out", tmp_path, "--beyond", "0.99", "--beyond-only", "fine,bogus")
+    assert r.returncode == 2 and not (tmp_path / "run0").exists()
+    assert r.stderr.strip().splitlines()[-1] == ("case_study.py: error: --beyond-only: unknown label(s) bogus "
+                                                 "(labels: very_coarse, coarse, fine, very_fine)")
+    r = run("case_study.py", "case1", "--out", tmp_path, "--jobs", "0")
+    assert r.returncode == 2 and not (tmp_path / "run0").exists()
+    assert r.stderr.strip().splitlines()[-1] == "case_study.py: error: --jobs must be at least 1, got 0"
