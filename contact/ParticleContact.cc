@@ -27,6 +27,8 @@ void ParticleContact<dim>::setup(const SurfaceMesh *surface, const Settings &s,
   if (hasFriction_) tOld_.assign(npts, 0.0), tNew_.assign(npts, 0.0);
   if (hasFriction_ || set_.damping > 0.0) mOld_.assign(npts, -1), mNew_.assign(npts, -1);
   if (set_.damping > 0.0) penOld_.assign(npts, 0.0), penNew_.assign(npts, 0.0);
+  ignOld_.assign(npts * kIgnoredSlots, -1);
+  ignNew_.assign(npts * kIgnoredSlots, -1);
 }
 
 template <int dim>
@@ -105,7 +107,7 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
   const int nf = surf_->numFaces(), nqp = surf_->nqp;
   PetscFunctionBeginUser;
   // Detection is interleaved with the laws (one projection per slave point), so its share is
-  // summed call by call (two clock reads per slave point, beside a broad-phase query and projections).
+  // summed call by call (steady_clock reads cost ~20 ns, against ~1 µs per projection search).
   using Clock = std::chrono::steady_clock;
   Clock::time_point c0 = Clock::now();
   buildBoxes(x, set_.halo);
@@ -145,10 +147,10 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
       for (int a = 0; a < nfn && xn; ++a)
         for (int d = 0; d < 2; ++d) xqn[d] += N[a] * xsn[a][d];
       Projection bp;
-      c0 = Clock::now();
-      const int best = findMaster<nfn>(f, xq, nsx, nsy, x, bp, xn ? xqn : nullptr, xn);
-      search += Clock::now() - c0;
       const size_t gq = (size_t)f * nqp + q;
+      c0 = Clock::now();
+      const int best = findMaster<nfn>(f, xq, nsx, nsy, x, bp, xn ? xqn : nullptr, xn, (long)gq, &ignNew_[gq * kIgnoredSlots]);
+      search += Clock::now() - c0;
       const bool in = best >= 0 && bp.gap < 0.0;
       if (R && !lastIn_.empty()) {
         if (lastIn_[gq] >= 0 && (lastIn_[gq] != 0) != in && ++flips_[gq] >= kChatterFlips) held_[gq] = 1;
@@ -258,34 +260,67 @@ void ParticleContact<dim>::masterFace(int g, const double *x, MasterFace<double,
 template <int dim>
 template <int nfn>
 int ParticleContact<dim>::findMaster(int f, const double *xq, double nsx, double nsy, const double *x,
-                                     Projection &bp, const double *xqn, const double *xn) const
+                                     Projection &bp, const double *xqn, const double *xn, long gi,
+                                     int *ignored) const
 {
   broad_.query(xq, xq, cand_);
   int best = -1;
+  if (ignored) std::fill(ignored, ignored + kIgnoredSlots, -1);
+  const int *before = gi >= 0 ? &ignOld_[(size_t)gi * kIgnoredSlots] : nullptr;
+  int nIgnored = 0;
+  auto ignore = [&](int b) {
+    if (ignored && nIgnored < kIgnoredSlots) ignored[nIgnored++] = b;
+  };
   for (int g : cand_) {
     if (!allowed(f, g)) continue;
     MasterFace<double, nfn> mf;
     masterFace<nfn>(g, x, mf);
     const Projection p = ProjectOnFace<nfn>(xq, mf);
     if (!p.valid || p.n[0] * nsx + p.n[1] * nsy >= 0.0) continue;  // faces must oppose
+    const int bg = surf_->body(g);
+    const bool fragments = surf_->faceParticle[f] == surf_->faceParticle[g];
+    // Between fragments of one particle, a point ignored inside a body at the committed state (by
+    // the rules below) stays ignored while it is inside it: rising from just past the halo
+    // barrier to just above it, it would otherwise become a contact at the barrier, with an
+    // unbounded force, from a motion of nothing (measured on case 2 at f_t = 20 MPa: a point at
+    // 1.0014 halos, ignored, came up to 0.99994 halos in one explicit step and the kinetic energy
+    // rose by six orders). Between particles the barrier keeps points out, and nothing changes.
+    if (fragments && before && p.gap < 0.0 &&
+        std::find(before, before + kIgnoredSlots, bg) != before + kIgnoredSlots) {
+      ignore(bg);
+      continue;
+    }
     // A point deeper than the halo behind a face of its own fragment is on the far side of it (a
     // piece a few elements thick), not in contact with it: the barrier keeps real contacts above
     // that depth (measured on the brittle impact: an outer face projected through its own
     // two-triangle fragment onto a crack face, gap -8 halos, and stopped the run). Separate
     // fragments of one particle are separate bodies: between them the barrier holds as between
     // particles.
-    if (p.gap <= -set_.halo && surf_->body(f) == surf_->body(g)) continue;
+    if (p.gap <= -set_.halo && surf_->body(f) == bg) {
+      if (fragments) ignore(bg);
+      continue;
+    }
     // A point can pass a barrier only by moving through the halo. One that is past it now but
     // was not within a halo of the face at the committed state (its projection was off the face,
     // or already as deep) has not pressed through it: the face has turned or slid onto it (faces of
     // two fragments meeting in a notch), and it is not a contact. Measured on case 2 at
     // f_t = 20 MPa: without this, a point of one fragment projected 1.3 halos deep onto the next
     // fragment's face as soon as it moved at all, and no increment could be taken.
-    if (p.gap <= -set_.halo && xqn) {
+    // Between fragments of one particle the rule applies from half the halo on: their faces meet
+    // in notches, where a face end sliding onto a point put it 0.6 halos deep from nowhere (a
+    // force jump of 8e5 MPa on case 2's brittle particles); a real contact there arrives through
+    // the halo's first half, and one that was on the face within the halo at the committed state
+    // stays. Between particles the halo itself is the threshold, so that a ductile scene's
+    // contacts are never ignored before their barrier.
+    const double entry = fragments ? kFragmentEntry * set_.halo : set_.halo;
+    if (p.gap <= -entry && xqn) {
       MasterFace<double, nfn> mn;
       masterFace<nfn>(g, xn, mn);
       const Projection pn = ProjectOnFace<nfn>(xqn, mn);
-      if (!pn.valid || pn.gap <= -set_.halo) continue;
+      if (!pn.valid || pn.gap <= -set_.halo) {
+        if (fragments) ignore(bg);
+        continue;
+      }
     }
     // The nearer projection (at a shared node both faces give the same point and normal).
     if (best < 0 || p.dist < bp.dist) {
@@ -326,6 +361,7 @@ template <int dim>
 void ParticleContact<dim>::commit()
 {
   if (set_.damping > 0.0) penOld_ = penNew_;
+  ignOld_ = ignNew_;
   if (!hasFriction_ && set_.damping <= 0.0) return;
   if (hasFriction_) tOld_ = tNew_;
   mOld_ = mNew_;
@@ -373,7 +409,7 @@ double ParticleContact<dim>::stepLimitT(const double *x, const double *du, doubl
           tq[d] += dN[a] * x[(size_t)fs[a] * dim + d];
         }
       Projection p;
-      const int g = findMaster<nfn>(f, xq, tq[1], -tq[0], x, p);
+      const int g = findMaster<nfn>(f, xq, tq[1], -tq[0], x, p, nullptr, nullptr, (long)f * nqp + q);
       if (g < 0) continue;
       // Linearised gap change along the step: n·(Δx_s − Δx_m(ξ)).
       const int *fm = &surf_->faceNodes[(size_t)g * nfn];

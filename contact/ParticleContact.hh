@@ -119,8 +119,12 @@ class ParticleContact {
   template <int nfn>
   // xqn, xn: the slave point and all nodes at the committed state (optional; see the barrier rule
   // in the definition).
+  // gi: the slave point's index (face × Gauss point; -1: none), whose committed ignored bodies
+  // (ignOld_) are skipped while the point is inside them; ignored: kIgnoredSlots entries, the
+  // bodies this evaluation ignores (-1: none).
   int findMaster(int f, const double *xq, double nsx, double nsy, const double *x, struct Projection &bp,
-                 const double *xqn = nullptr, const double *xn = nullptr) const;
+                 const double *xqn = nullptr, const double *xn = nullptr, long gi = -1,
+                 int *ignored = nullptr) const;
   // The nodes of master face g's neighbours that shape its smoothed normal (ContactPair.hh order;
   // -1 at an open end), and the face itself with that normal field at coordinates x.
   template <int nfn>
@@ -156,6 +160,11 @@ class ParticleContact {
   std::vector<int> mOld_, mNew_;  // also with damping alone
   // Damping: committed and trial penetration per slave point (empty with c = 0), and Δt.
   std::vector<double> penOld_, penNew_;
+  // Per slave point: the body it was ignored inside (a point past a halo barrier that did not press
+  // through it), committed and trial; -1: none.
+  static constexpr int kIgnoredSlots = 4;
+  static constexpr double kFragmentEntry = 0.5;  // entry depth / halo of the rule between fragments
+  std::vector<int> ignOld_, ignNew_;  // kIgnoredSlots per slave point
   double stepTime_ = 0.0;
   bool probe_ = false;
   std::vector<double> gpPressure_;  // trial pressure per slave point (output)

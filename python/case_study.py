@@ -15,7 +15,8 @@
   case_study.py case1 --beyond 0.99 [--beyond-wall-time 1800] [--beyond-only very_coarse,coarse]
       also runs every mesh on past 0.92, to the given density or until the run stops (elements
       too distorted for Newton and the explicit stage, or the wall-time limit), and writes
-      beyond.csv: the density each mesh reached and why it stopped.
+      beyond.csv: the density each mesh reached and why it stopped (rows of earlier calls with
+      other --beyond-only sets are kept).
 
 Options after -- go to every compax run (e.g. -- -mesh_h_surface 0.05 for a quick look).
 Completed runs in --out are reused (runs past 0.92: any run with a summary); delete a run's
@@ -110,7 +111,13 @@ def beyond(a, out, runs):
         jobs = [pool.submit(run_beyond, a, ROOT / "inputs" / f, out / "beyond" / label)
                 for label, f in reversed(runs)]
         results = [j.result() for j in reversed(jobs)]
-    rows = [dict(label=label, target=a.beyond, **r) for (label, _), r in zip(runs, results)]
+    rows = {label: dict(label=label, target=a.beyond, **r) for (label, _), r in zip(runs, results)}
+    # Rows of earlier calls (other --beyond-only sets) are kept, in the study's order.
+    if (out / "beyond.csv").is_file():
+        with open(out / "beyond.csv", newline="") as f:
+            for r in csv.DictReader(f):
+                rows.setdefault(r["label"], r)
+    rows = [rows[label] for label, _ in CASES[a.case] if label in rows]
     tmp = out / "beyond.csv.tmp"
     with open(tmp, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
@@ -118,7 +125,7 @@ def beyond(a, out, runs):
         w.writerows(rows)
     os.replace(tmp, out / "beyond.csv")
     for r in rows:
-        print(f"{r['label']:>12}: density {r['relative_density']:.4f} ({r['status']}: {r['stop_reason']})")
+        print(f"{r['label']:>12}: density {float(r['relative_density']):.4f} ({r['status']}: {r['stop_reason']})")
 
 
 if __name__ == "__main__":

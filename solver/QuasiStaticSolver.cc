@@ -119,7 +119,11 @@ static PetscErrorCode SetMumpsDefaults(PC pc)
     const std::string name = std::string("-") + (prefix ? prefix : "") + "mat_mumps_icntl_" + icntl;
     PetscBool set;
     PetscCall(PetscOptionsHasName(nullptr, nullptr, name.c_str(), &set));
-    if (!set) PetscCall(PetscOptionsSetValue(nullptr, name.c_str(), "0"));
+    if (set) continue;
+    PetscCall(PetscOptionsSetValue(nullptr, name.c_str(), "0"));
+    // Marked used at once: a run without a factorization (explicit only) must not report the
+    // formulation's own defaults as options the user gave and nothing read.
+    PetscCall(PetscOptionsHasName(nullptr, nullptr, name.c_str(), &set));
   }
   PetscFunctionReturn(0);
 }

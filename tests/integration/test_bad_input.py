@@ -454,3 +454,14 @@ def test_mixture_material_must_exist(outdir, materials):
     assert r.returncode == 1, r.stderr
     assert r.stderr.startswith("compax: error: particle 0: material 'chalk' is not defined (no -mat_chalk_model;")
     assert_untouched(outdir)
+
+
+def test_explicit_run_reports_no_solver_defaults_as_unused(tmp_path, materials):
+    """The formulation's own MUMPS defaults (-mat_mumps_icntl_7/8) are not reported as unused
+    options by a run that never factorizes (explicit only), while a user's unused option still is."""
+    out = tmp_path / "explicit"
+    r = compax(*hertz("-load_t_end", "1e-6", "-solver_mode", "explicit", "-mat_mumps_icntl_144", "1",
+                      materials=materials), "-output_dir", out)
+    assert r.returncode == 0, r.stderr
+    assert "mat_mumps_icntl_7" not in r.stdout and "mat_mumps_icntl_8" not in r.stdout
+    assert "compax: warning: option -mat_mumps_icntl_144 was never used" in r.stdout
