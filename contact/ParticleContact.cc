@@ -107,7 +107,7 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
   const int nf = surf_->numFaces(), nqp = surf_->nqp;
   PetscFunctionBeginUser;
   // Detection is interleaved with the laws (one projection per slave point), so its share is
-  // summed call by call (steady_clock reads cost ~20 ns, against ~1 µs per projection search).
+  // summed call by call (two clock reads per slave point, beside a broad-phase query and projections).
   using Clock = std::chrono::steady_clock;
   Clock::time_point c0 = Clock::now();
   buildBoxes(x, set_.halo);

@@ -160,8 +160,8 @@ class ParticleContact {
   std::vector<int> mOld_, mNew_;  // also with damping alone
   // Damping: committed and trial penetration per slave point (empty with c = 0), and Δt.
   std::vector<double> penOld_, penNew_;
-  // Per slave point: the body it was ignored inside (a point past a halo barrier that did not press
-  // through it), committed and trial; -1: none.
+  // Per slave point, between fragments of one particle: the bodies it was ignored inside (past a
+  // halo barrier without having pressed through it), committed and trial; -1: none.
   static constexpr int kIgnoredSlots = 4;
   static constexpr double kFragmentEntry = 0.5;  // entry depth / halo of the rule between fragments
   std::vector<int> ignOld_, ignNew_;  // kIgnoredSlots per slave point

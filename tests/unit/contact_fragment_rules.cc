@@ -1,0 +1,135 @@
+// Contact between fragments of one broken particle (contact/ParticleContact.cc, findMaster):
+//
+// (a) memory: a point that was ignored inside another fragment at the committed state (past that
+//     fragment's halo barrier without having pressed through it) stays ignored while it is inside,
+//     so rising from just past the barrier to just above it does not make it a contact at the
+//     barrier (the unbounded force that diverged case 2 at f_t = 20 MPa);
+// (b) entry: between fragments a point arriving more than half a halo deep on a face it was not
+//     on at the committed state is ignored, between two particles it is a contact (the rule there
+//     starts at the barrier itself);
+// (c) control: a point that approached through the halo is a contact at any depth up to the
+//     barrier, fragments or not.
+//
+// The geometry is exact, so the checks are exact: which points are active, and whether any force
+// is applied.
+#include "PetscTestMain.hh"
+#include "contact/ParticleContact.hh"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+using namespace compax;
+
+namespace {
+
+constexpr double kHalo = 0.01;  // mm
+// Each surface is slave once: the slave face's Gauss point on the long face, and the long face's
+// Gauss point (0, 0) on the short face, whose gap is the same y. A contact is two active points.
+constexpr int kPasses = 2;
+
+// Master face from (1, 0) to (-1, 0): its body lies below y = 0 (body on the left of the face), its
+// outward normal is +y. Slave face from (-0.1, y) to (0.1, y): body above, outward normal -y, one
+// Gauss point at its middle (0, y), so the gap of the slave point is y.
+struct TwoFaces {
+  SurfaceMesh surf;
+  ParticleContact<2> contact;
+  explicit TwoFaces(bool sameParticle)
+  {
+    surf.nfn = 2;
+    surf.nqp = 1;
+    surf.faceNodes = {0, 1, 2, 3};
+    surf.faceParticle = {0, sameParticle ? 0 : 1};
+    surf.faceBody = {0, 1};  // two bodies: fragments of particle 0, or two particles
+    surf.N = {0.5, 0.5};
+    surf.dN = {-0.5, 0.5};
+    surf.dS = {2.0 * 1.0, 2.0 * 0.1};
+    surf.h = {2.0, 0.2};
+    surf.facePrev = {-1, -1};
+    surf.faceNext = {-1, -1};
+    ParticleContact<2>::Settings s;
+    s.law = ContactLawType::Halo;
+    s.penalty = 1e-3;
+    s.halo = kHalo;
+    s.selfParticle = {1, 1};  // fragments of a brittle particle may touch
+    contact.setup(&surf, s, {1e5, 1e5}, {0, 0}, {0.0}, 1);
+  }
+  // Node coordinates with the slave face at height y.
+  static std::vector<double> At(double y) { return {1.0, 0.0, -1.0, 0.0, -0.1, y, 0.1, y}; }
+  // Evaluates at slave height y against the committed height yn; returns the result and the
+  // largest residual entry.
+  ParticleContact<2>::Result Evaluate(double y, double yn, double &rmax)
+  {
+    const std::vector<double> x = At(y), xn = At(yn);
+    std::vector<double> R(x.size(), 0.0);
+    ParticleContact<2>::Result res;
+    EXPECT_EQ(contact.evaluate(x.data(), xn.data(), R.data(), nullptr, res), 0);
+    rmax = 0.0;
+    for (double r : R) rmax = std::max(rmax, std::abs(r));
+    return res;
+  }
+};
+
+// Requirement (a): an ignored point just past the barrier that rises to just above it stays
+// ignored between fragments.
+TEST(FragmentContact, IgnoredPointStaysIgnoredWhileInside)
+{
+  TwoFaces t(true);
+  double rmax;
+  // At 1.2 halos deep since the committed state: past the barrier without pressing through it.
+  ParticleContact<2>::Result r = t.Evaluate(-1.2 * kHalo, -1.2 * kHalo, rmax);
+  EXPECT_TRUE(r.admissible);
+  EXPECT_EQ(r.active, 0);
+  t.contact.commit();
+  // Up to 0.999 halos: without the memory this is a contact at the barrier (ratio 0.999).
+  r = t.Evaluate(-0.999 * kHalo, -1.2 * kHalo, rmax);
+  EXPECT_TRUE(r.admissible);
+  EXPECT_EQ(r.active, 0);
+  EXPECT_EQ(r.maxPenetrationRatio, 0.0);
+  EXPECT_EQ(rmax, 0.0);
+  t.contact.commit();
+  // Still inside, and committed inside: still ignored.
+  r = t.Evaluate(-0.5 * kHalo, -0.999 * kHalo, rmax);
+  EXPECT_EQ(r.active, 0);
+  t.contact.commit();
+  // Out of the body the memory ends; coming back through the halo, the point is a contact.
+  r = t.Evaluate(0.5 * kHalo, -0.5 * kHalo, rmax);
+  EXPECT_EQ(r.active, 0);
+  t.contact.commit();
+  r = t.Evaluate(-0.3 * kHalo, 0.5 * kHalo, rmax);
+  EXPECT_EQ(r.active, kPasses);
+  EXPECT_NEAR(r.maxPenetrationRatio, 0.3, 1e-12);
+  EXPECT_GT(rmax, 0.0);
+}
+
+// Requirement (b): arriving 0.6 halos deep from off the face: ignored between fragments, a
+// contact between particles.
+TEST(FragmentContact, DeepArrivalIgnoredBetweenFragmentsOnly)
+{
+  for (bool same : {true, false}) {
+    TwoFaces t(same);
+    // Committed state: the slave point 2.5 to the side, off the master face (no valid projection).
+    const std::vector<double> x = TwoFaces::At(-0.6 * kHalo);
+    std::vector<double> xn = x;
+    for (int n : {2, 3}) xn[2 * n] += 2.5;
+    ParticleContact<2>::Result r;
+    ASSERT_EQ(t.contact.evaluate(x.data(), xn.data(), nullptr, nullptr, r), 0);
+    EXPECT_EQ(r.active, same ? 0 : kPasses) << (same ? "fragments" : "particles");
+  }
+}
+
+// Requirement (c): a point that approached through the halo is a contact up to the barrier.
+TEST(FragmentContact, ApproachThroughTheHaloIsAContact)
+{
+  for (bool same : {true, false}) {
+    TwoFaces t(same);
+    double rmax;
+    const ParticleContact<2>::Result r = t.Evaluate(-0.9 * kHalo, -0.4 * kHalo, rmax);
+    EXPECT_TRUE(r.admissible);
+    EXPECT_EQ(r.active, kPasses);
+    EXPECT_NEAR(r.maxPenetrationRatio, 0.9, 1e-12);
+    EXPECT_GT(rmax, 0.0);
+  }
+}
+
+}  // namespace
