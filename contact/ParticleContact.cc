@@ -29,6 +29,9 @@ void ParticleContact<dim>::setup(const SurfaceMesh *surface, const Settings &s,
   if (set_.damping > 0.0) penOld_.assign(npts, 0.0), penNew_.assign(npts, 0.0);
   ignOld_.assign(npts * kIgnoredSlots, -1);
   ignNew_.assign(npts * kIgnoredSlots, -1);
+  activeOld_ = surf_->active;
+  bodyOld_.assign(npts, -1);
+  bodyNew_.assign(npts, -1);
 }
 
 template <int dim>
@@ -152,6 +155,7 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
       const int best = findMaster<nfn>(f, xq, nsx, nsy, x, bp, xn ? xqn : nullptr, xn, (long)gq, &ignNew_[gq * kIgnoredSlots]);
       search += Clock::now() - c0;
       const bool in = best >= 0 && bp.gap < 0.0;
+      bodyNew_[gq] = in ? surf_->body(best) : -1;
       if (R && !lastIn_.empty()) {
         if (lastIn_[gq] >= 0 && (lastIn_[gq] != 0) != in && ++flips_[gq] >= kChatterFlips) held_[gq] = 1;
         lastIn_[gq] = in;
@@ -279,14 +283,24 @@ int ParticleContact<dim>::findMaster(int f, const double *xq, double nsx, double
     if (!p.valid || p.n[0] * nsx + p.n[1] * nsy >= 0.0) continue;  // faces must oppose
     const int bg = surf_->body(g);
     const bool fragments = surf_->faceParticle[f] == surf_->faceParticle[g];
-    // Between fragments of one particle, a point ignored inside a body at the committed state (by
-    // the rules below) stays ignored while it is inside it: rising from just past the halo
-    // barrier to just above it, it would otherwise become a contact at the barrier, with an
-    // unbounded force, from a motion of nothing (measured on case 2 at f_t = 20 MPa: a point at
-    // 1.0014 halos, ignored, came up to 0.99994 halos in one explicit step and the kinetic energy
-    // rose by six orders). Between particles the barrier keeps points out, and nothing changes.
-    if (fragments && before && p.gap < 0.0 &&
-        std::find(before, before + kIgnoredSlots, bg) != before + kIgnoredSlots) {
+    // A point ignored inside a body at the committed state (by the rules below: between fragments
+    // of one particle, or behind a released face) stays ignored while it is inside it: rising from
+    // just past the halo barrier to just above it, it would otherwise become a contact at the
+    // barrier, with an unbounded force, from a motion of nothing (measured on case 2 at
+    // f_t = 20 MPa: a point at 1.0014 halos, ignored, came up to 0.99994 halos in one explicit step
+    // and the kinetic energy rose by six orders). Between particles the barrier keeps points out:
+    // only the released-face rule below ignores points there.
+    if (before && p.gap < 0.0 && std::find(before, before + kIgnoredSlots, bg) != before + kIgnoredSlots) {
+      ignore(bg);
+      continue;
+    }
+    // A crack face released since the committed state (its link failed and opened) was inside its
+    // particle until then: a point already deeper than half a halo behind it, or behind another
+    // face from it, did not arrive through the halo, and a contact there would start with most of
+    // the barrier's force from no motion at all. (The release check in Model::commit only keeps
+    // points from being past the barrier.) Such a point is ignored, and stays so while inside (the
+    // memory above), for any pair.
+    if (!activeOld_.empty() && (!activeOld_[g] || !activeOld_[f]) && p.gap <= -kFragmentEntry * set_.halo) {
       ignore(bg);
       continue;
     }
@@ -313,6 +327,16 @@ int ParticleContact<dim>::findMaster(int f, const double *xq, double nsx, double
     // stays. Between particles the halo itself is the threshold, so that a ductile scene's
     // contacts are never ignored before their barrier.
     const double entry = fragments ? kFragmentEntry * set_.halo : set_.halo;
+    // Between fragments a contact deeper than the entry depth also needs the point to have been
+    // in contact with the same body at the committed state. A point just outside a fragment's
+    // corner, in front of one face (its nearest master, not in contact) and below the plane of the
+    // next, became a contact 0.97 halos deep on the next face as soon as the first stopped facing
+    // it: measured on case 2 at f_t = 200 MPa, the kinetic energy jumped from 0.2 to 131 N mm/mm
+    // within 100 explicit steps (the energy guard's stop at t = 0.55).
+    if (fragments && p.gap <= -entry && gi >= 0 && bodyOld_[(size_t)gi] != bg) {
+      ignore(bg);
+      continue;
+    }
     if (p.gap <= -entry && xqn) {
       MasterFace<double, nfn> mn;
       masterFace<nfn>(g, xn, mn);
@@ -362,6 +386,8 @@ void ParticleContact<dim>::commit()
 {
   if (set_.damping > 0.0) penOld_ = penNew_;
   ignOld_ = ignNew_;
+  activeOld_ = surf_->active;
+  bodyOld_ = bodyNew_;
   if (!hasFriction_ && set_.damping <= 0.0) return;
   if (hasFriction_) tOld_ = tNew_;
   mOld_ = mNew_;

@@ -160,11 +160,13 @@ class ParticleContact {
   std::vector<int> mOld_, mNew_;  // also with damping alone
   // Damping: committed and trial penetration per slave point (empty with c = 0), and Δt.
   std::vector<double> penOld_, penNew_;
-  // Per slave point, between fragments of one particle: the bodies it was ignored inside (past a
-  // halo barrier without having pressed through it), committed and trial; -1: none.
+  // Per slave point: the bodies it was ignored inside (between fragments of one particle, or behind
+  // a face released since the committed state), committed and trial; -1: none.
   static constexpr int kIgnoredSlots = 4;
   static constexpr double kFragmentEntry = 0.5;  // entry depth / halo of the rule between fragments
   std::vector<int> ignOld_, ignNew_;  // kIgnoredSlots per slave point
+  std::vector<char> activeOld_;       // faces active at the committed state (empty: all)
+  std::vector<int> bodyOld_, bodyNew_;  // per slave point: the body it is in contact with (-1: none)
   double stepTime_ = 0.0;
   bool probe_ = false;
   std::vector<double> gpPressure_;  // trial pressure per slave point (output)

@@ -35,10 +35,11 @@ struct SolverStats {
 };
 
 // The stop reason of a run that an accepted step ended: "completed: <why>" for a target reached, or
-// the reason itself when it says the run was stopped short of it (a user's wall-time or step limit).
+// the reason itself when it says the run was stopped short of it (a user's wall-time or step limit:
+// "stopped: ...") or failed (a guard: "failed: ...").
 inline std::string StopReason(const std::string &stop)
 {
-  return stop.rfind("stopped: ", 0) == 0 ? stop : "completed: " + stop;
+  return stop.rfind("stopped: ", 0) == 0 || stop.rfind("failed: ", 0) == 0 ? stop : "completed: " + stop;
 }
 
 template <int dim>

@@ -116,7 +116,8 @@ PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
     row.push_back(Num(Ek));
     row.push_back(Num(Dc));
     row.push_back(Num(Dd));
-    row.push_back(Num(std::abs(W - stored) / scale));
+    energyError_ = std::abs(W - stored) / scale;
+    row.push_back(Num(energyError_));
     for (int d = 0; d < 2; ++d) row.push_back(Num(st.stage == "explicit" ? st.momentum[d] : 0.0));
     row.push_back(st.stage);  // the one text column
   }

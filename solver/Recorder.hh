@@ -29,6 +29,8 @@ class Recorder {
   const std::vector<std::string> &columns() const { return columns_; }
   // Die quantities of the last recorded step; null when the scene defines no die (-die_walls).
   const typename DieMeasures<dim>::Values *die() const { return hasDie_ ? &dieValues_ : nullptr; }
+  // energy_error of the last recorded step (history.csv).
+  double energyError() const { return energyError_; }
 
  private:
   PetscErrorCode writeFields(Vec U);
@@ -46,7 +48,7 @@ class Recorder {
   bool fieldsOpen_ = false, fieldsWrittenLast_ = false, hasParticleContact_ = false;
   bool hasFracture_ = false;  // brittle particles: fracture columns, fields and summary
   int stepsSinceFields_ = 0;
-  double outputTime_ = 0.0, start_ = 0.0, lastHistoryWrite_ = 0.0;
+  double outputTime_ = 0.0, start_ = 0.0, lastHistoryWrite_ = 0.0, energyError_ = 0.0;
   bool historyPending_ = false;
 };
 

@@ -8,6 +8,7 @@
 
 #include "contact/RigidBody.hh"
 #include "solver/DieMeasures.hh"
+#include "solver/EnergyGuard.hh"
 #include "solver/Model.hh"
 #include "solver/Options.hh"
 #include "solver/StageController.hh"
@@ -87,6 +88,7 @@ PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
   Model<dim> model;
   StageController<dim> solver;
   Recorder<dim> recorder;
+  EnergyGuard guard;
   PetscBool help = PETSC_FALSE;
   PetscFunctionBeginUser;
   PetscCall(CheckInitialPlacement<dim>(comm, scene));
@@ -107,6 +109,7 @@ PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
   for (int c = 0; c < model.disc().numCells(); ++c) E = std::max(E, model.cellMaterial(c).youngsModulus());
   for (const auto &p : scene.particles) L = std::max(L, 2 * p.radius);
   PetscCall(solver.setFromOptions(comm));
+  PetscCall(guard.setFromOptions(comm));
   Vec V0;
   PetscCall(InitialVelocity(model, scene, V0));
   PetscErrorCode verr = solver.setup(&model, ld, E * L, V0);
@@ -125,6 +128,8 @@ PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
   auto accepted = [&](const SolverStats &st, std::string &stop) -> PetscErrorCode {
     PetscFunctionBeginUser;
     PetscCall(recorder.step(st, solver.solution(), model.committedTime() >= ld.t_end * (1 - 1e-12)));
+    guard.check(recorder.energyError(), st.stage == "explicit", model.committedTime(), stop);
+    if (!stop.empty()) PetscFunctionReturn(0);
     // A fracture event releases energy the static path cannot follow: hand over to the explicit
     // stage (the hybrid controller's hook; ignored in other modes and during explicit stages).
     if (model.lastFailedLinks() > 0 && st.stage == "implicit")
@@ -165,6 +170,9 @@ PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
   split["other"] = other;
   PetscCall(recorder.finish(st, model.committed(), split, wall));
   PetscCall(ierr);
+  // A guard's stop: everything is written, and the run fails with the guard's diagnosis.
+  PetscCheck(st.stopReason.rfind("failed: ", 0) != 0, comm, PETSC_ERR_NOT_CONVERGED, "%s",
+             st.stopReason.substr(8).c_str());
   PetscCall(PetscPrintf(comm, "compax: done in %.2f s: %d steps (%d explicit, %d stage switches), %d Newton iterations\n",
                         wall, st.steps, st.explicitSteps, st.stageSwitches, st.newtonIts));
   if (st.stopReason.rfind("stopped: ", 0) == 0) PetscCall(PetscPrintf(comm, "compax: %s\n", st.stopReason.c_str()));

@@ -19,8 +19,10 @@ foreach(src ${PY_TESTS})
   set_tests_properties(integration.${name} PROPERTIES LABELS "integration"
     ENVIRONMENT "COMPAX_EXE=$<TARGET_FILE:compax>;COMPAX_SOURCE_DIR=${CMAKE_SOURCE_DIR};OMP_NUM_THREADS=1")
 endforeach()
-# The longest test (about 8 minutes alone) starts first, so that ctest -j2 overlaps it with the rest.
+# The two longest tests (about 8 and 6 minutes alone) start first, one per core, so that ctest -j2
+# overlaps them with each other and the rest.
 set_tests_properties(integration.test_case2 PROPERTIES COST 1000)
+set_tests_properties(integration.test_case2_brittle PROPERTIES COST 900)
 
 # Stability stress cases (tests/stress): all of them under the label `stress`, a quick subset in the
 # default suite.

@@ -245,6 +245,8 @@ def test_sub_solver_options_are_accepted(tmp_path, materials):
     (["-explicit_dt_safety", "3"], "-explicit_dt_safety = 3 must be in (0, 2]"),
     (["-explicit_dt", "-1e-9"], "-explicit_dt = -1e-09 must be non-negative"),
     (["-explicit_damping_local", "1.5"], "-explicit_damping_local = 1.5 must be below 1"),
+    (["-explicit_energy_tolerance", "1"], "-explicit_energy_tolerance = 1 must be in [0, 1) (0: no check)"),
+    (["-explicit_energy_tolerance", "-0.1"], "-explicit_energy_tolerance = -0.1 must be in [0, 1) (0: no check)"),
     (["-explicit_dt_estimate", "guess"],
      "Unknown option guess for -explicit_dt_estimate. Available options: power gershgorin"),
     (["-hybrid_advance_steps", "0"], "-hybrid_advance_steps = 0 must be at least 1"),
@@ -258,7 +260,7 @@ def test_sub_solver_options_are_accepted(tmp_path, materials):
         "negative_time", "no_steps", "negative_wall_time", "quadrature", "grading", "order", "diagonal_without_symmetric",
         "elist", "empty_output_dir",
         "negative_damping", "infinite_damping", "negative_tangent_regularization", "solver_mode",
-        "explicit_safety", "explicit_dt", "local_damping", "dt_estimate", "advance_steps", "span_growth", "recurrence_steps",
+        "explicit_safety", "explicit_dt", "local_damping", "energy_tolerance_one", "energy_tolerance_negative", "dt_estimate", "advance_steps", "span_growth", "recurrence_steps",
         "solver_stabilization", "hybrid_stabilization", "velocity_count"])
 def test_bad_values(outdir, materials, args, message):
     """A value that does not parse or is out of range is refused with the option named, never run

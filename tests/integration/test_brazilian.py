@@ -75,3 +75,25 @@ def test_fracture_bookkeeping(run):
     assert s["n_fragments"] == h["n_fragments"][-1] >= 1
     # The polygonal P1 disc of h = 0.01 has 0.02% less area than the circle.
     assert abs(sum(f["area"] for f in s["fragments"]) - math.pi * (D / 2) ** 2) <= 0.001 * math.pi * (D / 2) ** 2
+
+
+def test_stage_round_trip_after_fracture(tmp_path):
+    """Requirement (issue 6, stages): a fracture event hands over to the explicit stage, and the run
+    returns to Newton once the motion has settled. The disc is loaded to 1.6e-3 mm at t = 1 and
+    unloaded to half of that by t = 1.2 (then held to t = 2), with the automatic load steps of a
+    run to t = 2 (first step 2e-3, at most 0.2). Newton passes the peak (0.155 N/mm) on these
+    steps; during the unloading links that had softened past their strength fail (measured: 2 at
+    t = 1.213), the failure requests the explicit stage, its damped motion settles at the held load
+    (551 steps), and Newton takes the run to its end."""
+    proc = compax_run.run(SCENE, tmp_path, "-rigid_top_times", "0,1,1.2,2",
+                          "-rigid_top_uy", "0,-1.6e-3,-0.8e-3,-0.8e-3", "-output_fields_every", "100000")
+    h, s = compax_run.history(tmp_path), compax_run.summary(tmp_path)
+    assert s["status"] == "completed"
+    assert "cohesive links failed at t = " in proc.stdout
+    assert "settled after" in proc.stdout and "back to Newton" in proc.stdout
+    stages = [st for i, st in enumerate(h["stage"]) if i == 0 or st != h["stage"][i - 1]]
+    print("stages:", " -> ".join(stages), f"({s['explicit_steps']} explicit steps of {s['steps']})")
+    assert stages == ["implicit", "explicit", "implicit"]
+    first_explicit = h["stage"].index("explicit")
+    assert h["failed_links"][first_explicit] >= 1
+    assert h["stage"][-1] == "implicit" and h["time"][-1] == pytest.approx(2.0)

@@ -101,6 +101,8 @@ OPTIONS = [
      "(default 0 with -solver_mode explicit, 0.3 in hybrid explicit stages)", "-1"),
     ("explicit_dt_every", "Re-estimate the stable increment at least every N steps", "10"),
     ("explicit_output_every", "Record every N explicit steps (and each stage's last)", "100"),
+    ("explicit_energy_tolerance", "Stop when an explicit stage's energy_error exceeds this (after it has once "
+     "been at most half of it; 0: no check)", "0.1"),
     ("output_dir", "Directory for results", "out/hertz_disc"),
     ("output_fields_every", "Write fields every N recorded steps (history rows) and at the last", "1"),
     ("contact_weighting", "Particle-particle half-passes: balanced (each loads both surfaces, "

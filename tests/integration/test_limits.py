@@ -37,3 +37,24 @@ def test_wall_time_limit(tmp_path):
     assert "passed -load_max_wall_time 1 at t = " in s["stop_reason"]
     assert h["time"][-1] < 1.0
     assert h["wall_time"][-1] >= 1.0 - 0.5  # wall_time counts from the first step, the limit from start-up
+
+
+def test_energy_guard_stops_a_run_whose_balance_is_lost(tmp_path):
+    """An explicit run whose energy_error passes -explicit_energy_tolerance stops there with one
+    error line and a non-zero exit, and keeps everything written up to that row (summary status
+    stopped, reason "failed: ..."). The bouncing disc's balance closes to 5.7e-4 over the bounce
+    (the default tolerance 0.1 never fires); a tolerance of 2e-4 is passed during the contact."""
+    proc = compax_run.run(compax_run.scene("verification/bouncing_disc.yaml"), tmp_path,
+                          "-explicit_energy_tolerance", "2e-4", check=False)
+    assert proc.returncode != 0
+    errors = [l for l in proc.stderr.splitlines() if l.startswith("compax: error:")]
+    assert len(errors) == 1, proc.stderr
+    assert errors[0].startswith("compax: error: energy balance lost at t = ")
+    assert "exceeds -explicit_energy_tolerance 0.0002: work unaccounted for" in errors[0]
+    s = compax_run.summary(tmp_path)
+    assert s["status"] == "stopped"
+    assert s["stop_reason"] == "failed: " + errors[0][len("compax: error: "):]
+    h = compax_run.history(tmp_path)
+    assert len(h["step"]) >= 2 and h["time"][-1] < 3.5e-5
+    assert max(h["energy_error"][:-1]) <= 2e-4 < h["energy_error"][-1]
+    assert (tmp_path / "fields.xdmf").is_file() and not list(tmp_path.glob("*.tmp"))

@@ -7,8 +7,13 @@
 // (b) entry: between fragments a point arriving more than half a halo deep on a face it was not
 //     on at the committed state is ignored, between two particles it is a contact (the rule there
 //     starts at the barrier itself);
-// (c) control: a point that approached through the halo is a contact at any depth up to the
-//     barrier, fragments or not.
+// (c) control: a point that approached through the halo (a contact at the committed state) is a
+//     contact at any depth up to the barrier, fragments or not;
+// (d) release: a point already more than half a halo deep behind a face released since the
+//     committed state (a crack face whose link just failed) is ignored, for any pair, and the
+//     memory (a) keeps it ignored while inside;
+// (e) committed contact: between fragments, a contact deeper than half a halo needs the point to
+//     have been in contact with the same body at the committed state.
 //
 // The geometry is exact, so the checks are exact: which points are active, and whether any force
 // is applied.
@@ -124,11 +129,65 @@ TEST(FragmentContact, ApproachThroughTheHaloIsAContact)
   for (bool same : {true, false}) {
     TwoFaces t(same);
     double rmax;
-    const ParticleContact<2>::Result r = t.Evaluate(-0.9 * kHalo, -0.4 * kHalo, rmax);
+    ParticleContact<2>::Result r = t.Evaluate(-0.4 * kHalo, -0.4 * kHalo, rmax);
+    EXPECT_EQ(r.active, kPasses);
+    t.contact.commit();
+    r = t.Evaluate(-0.9 * kHalo, -0.4 * kHalo, rmax);
     EXPECT_TRUE(r.admissible);
     EXPECT_EQ(r.active, kPasses);
     EXPECT_NEAR(r.maxPenetrationRatio, 0.9, 1e-12);
     EXPECT_GT(rmax, 0.0);
+  }
+}
+
+// Requirement (d): behind a face released since the committed state (its link just failed), a
+// point 0.7 halos deep is ignored, for fragments and for particles alike, and stays ignored while
+// inside; the same point behind a face that was already active is a contact.
+TEST(FragmentContact, PointBehindAReleasedFaceIsIgnored)
+{
+  for (bool same : {true, false}) {
+    TwoFaces t(same);
+    double rmax;
+    t.surf.active = {0, 1};  // the master face still inside its particle at the committed state
+    t.contact.commit();
+    t.surf.active[0] = 1;    // released
+    ParticleContact<2>::Result r = t.Evaluate(-0.7 * kHalo, -0.7 * kHalo, rmax);
+    EXPECT_TRUE(r.admissible);
+    EXPECT_EQ(r.active, 0) << (same ? "fragments" : "particles");
+    EXPECT_EQ(rmax, 0.0);
+    t.contact.commit();
+    // Active at the committed state now, but the point was ignored inside: it stays ignored.
+    r = t.Evaluate(-0.6 * kHalo, -0.7 * kHalo, rmax);
+    EXPECT_EQ(r.active, 0) << (same ? "fragments" : "particles");
+    t.contact.commit();
+    // Out, and back through the halo: a contact.
+    r = t.Evaluate(0.2 * kHalo, -0.6 * kHalo, rmax);
+    t.contact.commit();
+    r = t.Evaluate(-0.3 * kHalo, 0.2 * kHalo, rmax);
+    EXPECT_EQ(r.active, kPasses) << (same ? "fragments" : "particles");
+    // Control: the same depth behind a face active all along, reached from a contact at 0.4 halos,
+    // is a contact.
+    TwoFaces c(same);
+    c.Evaluate(-0.4 * kHalo, -0.4 * kHalo, rmax);
+    c.contact.commit();
+    r = c.Evaluate(-0.7 * kHalo, -0.4 * kHalo, rmax);
+    EXPECT_EQ(r.active, kPasses) << (same ? "fragments" : "particles");
+    EXPECT_NEAR(r.maxPenetrationRatio, 0.7, 1e-12);
+  }
+}
+
+// Requirement (e): between fragments, a point 0.97 halos deep on a face whose projection was
+// valid and within the halo at the committed state, but that was not in contact with that body
+// then (its nearest master was another face, in front of it), is ignored; between particles it is
+// a contact.
+TEST(FragmentContact, DeepContactNeedsACommittedContactWithTheBody)
+{
+  for (bool same : {true, false}) {
+    TwoFaces t(same);
+    double rmax;
+    const ParticleContact<2>::Result r = t.Evaluate(-0.97 * kHalo, -0.97 * kHalo, rmax);
+    EXPECT_TRUE(r.admissible);
+    EXPECT_EQ(r.active, same ? 0 : kPasses) << (same ? "fragments" : "particles");
   }
 }
 

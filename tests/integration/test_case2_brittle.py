@@ -1,0 +1,76 @@
+"""Case study 2, brittle half (inputs/case2_brittle_hard.yaml): 8 hard ductile and 8 brittle discs
+compacted in a die, explicit throughout (the paper's Figs 5-6), over the first 0.52 s of its load
+(0.2475 mm of punch travel, density 0.90): the fracture peak and the drop after it.
+
+Requirements (issue 6): the punch force has a local maximum followed by a drop of at least 30%,
+fragments exist after the drop, and the energy balance holds on the way. Where the peak falls is
+printed for the record (the paper: 0.147 mm), not asserted: nothing is tuned to it. The re-rise
+after the trough is not asserted: over the whole run to density 0.92 (374 s) the force comes back
+from 497 to 699 N/mm, 27.5% of the peak above the trough, short of the 30% that
+python/force_curve.py calls a re-rise (docs/fracture.md).
+
+The brittle strength is 200 MPa, not Table 1's 0.2 MPa (the scene's default): at 0.2 MPa the
+particles soften but do not come apart (critical opening 2 G_f / f_t = 0.02 mm), the curve has no
+fracture peak, and its drop is the damping-carried force of softened particles (docs/fracture.md,
+strength study). The scene's own mesh (P2, h_surface R/5) is the coarse level of
+bench/fracture.py; on h_surface R/4 no particle broke before density 0.91.
+
+The curve is read as in the strength study (python/force_curve.py): means over windows of 0.004 mm
+of punch travel (about 430 explicit steps), which average the ringing of the mass-scaled assembly
+and still resolve the drop (it takes 0.016 mm).
+"""
+import sys
+
+import numpy as np
+import pytest
+
+import compax_run
+
+sys.path.insert(0, str(compax_run.SOURCE_DIR / "python"))
+import force_curve  # noqa: E402
+
+SCENE = compax_run.scene("case2_brittle_hard.yaml")
+OPTIONS = ["-mat_brittle_tensile_strength", "200", "-load_t_end", "0.52", "-output_fields_every", "100000"]
+WINDOW = 0.004  # mm of punch travel
+N_BRITTLE = 8
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("case2_brittle")
+    compax_run.run(SCENE, out, *OPTIONS)
+    h = compax_run.history(out)
+    u = -np.asarray(h["punch_uy"])
+    centres, means = force_curve.window_means(u, -np.asarray(h["punch_fy"]), WINDOW)
+    return h, compax_run.summary(out), u, force_curve.first_peak(centres, means, drop=0.3)
+
+
+def test_energy_balance_holds(run):
+    """The run completes its 0.52 s with energy_error at most 0.05 at every row: half the energy
+    guard's tolerance, the level at which the guard arms (measured: 1.8%, at t = 0.093 s while the
+    packing rearranges, and below 0.5% from the fracture on)."""
+    h, s, _, _ = run
+    assert s["status"] == "completed", s["stop_reason"]
+    assert h["time"][-1] == pytest.approx(0.52)
+    print(f"max energy_error {max(h['energy_error']):.4f}")
+    assert max(h["energy_error"]) <= 0.05
+
+
+def test_force_drops_by_30_percent_after_a_peak(run):
+    """A window mean followed by one at most 70% of it before the force comes back above it."""
+    _, _, _, peak = run
+    assert peak is not None, "no local maximum followed by a 30% drop"
+    print(f"peak {peak['peak_force']:.0f} N/mm at {peak['peak_travel']:.4f} mm (paper 0.147), "
+          f"trough {peak['trough_force']:.0f} at {peak['trough_travel']:.4f} mm ({peak['drop']:.0%} drop)")
+    assert peak["drop"] >= 0.3
+
+
+def test_fragments_exist_after_the_drop(run):
+    """At the trough the brittle particles are in more pieces than there are brittle particles, and
+    at least one of them is broken."""
+    h, _, u, peak = run
+    assert peak is not None
+    i = int(np.searchsorted(u, peak["trough_travel"]))
+    print(f"at the trough: {h['n_fragments'][i]:.0f} pieces, {h['n_broken_particles'][i]:.0f} broken")
+    assert h["n_fragments"][i] > N_BRITTLE
+    assert h["n_broken_particles"][i] >= 1
