@@ -33,8 +33,10 @@ def machine():
     return f"{cpu}, {os.cpu_count()} cores"
 
 
-def measure(scene, options=(), outdir=None):
-    """Run one case; returns dict(wall, cpu, max_rss_mb, summary, history, outdir)."""
+def measure(scene, options=(), outdir=None, allow_failure=False):
+    """Run one case; returns dict(wall, cpu, max_rss_mb, summary, history, outdir, error). A run that
+    fails raises, unless allow_failure: then its summary and history (written up to the failure)
+    are returned with its one-line diagnosis in `error`."""
     outdir = pathlib.Path(outdir or tempfile.mkdtemp(prefix="compax-bench-"))
     cmd = [str(EXE), "-options_file_yaml", str(ROOT / "inputs" / scene), "-output_dir", str(outdir)]
     cmd += [str(o) for o in options]
@@ -44,8 +46,10 @@ def measure(scene, options=(), outdir=None):
     _, status, usage = os.wait4(proc.pid, 0)
     wall = time.perf_counter() - t0
     err = proc.stderr.read()
-    if os.waitstatus_to_exitcode(status) != 0:
+    failed = os.waitstatus_to_exitcode(status) != 0
+    if failed and not (allow_failure and (outdir / "summary.json").is_file()):
         raise RuntimeError(f"{' '.join(cmd)} failed:\n{err}")
+    error = next((l for l in err.splitlines() if l.startswith("compax: error:")), "failed") if failed else ""
     with open(outdir / "summary.json") as f:
         summary = json.load(f)
     with open(outdir / "history.csv") as f:
@@ -53,7 +57,7 @@ def measure(scene, options=(), outdir=None):
     # Every column is numeric except `stage` (implicit/explicit), kept as text.
     history = {k: [r[k] if k == "stage" else float(r[k]) for r in rows] for k in rows[0]}
     return {"wall": wall, "cpu": usage.ru_utime + usage.ru_stime, "max_rss_mb": usage.ru_maxrss / 1024.0,
-            "summary": summary, "history": history, "outdir": outdir}
+            "summary": summary, "history": history, "outdir": outdir, "error": error}
 
 
 def write_study(name, title, rows, columns, notes):

@@ -32,13 +32,15 @@ def main():
     rows = []
     for name, scene, levels in CASES:
         for level, hs, hi, extra in levels:
-            m = benchlib.measure(scene, ["-mesh_h_surface", hs, "-mesh_h_interior", hi] + extra)
+            m = benchlib.measure(scene, ["-mesh_h_surface", hs, "-mesh_h_interior", hi] + extra,
+                                 allow_failure=name == "case2")
             s, h = m["summary"], m["history"]
             explicit = s["explicit_time"]
             row = {"scene": name, "level": level, "h_surface": hs, "dofs": s["dofs"], "steps": s["steps"],
                    "explicit_steps": s["explicit_steps"], "wall": m["wall"], "explicit": explicit,
                    "implicit": s["wall_time"] - explicit, "fragments": s.get("n_fragments", 0),
-                   "energy": max(h["energy_error"][len(h["energy_error"]) // 2:]), "status": s["status"]}
+                   "energy": max(h["energy_error"][len(h["energy_error"]) // 2:]),
+                   "status": s["status"] if not m["error"] else m["error"].replace("compax: error: ", "")}
             if name == "brazilian":
                 row["error"] = max(h["bottom_fy"]) / P_REF - 1
             else:
@@ -67,7 +69,7 @@ layer at t = 0.01 mm (-contact_halo 0.5); with the scene's relative halo it woul
 and the platen travel would end before the peak. Case 2 (`inputs/case2_brittle_hard.yaml` at
 f_t = 200 MPa, explicit throughout, target density 0.92): error is its largest energy_error; the
 peak is read from window means over 0.004 mm of punch travel (python/force_curve.py)."""
-    benchlib.write_study("fracture", "Brittle particles (issue 6): Brazilian disc and impact", rows, cols, notes)
+    benchlib.write_study("fracture", "Brittle particles (issue 6): Brazilian disc, impact and case 2", rows, cols, notes)
 
 
 if __name__ == "__main__":

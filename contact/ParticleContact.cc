@@ -327,13 +327,20 @@ int ParticleContact<dim>::findMaster(int f, const double *xq, double nsx, double
     // stays. Between particles the halo itself is the threshold, so that a ductile scene's
     // contacts are never ignored before their barrier.
     const double entry = fragments ? kFragmentEntry * set_.halo : set_.halo;
-    // Between fragments a contact deeper than the entry depth also needs the point to have been
-    // in contact with the same body at the committed state. A point just outside a fragment's
+    // Between fragments a new contact (the point was not in contact with this body at the
+    // committed state) must start within the first tenth of the halo: an explicit step moves a
+    // point by far less, so a deeper one did not arrive through the halo, and it would start with
+    // the halo's potential at that depth, energy from nothing. A point just outside a fragment's
     // corner, in front of one face (its nearest master, not in contact) and below the plane of the
     // next, became a contact 0.97 halos deep on the next face as soon as the first stopped facing
     // it: measured on case 2 at f_t = 200 MPa, the kinetic energy jumped from 0.2 to 131 N mm/mm
-    // within 100 explicit steps (the energy guard's stop at t = 0.55).
-    if (fragments && p.gap <= -entry && gi >= 0 && bodyOld_[(size_t)gi] != bg) {
+    // within 100 explicit steps (the energy guard's stop at t = 0.55). With the bound at half a
+    // halo, new contacts at 0.14, 0.27 and 0.44 halos put 0.2, 0.8 and 3.8 N mm/mm of contact
+    // energy into single steps between t = 0.534 and 0.556 s, and energy_error reached 9.9%.
+    // Self-contact of one body (a slot closing) is left out: its faces close in steps of any
+    // size, also implicit ones (unit.solver_particle_contact, SelfContact).
+    if (fragments && surf_->body(f) != bg && gi >= 0 && bodyOld_[(size_t)gi] != bg &&
+        p.gap <= -kNewContactDepth * set_.halo) {
       ignore(bg);
       continue;
     }

@@ -5,8 +5,8 @@ compacted in a die, explicit throughout (the paper's Figs 5-6), over the first 0
 Requirements (issue 6): the punch force has a local maximum followed by a drop of at least 30%,
 fragments exist after the drop, and the energy balance holds on the way. Where the peak falls is
 printed for the record (the paper: 0.147 mm), not asserted: nothing is tuned to it. The re-rise
-after the trough is not asserted: over the whole run to density 0.92 (374 s) the force comes back
-from 497 to 699 N/mm, 27.5% of the peak above the trough, short of the 30% that
+after the trough is not asserted: over the whole run to density 0.92 (551 s) the force comes back
+from 497 to 713 N/mm, 29.4% of the peak above the trough, short of the 30% that
 python/force_curve.py calls a re-rise (docs/fracture.md).
 
 The brittle strength is 200 MPa, not Table 1's 0.2 MPa (the scene's default): at 0.2 MPa the

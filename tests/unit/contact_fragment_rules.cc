@@ -12,8 +12,8 @@
 // (d) release: a point already more than half a halo deep behind a face released since the
 //     committed state (a crack face whose link just failed) is ignored, for any pair, and the
 //     memory (a) keeps it ignored while inside;
-// (e) committed contact: between fragments, a contact deeper than half a halo needs the point to
-//     have been in contact with the same body at the committed state.
+// (e) new contacts: between fragments, a contact deeper than a tenth of the halo needs the point
+//     to have been in contact with the same body at the committed state.
 //
 // The geometry is exact, so the checks are exact: which points are active, and whether any force
 // is applied.
@@ -101,7 +101,10 @@ TEST(FragmentContact, IgnoredPointStaysIgnoredWhileInside)
   r = t.Evaluate(0.5 * kHalo, -0.5 * kHalo, rmax);
   EXPECT_EQ(r.active, 0);
   t.contact.commit();
-  r = t.Evaluate(-0.3 * kHalo, 0.5 * kHalo, rmax);
+  r = t.Evaluate(-0.05 * kHalo, 0.5 * kHalo, rmax);
+  EXPECT_EQ(r.active, kPasses);
+  t.contact.commit();
+  r = t.Evaluate(-0.3 * kHalo, -0.05 * kHalo, rmax);
   EXPECT_EQ(r.active, kPasses);
   EXPECT_NEAR(r.maxPenetrationRatio, 0.3, 1e-12);
   EXPECT_GT(rmax, 0.0);
@@ -123,13 +126,17 @@ TEST(FragmentContact, DeepArrivalIgnoredBetweenFragmentsOnly)
   }
 }
 
-// Requirement (c): a point that approached through the halo is a contact up to the barrier.
+// Requirement (c): a point that approached through the halo (a contact from its first tenth on) is a
+// contact up to the barrier.
 TEST(FragmentContact, ApproachThroughTheHaloIsAContact)
 {
   for (bool same : {true, false}) {
     TwoFaces t(same);
     double rmax;
-    ParticleContact<2>::Result r = t.Evaluate(-0.4 * kHalo, -0.4 * kHalo, rmax);
+    ParticleContact<2>::Result r = t.Evaluate(-0.05 * kHalo, 0.1 * kHalo, rmax);
+    EXPECT_EQ(r.active, kPasses);
+    t.contact.commit();
+    r = t.Evaluate(-0.4 * kHalo, -0.05 * kHalo, rmax);
     EXPECT_EQ(r.active, kPasses);
     t.contact.commit();
     r = t.Evaluate(-0.9 * kHalo, -0.4 * kHalo, rmax);
@@ -163,12 +170,16 @@ TEST(FragmentContact, PointBehindAReleasedFaceIsIgnored)
     // Out, and back through the halo: a contact.
     r = t.Evaluate(0.2 * kHalo, -0.6 * kHalo, rmax);
     t.contact.commit();
-    r = t.Evaluate(-0.3 * kHalo, 0.2 * kHalo, rmax);
+    r = t.Evaluate(-0.05 * kHalo, 0.2 * kHalo, rmax);
+    t.contact.commit();
+    r = t.Evaluate(-0.3 * kHalo, -0.05 * kHalo, rmax);
     EXPECT_EQ(r.active, kPasses) << (same ? "fragments" : "particles");
-    // Control: the same depth behind a face active all along, reached from a contact at 0.4 halos,
-    // is a contact.
+    // Control: the same depth behind a face active all along, reached through the halo, is a
+    // contact.
     TwoFaces c(same);
-    c.Evaluate(-0.4 * kHalo, -0.4 * kHalo, rmax);
+    c.Evaluate(-0.05 * kHalo, -0.05 * kHalo, rmax);
+    c.contact.commit();
+    c.Evaluate(-0.4 * kHalo, -0.05 * kHalo, rmax);
     c.contact.commit();
     r = c.Evaluate(-0.7 * kHalo, -0.4 * kHalo, rmax);
     EXPECT_EQ(r.active, kPasses) << (same ? "fragments" : "particles");
@@ -176,19 +187,21 @@ TEST(FragmentContact, PointBehindAReleasedFaceIsIgnored)
   }
 }
 
-// Requirement (e): between fragments, a point 0.97 halos deep on a face whose projection was
-// valid and within the halo at the committed state, but that was not in contact with that body
-// then (its nearest master was another face, in front of it), is ignored; between particles it is
-// a contact.
-TEST(FragmentContact, DeepContactNeedsACommittedContactWithTheBody)
+// Requirement (e): between fragments, a point deeper than a tenth of the halo on a face whose
+// projection was valid and within the halo at the committed state, but that was not in contact
+// with that body then (its nearest master was another face, in front of it), is ignored (0.97 and
+// 0.15 halos); a new contact within the first tenth (0.05 halos) is a contact. Between particles
+// all three are contacts.
+TEST(FragmentContact, NewContactBetweenFragmentsStartsAtTheHaloEdge)
 {
-  for (bool same : {true, false}) {
-    TwoFaces t(same);
-    double rmax;
-    const ParticleContact<2>::Result r = t.Evaluate(-0.97 * kHalo, -0.97 * kHalo, rmax);
-    EXPECT_TRUE(r.admissible);
-    EXPECT_EQ(r.active, same ? 0 : kPasses) << (same ? "fragments" : "particles");
-  }
+  for (bool same : {true, false})
+    for (double depth : {0.97, 0.15, 0.05}) {
+      TwoFaces t(same);
+      double rmax;
+      const ParticleContact<2>::Result r = t.Evaluate(-depth * kHalo, -depth * kHalo, rmax);
+      EXPECT_TRUE(r.admissible);
+      EXPECT_EQ(r.active, same && depth > 0.1 ? 0 : kPasses) << (same ? "fragments" : "particles") << " at " << depth;
+    }
 }
 
 }  // namespace
