@@ -34,8 +34,10 @@ def main():
         out = outcome.replace("|", "\\|")
         lines.append(f"| {name} | {what} | `{scene}` | {expected} | {out} | {wall:.1f} | "
                      f"{'yes' if ok else 'NO: ' + '; '.join(problems)} |")
-    lines += ["", "Not covered yet: the brittle/ductile stiffness contrast (no brittle particles before the "
-              "fracture issue).", ""]
+    lines += ["", "The brittle/ductile contrast at Table 1's tensile strength (contrast_0.2) is a known gap: the "
+              "brittle links soften from the first contact, the static path is lost and the hybrid's explicit "
+              "stage advances at increments of about 4e-7 s, hours for the scene's load. The wall-time limit "
+              "ends it cleanly; docs/fracture.md gives the strength studies' reasons for 200 MPa.", ""]
     (ROOT / "docs" / "stability.md").write_text("\n".join(lines))
     return 1 if bad else 0
 

@@ -9,6 +9,21 @@ particles_ny: 2
 particles_radius: 0.25
 particles_material: iron_powder,brittle,brittle,iron_powder
 
+# Brittle strength 200 MPa, not Table 1's 0.2 MPa (as case 2's and case 3's strength studies;
+# docs/fracture.md). At 0.2 MPa the links soften from the first contacts on (density 0.7855), the
+# closed-die path is lost at t = 0.0013 (density 0.786), Newton fails with the dashpots on as well,
+# and the explicit stage needs increments of 7e-8 s: t = 0.016 of 1 after 690 s (measured). A yield
+# point is a balanced state of the powder, and softened particles that cannot come apart give none.
+mat_brittle_tensile_strength: 200
+# The stabilised stages (as case5_triaxial.yaml has by default): the frictionless square packing
+# rearranges as soon as its stiff brittle and plastic iron discs deform differently (the
+# closed-die path loses its static path at density 0.7925, with the brittle discs elastic as well),
+# and the dashpots carry the rearrangement in Newton steps. A scene with brittle particles gets them
+# only when asked (-hybrid_stabilization): without them that path went explicit at 1.9e-7 s per
+# step and had reached t = 0.025 of 1 after 21000 steps; with them it reaches density 0.85 in 60 s.
+# A failed link still requests an explicit stage.
+hybrid_stabilization: 1e-6
+
 # Fine surface, coarse interior (the paper: "a large number of finite elements, particularly at the
 # surface").
 mesh_h_surface: 0.025

@@ -58,8 +58,9 @@ PetscErrorCode StageController<dim>::setFromOptions(MPI_Comm comm)
                              nullptr, hy_.spanGrowth, &hy_.spanGrowth, nullptr));
   PetscCall(PetscOptionsReal("-hybrid_stabilization",
                              "Dashpot coefficient eta of the stabilized stages that a lost path tries "
-                             "before an explicit stage (as -solver_stabilization; 0: straight to explicit)",
-                             nullptr, hy_.stabilization, &hy_.stabilization, nullptr));
+                             "before an explicit stage (as -solver_stabilization; 0: straight to explicit; "
+                             "in scenes with brittle particles only when given)",
+                             nullptr, hy_.stabilization, &hy_.stabilization, &hy_.stabilizationGiven));
   PetscOptionsEnd();
   mode_ = (SolverMode)mode;
   PetscCheck(hy_.stabilization >= 0.0 && std::isfinite(hy_.stabilization), comm, PETSC_ERR_USER_INPUT,
@@ -92,11 +93,14 @@ PetscErrorCode StageController<dim>::setup(Model<dim> *model, const LoadSettings
   model_ = model;
   load_ = load;
   PetscCall(qs_.setup(model, load, forceScale));
-  // Stabilised stages, unless -solver_stabilization already keeps the dashpots on throughout, or
-  // the scene has brittle particles: the energy a crack releases belongs to the explicit stage (its
-  // fragments fly and hit), which the dashpots would absorb instead.
+  // Stabilised stages, unless -solver_stabilization already keeps the dashpots on throughout. In a
+  // scene with brittle particles only when -hybrid_stabilization is given: by default the energy a
+  // crack releases belongs to the explicit stage (its fragments fly and hit), which the dashpots
+  // would absorb instead. A scene whose lost paths are mechanisms rather than cracks (a triaxial
+  // cell whose frictionless packing rearranges; its brittle particles' failed links still request
+  // explicit stages) asks for them.
   if (mode_ == SolverMode::Hybrid && hy_.stabilization > 0.0 && !model->stabilized() &&
-      !model->fracture().active()) {
+      (!model->fracture().active() || hy_.stabilizationGiven)) {
     model->setStabilization(hy_.stabilization);
     model->setStabilized(false);
     qs_.enableStabilizedStages(hy_.residualTol);

@@ -22,8 +22,9 @@
 // instabilities that only need the motion of a mechanism to be damped (a buckling column, a
 // particle sliding into a void) at the cost of Newton steps instead of thousands of explicit ones;
 // the stage ends at the first accepted step whose dashpot forces are below -hybrid_residual_tol
-// of the rigid-body forces. Only a path lost with the dashpots on goes to the explicit stage. Not
-// in scenes with brittle particles: a crack's released energy belongs to the explicit stage.
+// of the rigid-body forces. Only a path lost with the dashpots on goes to the explicit stage. In
+// scenes with brittle particles only when -hybrid_stabilization is given: by default a crack's
+// released energy belongs to the explicit stage.
 #pragma once
 
 #include <petscvec.h>
@@ -47,6 +48,7 @@ struct HybridSettings {
   int recurrenceSteps = 5;    // implicit steps after a hand-back within which a lost path recurs
   double spanGrowth = 4.0;    // span of a recurring stage over the previous stage's
   double stabilization = 1e-6; // η of the stabilised stages (0: none, a lost path goes explicit)
+  PetscBool stabilizationGiven = PETSC_FALSE; // -hybrid_stabilization set (brittle scenes need it)
 };
 
 template <int dim>

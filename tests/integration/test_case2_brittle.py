@@ -1,13 +1,14 @@
 """Case study 2, brittle half (inputs/case2_brittle_hard.yaml): 8 hard ductile and 8 brittle discs
-compacted in a die, explicit throughout (the paper's Figs 5-6), over the first 0.52 s of its load
-(0.2475 mm of punch travel, density 0.90): the fracture peak and the drop after it.
+compacted in a die, explicit throughout (the paper's Figs 5-6), over the first 0.66 s of its load
+(0.318 mm of punch travel, density 0.93): the fracture peak, the drop after it and the re-rise.
 
-Requirements (issue 6): the punch force has a local maximum followed by a drop of at least 30%,
-fragments exist after the drop, and the energy balance holds on the way. Where the peak falls is
-printed for the record (the paper: 0.147 mm), not asserted: nothing is tuned to it. The re-rise
-after the trough is not asserted: over the whole run to density 0.92 (551 s) the force comes back
-from 497 to 713 N/mm, 29.4% of the peak above the trough, short of the 30% that
-python/force_curve.py calls a re-rise (docs/fracture.md).
+Requirements (issue 6): the punch force has a local maximum followed by a drop of at least 30%
+before rising again, fragments exist after the drop, and the energy balance holds on the way. Where
+the peak and the re-rise fall is printed for the record (the paper: 0.147 and about 0.17 mm), not
+asserted: nothing is tuned to it. Measured on this test's windows (run to 0.66 s): trough 492 N/mm,
+so the re-rise needs 711; the window at 0.2865 mm just reaches it (712), and those from 0.3025 mm on
+are clearly above (741-769). Run on to density 0.95, the force reaches 945 N/mm at 0.342 mm. The
+scene stops at density 0.92 (0.295 mm), before the clear windows: the test lets it go on to 0.95.
 
 The brittle strength is 200 MPa, not Table 1's 0.2 MPa (the scene's default): at 0.2 MPa the
 particles soften but do not come apart (critical opening 2 G_f / f_t = 0.02 mm), the curve has no
@@ -30,7 +31,9 @@ sys.path.insert(0, str(compax_run.SOURCE_DIR / "python"))
 import force_curve  # noqa: E402
 
 SCENE = compax_run.scene("case2_brittle_hard.yaml")
-OPTIONS = ["-mat_brittle_tensile_strength", "200", "-load_t_end", "0.52", "-output_fields_every", "100000"]
+T_END = "0.66"  # s of load: punch travel 0.318 mm
+OPTIONS = ["-mat_brittle_tensile_strength", "200", "-load_t_end", T_END, "-stop_relative_density", "0.95",
+           "-output_fields_every", "100000"]
 WINDOW = 0.004  # mm of punch travel
 N_BRITTLE = 8
 
@@ -46,23 +49,27 @@ def run(tmp_path_factory):
 
 
 def test_energy_balance_holds(run):
-    """The run completes its 0.52 s with energy_error at most 0.05 at every row: half the energy
+    """The run completes its 0.66 s with energy_error at most 0.05 at every row: half the energy
     guard's tolerance, the level at which the guard arms (measured: 1.8%, at t = 0.093 s while the
     packing rearranges, and below 0.5% from the fracture on)."""
     h, s, _, _ = run
     assert s["status"] == "completed", s["stop_reason"]
-    assert h["time"][-1] == pytest.approx(0.52)
+    assert h["time"][-1] == pytest.approx(float(T_END))
     print(f"max energy_error {max(h['energy_error']):.4f}")
     assert max(h["energy_error"]) <= 0.05
 
 
-def test_force_drops_by_30_percent_after_a_peak(run):
-    """A window mean followed by one at most 70% of it before the force comes back above it."""
+def test_force_drops_by_30_percent_after_a_peak_and_rises_again(run):
+    """A window mean followed by one at most 70% of it before the force comes back above it, and
+    after that trough a mean back above trough + 30% of the peak (python/force_curve.py's re-rise:
+    a rise as large as the drop the peak had to make)."""
     _, _, _, peak = run
     assert peak is not None, "no local maximum followed by a 30% drop"
     print(f"peak {peak['peak_force']:.0f} N/mm at {peak['peak_travel']:.4f} mm (paper 0.147), "
-          f"trough {peak['trough_force']:.0f} at {peak['trough_travel']:.4f} mm ({peak['drop']:.0%} drop)")
+          f"trough {peak['trough_force']:.0f} at {peak['trough_travel']:.4f} mm ({peak['drop']:.0%} drop), "
+          f"re-rise at {peak['rerise_travel']} mm (paper about 0.17)")
     assert peak["drop"] >= 0.3
+    assert peak["rerise_travel"] is not None, "the force does not rise again after the trough"
 
 
 def test_fragments_exist_after_the_drop(run):

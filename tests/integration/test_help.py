@@ -87,7 +87,8 @@ OPTIONS = [
      "the previous explicit stage's instability", "5"),
     ("hybrid_span_growth", "Load span of a recurring explicit stage relative to the previous stage's", "4."),
     ("hybrid_stabilization", "Dashpot coefficient eta of the stabilized stages that a lost path tries before "
-     "an explicit stage (as -solver_stabilization; 0: straight to explicit)", "1e-06"),
+     "an explicit stage (as -solver_stabilization; 0: straight to explicit; in scenes with brittle particles "
+     "only when given)", "1e-06"),
     ("explicit_dt_safety", "Time step as a fraction of the stable 2/omega_max", "0.8"),
     ("explicit_dt", "Fixed explicit time increment (s; 0: the stable estimate)", "0"),
     ("explicit_mass_scaling_dt", "Scale all masses so the stable increment is at least this (s; 0: off)",

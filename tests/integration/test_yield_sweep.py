@@ -78,33 +78,45 @@ def test_hardening_order(small_sweep):
 @pytest.fixture(scope="module")
 def mixture_sweep(tmp_path_factory):
     """The same workflow on the mixture cell (two iron-powder and two brittle discs on the
-    diagonals): the isostatic path, H = 500, density 0.85 (about 60 s). Only this path: closed die
-    and x only lose the static path on the mixture near density 0.80 (the brittle links soften),
-    and the hybrid's explicit stage then takes hours (measured: t = 0.049 of 1 after 20 min;
-    docs/yield_surface.md, "Mixtures")."""
+    diagonals, f_t = 200 MPa): the closed-die and isostatic paths, H = 500, density 0.85 (about
+    60 s each)."""
     out = tmp_path_factory.mktemp("mixture")
-    sweep(out, "--scene", str(ROOT / "inputs" / "case5_triaxial_mixture.yaml"), "--paths", "45",
+    sweep(out, "--scene", str(ROOT / "inputs" / "case5_triaxial_mixture.yaml"), "--paths", "0,45",
           "--hardening", "500", "--densities", "0.85", "--jobs", "1")
     return out
 
 
 def test_mixture_workflow(mixture_sweep):
-    """Issue item "Mixtures" (in part): the sweep runs on a ductile + brittle cell and ends in a
-    yield point. The isostatic path converges to the target density and keeps sigma_x = sigma_y
-    within 1e-6 relative (the arrangement is symmetric about x = y); the brittle discs' links work
-    (D_fracture > 0: with Table 1's strength they soften under contact) and the run counts the
-    pieces of both brittle discs."""
-    r = rows(mixture_sweep)
-    assert len(r) == 1
-    x = r[0]
-    assert x["converged"] == "1", x["message"]
-    assert float(x["density_reached"]) >= 0.85
-    sx, sy = float(x["sigma_x"]), float(x["sigma_y"])
+    """Issue item "Mixtures": the sweep runs on a ductile + brittle cell and ends in yield points.
+    Both paths converge to the target density. The isostatic one keeps sigma_x = sigma_y within
+    1e-6 relative (the arrangement is symmetric about x = y). The brittle discs' links work
+    (D_fracture > 0: they soften under the contact stresses) and the run counts the pieces of both
+    brittle discs."""
+    r = {float(x["theta_deg"]): x for x in rows(mixture_sweep)}
+    assert sorted(r) == [0.0, 45.0]
+    for x in r.values():
+        assert x["converged"] == "1", x["message"]
+        assert float(x["density_reached"]) >= 0.85
+    sx, sy = float(r[45.0]["sigma_x"]), float(r[45.0]["sigma_y"])
     assert abs(sx - sy) <= 1e-6 * abs(sy)
-    (run,) = list((mixture_sweep / "runs").iterdir())
+    for run in (mixture_sweep / "runs").iterdir():
+        h = compax_run.history(run)
+        assert h["D_fracture"][-1] > 0, run.name
+        assert h["n_fragments"][-1] >= 2
+
+
+def test_mixture_rearrangement_is_carried_by_the_stabilized_stages(mixture_sweep):
+    """The closed-die path of the mixture loses its static path (the frictionless packing of stiff
+    brittle and plastic iron discs rearranges, at density 0.7925) and the scene's
+    -hybrid_stabilization carries it in Newton steps with the dashpots on, with no explicit step:
+    a scene with brittle particles gets the stabilised stages when it asks for them. (Without them
+    the explicit stage took 1.9e-7 s per step: t = 0.025 of 1 after 21000 steps.)"""
+    (run,) = [d for d in (mixture_sweep / "runs").iterdir() if d.name.startswith("theta0_")]
+    s = compax_run.summary(run)
     h = compax_run.history(run)
-    assert h["D_fracture"][-1] > 0
-    assert h["n_fragments"][-1] >= 2
+    assert s["stage_switches"] >= 1
+    assert "stabilized" in h["stage"]
+    assert s["explicit_steps"] == 0
 
 
 def test_isostatic_path_on_the_symmetric_cell(tmp_path):

@@ -1,8 +1,9 @@
 """Numerical-stability stress cases (issue "Run time against error", item 3): each is a compax run
 that must either complete or stop with a one-line diagnosis, never NaN, never hang, never crash.
 
-A case is (name, what it stresses, scene, options, expected) with expected either "completed" or
-the start of the diagnosis ("compax: error: ..."). The runner returns the outcome, the wall time
+A case is (name, what it stresses, scene, options, expected) with expected either "completed", the
+start of the diagnosis ("compax: error: ...") or of the stop reason of a run a limit ended
+("stopped: ...", exit status 0). The runner returns the outcome, the wall time
 and the checks that failed; tests/stress/test_stability.py asserts them, bench/stability.py writes
 the table of docs/stability.md. `QUICK` lists the cases of the default test suite.
 """
@@ -26,6 +27,7 @@ BOUNCE = "verification/bouncing_disc.yaml"     # explicit, elastic disc at 5 m/s
 TWO = "verification/hertz_two_discs.yaml"      # two elastic discs stacked between platens
 COARSE = ["-mesh_h_surface", "0.05", "-mesh_h_interior", "0.1"]
 NOFIELDS = ["-output_fields_every", "100000"]
+CONTRAST = ["-particles_material", "brittle,soft_ductile,soft_ductile,brittle"]
 TIMEOUT = 900  # s: a run longer than this counts as a hang
 
 
@@ -77,13 +79,23 @@ CASES = [
     ("mesh_very_coarse", "disc with h_surface = R/2", HERTZ, ["-mesh_h_surface", "0.125", "-mesh_h_interior", "0.125"],
      "completed"),
     ("mesh_very_fine", "disc with h_surface = R/100", HERTZ, ["-mesh_h_surface", "0.0025"], "completed"),
+    # Brittle/ductile stiffness contrast: brittle discs (E 5e5, cohesive links 10 E/h) against
+    # soft ductile ones (E 1.96e5, yield 50) on the diagonals, hybrid. At f_t = 200 MPa the links
+    # fail and the hybrid hands over to explicit stages and back.
+    ("contrast_200", "brittle (f_t 200 MPa) and soft ductile discs", DIE, COARSE + CONTRAST
+     + ["-mat_brittle_tensile_strength", "200"], "completed"),
+    # At Table 1's f_t = 0.2 MPa the links soften from the first contact, the static path is lost
+    # and the explicit stage advances at increments of about 4e-7 s: hours for the 1 s of load
+    # (docs/stability.md). The wall-time limit must end it cleanly, everything written.
+    ("contrast_0.2", "brittle (f_t 0.2 MPa, Table 1) and soft ductile discs, 120 s limit", DIE,
+     COARSE + CONTRAST + ["-load_max_wall_time", "120"], "stopped: wall time"),
 ]
 QUICK = ["penalty_100", "halo_0.01", "dt_1.1", "touching", "mesh_very_coarse"]
 
 
 def run_case(case, outdir):
-    """(outcome, wall seconds, [failed checks]) of one case. outcome: "completed", the first
-    "compax: error:" line, or "hang"/"crash (status N)"."""
+    """(outcome, wall seconds, [failed checks]) of one case. outcome: "completed", the stop reason
+    of a run a limit ended, the first "compax: error:" line, or "hang"/"crash (status N)"."""
     name, _, scene, opts, _ = case
     outdir = pathlib.Path(outdir)
     cmd = [str(compax_run.EXE), "-options_file_yaml", compax_run.scene(scene), "-output_dir", str(outdir)]
@@ -99,6 +111,9 @@ def run_case(case, outdir):
         return f"crash (status {proc.returncode})", wall, ["crashed: " + proc.stderr.strip()[-300:]]
     if proc.returncode == 0:
         outcome = "completed"
+        summ = outdir / "summary.json"
+        if summ.is_file() and json.loads(summ.read_text())["status"] == "stopped":
+            outcome = json.loads(summ.read_text())["stop_reason"]
     else:
         lines = [ln for ln in proc.stderr.splitlines() if ln.startswith("compax: error:")]
         outcome = lines[0] if len(lines) == 1 else "no single error line"
