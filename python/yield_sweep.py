@@ -24,7 +24,8 @@ punch moves down at cos(theta), the right punch left at sin(theta) (theta = 0: c
       target density flow again). Finished runs (runs/<name>/summary.json
 completed, same options) are not repeated, so an interrupted sweep resumes where it stopped, and a
 rerun of a finished one rewrites identical files. A failed run is a row with converged = 0 and
-its message; the command then exits with status 1 after writing everything.
+its message; the command then exits with status 1 after writing everything. A run that reaches its
+density inside an explicit stage (not a balanced state) counts as failed, with its stresses kept.
 
   /usr/bin/python3 python/yield_sweep.py --out out/yield_sweep
   /usr/bin/python3 python/yield_sweep.py --paths 0,45,90 --hardening 0,500 --densities 0.85,0.9
@@ -201,6 +202,15 @@ def collect(args, runs, failures):
                     "mapped_density": mapped_density(min(reached, dens), args.fill_2d, args.fill_3d)})
         row.update(state_at(h, dens))
         ok = s.get("status") == "completed" and reached >= dens and not row["message"]
+        # A yield point is a balanced state. A run that reaches its density inside an explicit
+        # stage (the hybrid carrying a lost path dynamically, mass-scaled) has stresses that carry
+        # inertia and damping: measured on the mixture cell's closed-die path at H = 0, q = 75 MPa
+        # against 12 on the neighbouring 15-degree path and 53 at H = 500. It is reported, not used.
+        explicit = "explicit" in h["stage"][-2:]
+        if ok and explicit:
+            row["message"] = ("the target density was reached in an explicit stage, not in a balanced "
+                              "state: no yield point")
+        ok = ok and not explicit
         row["converged"] = int(ok)
         if not ok and not row["message"]:
             row["message"] = f"stopped at relative density {reached:.6g} ({s.get('stop_reason', '')})"

@@ -201,6 +201,34 @@ def test_failed_run_is_reported(tmp_path):
     assert "theta0_H-1_D0.82 failed" in proc.stderr
 
 
+def test_point_reached_in_an_explicit_stage_is_no_yield_point(small_sweep, tmp_path):
+    """A run that reaches its target density inside an explicit stage has not balanced there: the
+    row keeps its stresses but has converged = 0 and says why, the fits leave it out, and the sweep
+    exits with status 1. (One of the small sweep's runs, with its last two history rows relabelled
+    explicit, gathered with --collect.)"""
+    import shutil
+    name = "theta0_H0_D0.85"
+    shutil.copytree(small_sweep / "runs" / name, tmp_path / "runs" / name)
+    hist = tmp_path / "runs" / name / "history.csv"
+    lines = hist.read_text().splitlines()
+    col = lines[0].split(",").index("stage")
+    for k in (-2, -1):
+        cells = lines[k].split(",")
+        assert cells[col] in ("implicit", "stabilized")
+        cells[col] = "explicit"
+        lines[k] = ",".join(cells)
+    hist.write_text("\n".join(lines) + "\n")
+    proc = sweep(tmp_path, "--paths", "0", "--hardening", "0", "--densities", "0.85", "--collect", check=False)
+    assert proc.returncode == 1
+    (x,) = rows(tmp_path)
+    assert x["converged"] == "0"
+    assert x["message"] == ("the target density was reached in an explicit stage, not in a balanced state: "
+                            "no yield point")
+    assert float(x["p"]) > 0
+    fit = json.loads((tmp_path / "fits.json").read_text())
+    assert fit["0.85"]["0"]["points"] == 0
+
+
 @pytest.fixture(scope="module")
 def reload_sweep(tmp_path_factory):
     """The second definition: closed-die preload to density 0.82 (H = 500), unloaded, reloaded

@@ -1,5 +1,5 @@
-"""Case study 3 (issue 6; the paper's Figs 9-10), a study (ctest label `study`; measured 987 s on
-two cores): requirement "with no ductile particles brittle failure occurs; at and above the
+"""Case study 3 (issue 6; the paper's Figs 9-10), a study (ctest label `study`; its six runs took
+4713 s one at a time with two or three other runs beside them, the longest 1990 s): requirement "with no ductile particles brittle failure occurs; at and above the
 suppression fraction it does not; the fraction found is reported".
 
 python/brittle_study.py case3 runs inputs/case3_mixture.yaml at -n_ductile 0, 3, 6, 9, 12 and 25
