@@ -36,8 +36,9 @@ def main():
                      f"{'yes' if ok else 'NO: ' + '; '.join(problems)} |")
     lines += ["", "The brittle/ductile contrast at Table 1's tensile strength (contrast_0.2) is a known gap: the "
               "brittle links soften from the first contact, the static path is lost and the hybrid's explicit "
-              "stage advances at increments of about 4e-7 s, hours for the scene's load. The wall-time limit "
-              "ends it cleanly; docs/fracture.md gives the strength studies' reasons for 200 MPa.", ""]
+              "stage advances at increments of about 4e-7 s (measured: t = 0.068 of the scene's 1 s after 120 s, "
+              "about 45 minutes for the whole load at that pace). The wall-time limit ends it cleanly; "
+              "docs/fracture.md gives the strength studies' reasons for 200 MPa.", ""]
     (ROOT / "docs" / "stability.md").write_text("\n".join(lines))
     return 1 if bad else 0
 

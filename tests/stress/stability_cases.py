@@ -85,7 +85,7 @@ CASES = [
     ("contrast_200", "brittle (f_t 200 MPa) and soft ductile discs", DIE, COARSE + CONTRAST
      + ["-mat_brittle_tensile_strength", "200"], "completed"),
     # At Table 1's f_t = 0.2 MPa the links soften from the first contact, the static path is lost
-    # and the explicit stage advances at increments of about 4e-7 s: hours for the 1 s of load
+    # and the explicit stage advances at increments of about 4e-7 s: t = 0.068 of 1 s after 120 s
     # (docs/stability.md). The wall-time limit must end it cleanly, everything written.
     ("contrast_0.2", "brittle (f_t 0.2 MPa, Table 1) and soft ductile discs, 120 s limit", DIE,
      COARSE + CONTRAST + ["-load_max_wall_time", "120"], "stopped: wall time"),
