@@ -22,15 +22,9 @@ quasi-static Hertz disc is no explicit problem (the stable increment of the unsc
 Writes bench/results/work_precision.{csv,md} (section of docs/benchmarks.md) and
 docs/work_precision_hertz.png (error against wall time, log-log).
 """
-import pathlib
-
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-import benchlib  # noqa: E402
-import hertz  # noqa: E402
+import benchlib
+import work_precision_lib as wpl
+import hertz  # noqa: E402  (tests/integration, put on the path by benchlib)
 
 R, E, NU = 0.25, 2.0e5, 0.3
 SCENE = "verification/hertz_disc.yaml"
@@ -72,35 +66,14 @@ def main():
                      "newton": s["newton_iterations"], "linear": s["linear_iterations"], "wall": m["wall"],
                      "cpu": m["cpu"], "rss": m["max_rss_mb"], "err_P": eP, "err_a": ea, "error": abs(eP)})
         print(rows[-1], flush=True)
-    best = {}
-    for tol in (0.01, 0.05):
-        ok = [r for r in rows if r["error"] <= tol]
-        best[tol] = min(ok, key=lambda r: r["wall"]) if ok else None
-
-    fig, ax = plt.subplots(figsize=(6.5, 4.5))
-    for fam in dict.fromkeys(r["family"] for r in rows):
-        rr = [r for r in rows if r["family"] == fam]
-        ax.loglog([r["wall"] for r in rr], [r["error"] for r in rr], "o-" if "h_surface" in fam else "s",
-                  label=fam)
-    for tol in best:
-        ax.axhline(tol, color="grey", lw=0.6, ls=":")
-    ax.set_xlabel("wall time (s)")
-    ax.set_ylabel("|force error|")
-    ax.set_title("Hertz disc: run time against error")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    tmp = PLOT.with_suffix(".tmp.png")
-    fig.savefig(tmp, dpi=120)
-    tmp.replace(PLOT)
+    best = wpl.fastest(rows)
+    wpl.plot(rows, PLOT, "Hertz disc: run time against error", "|force error|")
 
     cols = [("family", "varied", ""), ("case", "case", ""), ("dofs", "dofs", ""), ("steps", "steps", ""),
             ("newton", "Newton its", ""), ("linear", "linear its", ""), ("wall", "wall (s)", ".2f"),
             ("cpu", "CPU (s)", ".2f"), ("rss", "peak RSS (MB)", ".0f"), ("err_P", "force error", "+.2%"),
             ("err_a", "half-width error", "+.2%"), ("error", "error", ".2%")]
-    rec = []
-    for tol, r in best.items():
-        rec.append(f"- {tol:.0%} error: " + (f"`{r['case']}` ({r['wall']:.2f} s, error {r['error']:.2%})" if r
-                                              else "no setting of the sweep reaches it"))
+    rec = wpl.recommendations(best)
     notes = f"""Runs one after another, alone on the machine. Error: the force error (the force at the FE
 compression, platen travel minus both contacts' penetrations, against Johnson's F(delta)) at 1%
 compression of D. Rows other than the h_surface grids vary one setting of the scene (P2,
