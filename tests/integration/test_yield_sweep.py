@@ -7,6 +7,7 @@ import json
 import math
 import os
 import pathlib
+import shutil
 import signal
 import subprocess
 import sys
@@ -206,7 +207,6 @@ def test_point_reached_in_an_explicit_stage_is_no_yield_point(small_sweep, tmp_p
     row keeps its stresses but has converged = 0 and says why, the fits leave it out, and the sweep
     exits with status 1. (One of the small sweep's runs, with its last two history rows relabelled
     explicit, gathered with --collect.)"""
-    import shutil
     name = "theta0_H0_D0.85"
     shutil.copytree(small_sweep / "runs" / name, tmp_path / "runs" / name)
     hist = tmp_path / "runs" / name / "history.csv"

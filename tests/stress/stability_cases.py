@@ -109,11 +109,10 @@ def run_case(case, outdir):
     problems = []
     if proc.returncode < 0 or proc.returncode > 1:
         return f"crash (status {proc.returncode})", wall, ["crashed: " + proc.stderr.strip()[-300:]]
+    summ = outdir / "summary.json"
     if proc.returncode == 0:
-        outcome = "completed"
-        summ = outdir / "summary.json"
-        if summ.is_file() and json.loads(summ.read_text())["status"] == "stopped":
-            outcome = json.loads(summ.read_text())["stop_reason"]
+        summary = json.loads(summ.read_text()) if summ.is_file() else {}
+        outcome = summary["stop_reason"] if summary.get("status") == "stopped" else "completed"
     else:
         lines = [ln for ln in proc.stderr.splitlines() if ln.startswith("compax: error:")]
         outcome = lines[0] if len(lines) == 1 else "no single error line"
@@ -127,7 +126,6 @@ def run_case(case, outdir):
             if k != "stage" and not all(math.isfinite(x) for x in v):
                 problems.append(f"history column {k} is not finite")
                 break
-    summ = outdir / "summary.json"
     if summ.is_file():
         text = summ.read_text()
         if "nan" in text.lower() or "inf" in text.lower().replace("info", ""):
