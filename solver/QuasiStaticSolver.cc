@@ -225,6 +225,9 @@ PetscErrorCode QuasiStaticSolver<dim>::trySolve(double t, double dt, double dtPr
   PetscLogDouble t0, t1;
   const double eval0 = model_->assemblyTime + model_->contactTime;
   PetscCall(PetscTime(&t0));
+  // R already holds the residual of the predictor (computed above for its admissibility and the
+  // entry control): SNES starts from it instead of evaluating it a second time.
+  PetscCall(SNESSetInitialFunction(snes_, R));
   PetscCall(SNESSolve(snes_, nullptr, U_));
   PetscCall(PetscTime(&t1));
   // What SNESSolve spent outside our residual/tangent evaluations is the linear solver's.
@@ -284,6 +287,7 @@ PetscErrorCode QuasiStaticSolver<dim>::solveAtCommittedTime(int itFactor, bool &
   PetscCall(SNESGetTolerances(snes_, &atol, &rtol, &stol, &maxit, &maxf));
   if (norm <= atol) PetscFunctionReturn(0);
   PetscCall(SNESSetTolerances(snes_, atol, rtol, stol, itFactor * maxit, maxf));
+  PetscCall(SNESSetInitialFunction(snes_, R));
   PetscCall(SNESSolve(snes_, nullptr, U_));
   PetscCall(SNESSetTolerances(snes_, atol, rtol, stol, maxit, maxf));
   PetscCall(SNESGetConvergedReason(snes_, &reason));
@@ -328,6 +332,16 @@ PetscErrorCode QuasiStaticSolver<dim>::resume(bool &ok)
 }
 
 template <int dim>
+void QuasiStaticSolver<dim>::enterStabilizedStage()
+{
+  stats_.stageSwitches++;
+  stats_.stage = "stabilized";
+  model_->setStabilized(true);
+  stabMin_ = plainSince_ >= 0 && plainSince_ < kStabMinSteps ? 4 * stabMin_ : kStabMinSteps;
+  stabSteps_ = 0;
+}
+
+template <int dim>
 PetscErrorCode QuasiStaticSolver<dim>::run(const AcceptedFn &accepted)
 {
   PetscFunctionBeginUser;
@@ -359,14 +373,10 @@ PetscErrorCode QuasiStaticSolver<dim>::run(const AcceptedFn &accepted)
       if (lost_ && lostPath && stabStages_ && !model_->stabilized()) {
         // First remedy: the same step again with the dashpots on (the cheap one: a stabilised
         // step costs what a Newton step costs, an explicit stage thousands of steps).
-        stats_.stageSwitches++;
-        stats_.stage = "stabilized";
-        model_->setStabilized(true);
-        stabMin_ = plainSince_ >= 0 && plainSince_ < kStabMinSteps ? 4 * stabMin_ : kStabMinSteps;
-        stabSteps_ = 0;
         PetscCall(PetscPrintf(PetscObjectComm((PetscObject)U_),
                               "compax: t = %.6g: load step failed %d times (%s): the static path is lost, "
                               "switching to the stabilized stage\n", t, fails, why.c_str()));
+        enterStabilizedStage();
         dt = dtGood;
         fails = 0;
         continue;

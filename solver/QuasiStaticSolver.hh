@@ -79,6 +79,10 @@ class QuasiStaticSolver {
   // Newton at the committed time from the committed state (a hand-back from an explicit stage):
   // commits the balanced state when it converges.
   PetscErrorCode resume(bool &ok);
+  bool stabilizedStagesEnabled() const { return stabStages_; }
+  // Starts a stabilised stage: the next load steps are taken with the dashpots on (a lost path, or
+  // an explicit stage handing back a state Newton cannot balance without them).
+  void enterStabilizedStage();
   const SolverStats &stats() const { return stats_; }
   SolverStats &stats() { return stats_; }
   SNES snes() const { return snes_; }

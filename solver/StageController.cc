@@ -61,6 +61,10 @@ PetscErrorCode StageController<dim>::setFromOptions(MPI_Comm comm)
                              "before an explicit stage (as -solver_stabilization; 0: straight to explicit; "
                              "in scenes with brittle particles only when given)",
                              nullptr, hy_.stabilization, &hy_.stabilization, &hy_.stabilizationGiven));
+  PetscCall(PetscOptionsBool("-hybrid_stabilized_handback",
+                              "An explicit stage whose settled state plain Newton cannot balance hands it to a "
+                              "stabilized stage (with stabilized stages; false: it goes on explicitly)",
+                              nullptr, hy_.stabilizedHandback, &hy_.stabilizedHandback, nullptr));
   PetscOptionsEnd();
   mode_ = (SolverMode)mode;
   PetscCheck(hy_.stabilization >= 0.0 && std::isfinite(hy_.stabilization), comm, PETSC_ERR_USER_INPUT,
@@ -195,7 +199,20 @@ PetscErrorCode StageController<dim>::explicitStage(const std::string &why, doubl
                             model_->committedTime(), total));
       break;
     }
-    // Newton cannot balance the settled state either: go further explicitly.
+    // Newton cannot balance the settled state. With stabilised stages, hand it to one: the next
+    // load steps take the dashpots' support, which a packing that is still rearranging needs (its
+    // soft mode leaves plain Newton nothing to converge to), at a Newton step's cost. Going on
+    // explicitly at the failed step's increment instead crawled: on case1_mesh_fine, 33000 steps
+    // (415 s) carried the load 0.011 of its span past t = 0.154 without a hand-back. The load has
+    // advanced by at least one span, so a stabilised step that fails again comes back here later.
+    if (hy_.stabilizedHandback && qs_.stabilizedStagesEnabled()) {
+      handbackAt_ = implicitSteps_;
+      qs_.enterStabilizedStage();
+      PetscCall(PetscPrintf(comm, "compax: t = %.6g: after %d explicit steps, back to the stabilized stage\n",
+                            model_->committedTime(), total));
+      PetscFunctionReturn(0);
+    }
+    // Otherwise go further explicitly.
     PetscCall(PetscInfo(nullptr, "hybrid: Newton did not converge from the explicit state at t = %g\n",
                         model_->committedTime()));
     span *= 2.0;
