@@ -15,7 +15,7 @@ import tempfile
 import time
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-EXE = ROOT / "build" / "compax"
+EXE = pathlib.Path(os.environ.get("COMPAX_EXE", ROOT / "build" / "compax"))  # a copy keeps long studies off rebuilds
 RESULTS = ROOT / "bench" / "results"
 sys.path.insert(0, str(ROOT / "tests" / "integration"))
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "materials/Material.hh"
+#include "solver/CellScatter.hh"
 #include "solver/Discretization.hh"
 
 namespace compax {
@@ -30,10 +31,13 @@ struct CellTotals {
   int yieldedPoints = 0;
 };
 
+// K's cell entries go through MatSetValuesBlocked, or, with `scatter` (positions valid for K's
+// pattern) and `kv` (K's value array), straight into kv.
 template <int dim, int nen>
 PetscErrorCode AssembleCells(const Discretization<dim> &disc,
                              const std::vector<const Material<dim> *> &cellMaterial, Kinematics kin,
-                             const double *u, PointStorage &ps, double *R, Mat K, CellTotals &tot)
+                             const double *u, PointStorage &ps, double *R, Mat K, const CellScatter *scatter,
+                             PetscScalar *kv, CellTotals &tot)
 {
   constexpr int ndof = nen * dim;
   using Tangent = typename PointResponse<dim>::Tangent;
@@ -112,10 +116,16 @@ PetscErrorCode AssembleCells(const Discretization<dim> &disc,
       for (int a = 0; a < nen; ++a)
         for (int i = 0; i < dim; ++i) R[(size_t)nodes[a] * dim + i] += re(a * dim + i);
     if (K) {
-      for (int a = 0; a < nen; ++a) idx[a] = nodes[a];
-      // Eigen is column-major; PETSc takes row-major values: pass the transpose's storage.
+      // Eigen is column-major; PETSc (and the scatter) take row-major values.
       Eigen::Matrix<double, ndof, ndof, Eigen::RowMajor> Kr = Ke;
-      PetscCall(MatSetValuesBlocked(K, nen, idx, nen, idx, Kr.data(), ADD_VALUES));
+      if (scatter) {
+        const PetscInt *p = scatter->cell(c);
+        const double *v = Kr.data();
+        for (int e = 0; e < ndof * ndof; ++e) kv[p[e]] += v[e];
+      } else {
+        for (int a = 0; a < nen; ++a) idx[a] = nodes[a];
+        PetscCall(MatSetValuesBlocked(K, nen, idx, nen, idx, Kr.data(), ADD_VALUES));
+      }
     }
   }
   PetscFunctionReturn(0);

@@ -37,6 +37,12 @@ PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
   PetscFunctionBeginUser;
   PetscCall(RegisterEvents());
   kin_ = scene.load.kinematics;
+  PetscOptionsBegin(comm, "", "Assembly", "solver");
+  PetscCall(PetscOptionsBool("-assembly_cached_positions",
+                             "Add cell tangents straight into the matrix's value array at places found once per "
+                             "nonzero pattern (sequential AIJ; false: MatSetValuesBlocked)",
+                             nullptr, cachedPositions_, &cachedPositions_, nullptr));
+  PetscOptionsEnd();
   // Every defined material is created (and so validated), used or not.
   materials_.clear();
   for (const std::string &name : scene.materials) {
@@ -304,10 +310,17 @@ PetscErrorCode Model<dim>::evaluate(Vec U, double *R, Mat K)
   PetscCall(VecGetArrayRead(U, &u));
   PetscCall(PetscTime(&t0));
   PetscCall(PetscLogEventBegin(evAssembly, 0, 0, 0, 0));
+  // Cell tangents go straight into the value array where their places are known for K's pattern.
+  bool direct = false;
+  PetscScalar *kv = nullptr;
+  if (K && cachedPositions_) PetscCall(scatter_.valid(K, direct));
+  if (direct) PetscCall(MatSeqAIJGetArray(K, &kv));
+  const CellScatter *sc = direct ? &scatter_ : nullptr;
   if (disc_.nodesPerCell() == 3)
-    PetscCall((AssembleCells<dim, 3>(disc_, cellMaterial_, kin_, u, points_, R, K, cellTotals_)));
+    PetscCall((AssembleCells<dim, 3>(disc_, cellMaterial_, kin_, u, points_, R, K, sc, kv, cellTotals_)));
   else
-    PetscCall((AssembleCells<dim, 6>(disc_, cellMaterial_, kin_, u, points_, R, K, cellTotals_)));
+    PetscCall((AssembleCells<dim, 6>(disc_, cellMaterial_, kin_, u, points_, R, K, sc, kv, cellTotals_)));
+  if (direct) PetscCall(MatSeqAIJRestoreArray(K, &kv));
   if (cohesive_.active()) PetscCall(cohesive_.evaluate(x_.data(), R, K, cres_));
   PetscCall(PetscLogEventEnd(evAssembly, 0, 0, 0, 0));
   PetscCall(PetscTime(&t1));
@@ -346,6 +359,8 @@ PetscErrorCode Model<dim>::evaluate(Vec U, double *R, Mat K)
   if (K) {
     PetscCall(MatAssemblyBegin(K, MAT_FINAL_ASSEMBLY));
     PetscCall(MatAssemblyEnd(K, MAT_FINAL_ASSEMBLY));
+    if (cachedPositions_)
+      PetscCall(scatter_.update(K, disc_.cellNodes().data(), disc_.numCells(), disc_.nodesPerCell(), dim));
   }
   PetscFunctionReturn(0);
 }

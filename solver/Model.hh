@@ -12,6 +12,7 @@
 #include "contact/RigidContact.hh"
 #include "materials/Material.hh"
 #include "solver/CellKernels.hh"
+#include "solver/CellScatter.hh"
 #include "solver/CohesiveZone.hh"
 #include "solver/Discretization.hh"
 #include "solver/Scene.hh"
@@ -121,6 +122,9 @@ class Model {
   int materialIndex(int particle) const { return particleMaterial_[particle]; }
   Kinematics kinematics() const { return kin_; }
   bool symmetricTangent() const;
+  // The cell tangent of the next evaluation into K goes straight into its value array
+  // (-assembly_cached_positions, after one assembly of K's current pattern).
+  PetscErrorCode cachedPositionsValid(Mat K, bool &yes) const { return scatter_.valid(K, yes); }
   // Current coordinates x = X + u for an arbitrary displacement vector.
   PetscErrorCode currentCoordinates(Vec U, std::vector<double> &x) const;
 
@@ -149,6 +153,8 @@ class Model {
   static constexpr double kPatternSlack = 2.0;
   PointStorage points_;
   CellTotals cellTotals_;
+  CellScatter scatter_;            // cell tangent entries' places in the matrix (-assembly_cached_positions)
+  PetscBool cachedPositions_ = PETSC_TRUE;
   std::vector<double> regSpring_;  // per node: regularising spring stiffness
   std::vector<double> x_;          // scratch: current coordinates
   double regEnergy_ = 0.0;         // energy of the regularizing springs at the last evaluation

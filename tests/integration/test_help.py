@@ -89,6 +89,8 @@ OPTIONS = [
     ("hybrid_stabilization", "Dashpot coefficient eta of the stabilized stages that a lost path tries before "
      "an explicit stage (as -solver_stabilization; 0: straight to explicit; in scenes with brittle particles "
      "only when given)", "1e-06"),
+    ("assembly_cached_positions", "Add cell tangents straight into the matrix's value array at places found once "
+     "per nonzero pattern (sequential AIJ; false: MatSetValuesBlocked)", "true"),
     ("hybrid_stabilized_handback", "An explicit stage whose settled state plain Newton cannot balance hands it "
      "to a stabilized stage (with stabilized stages; false: it goes on explicitly)", "true"),
     ("explicit_dt_safety", "Time step as a fraction of the stable 2/omega_max", "0.8"),
