@@ -11,10 +11,13 @@ Cases, one after another:
    state to a stabilised stage (the behaviour before the cut). It crawls, so it runs under
    -load_max_wall_time (--before-limit, default 600 s); the ratio is taken at the density it
    reached: its wall time there against the wall time of run 1 at the same density.
-3. A rejected idea, kept as a measurement: the Newton tangent's LU factorization reused through a
+3. The same with -assembly_cached_positions false: the cell tangents go through
+   MatSetValuesBlocked, which looks every entry up in its row, instead of straight into the value
+   array at positions found once per nonzero pattern (the behaviour before the cut).
+4. A rejected idea, kept as a measurement: the Newton tangent's LU factorization reused through a
    load step as the preconditioner of GMRES (-ksp_type gmres -snes_lag_preconditioner 100) against
    the default (a fresh factorization per iteration, KSPPREONLY), on the soft plastic disc.
-4. Case 2 (inputs/case2_brittle_hard.yaml at f_t = 200 MPa, explicit), profiled over the first
+5. Case 2 (inputs/case2_brittle_hard.yaml at f_t = 200 MPa, explicit), profiled over the first
    --case2-t-end (default 0.3) of its load.
 
 Writes bench/results/waste.{csv,md} (section of docs/benchmarks.md).
@@ -85,6 +88,11 @@ def main(argv=None):
     w_after = wall_at_density(after["history"], d_before)
     rb["ratio"] = f"{w_before / w_after:.1f}x at density {d_before:.4f} ({w_before:.0f} s against {w_after:.0f} s)"
     rows.append(rb)
+    nocache = profiled("case1_mesh_fine.yaml", ["-assembly_cached_positions", "false"])
+    rc = row("case 1 fine", "-assembly_cached_positions false", nocache)
+    rc["ratio"] = (f"{rc['wall'] / rows[0]['wall']:.2f}x the wall time, {rc['jac'] / rows[0]['jac']:.2f}x the "
+                   "tangent assembly")
+    rows.append(rc)
     disc, disc_runs = [], []
     for variant, opts in (("default", []), ("lagged LU + GMRES", ["-ksp_type", "gmres", "-ksp_rtol", "1e-6",
                                                                    "-snes_lag_preconditioner", 100])):

@@ -61,7 +61,7 @@ def main():
         # The split has begun once a cohesive link has failed (Newton alone stops there: its load step
         # fails where the path is lost). A run without either never reached the splitting load: its
         # largest reaction is no measurement of it.
-        reached = max(h["failed_links"]) > 0 or "load step" in m["error"]
+        reached = peak > 0.0 and (max(h["failed_links"]) > 0 or "load step" in m["error"])
         rows.append({"family": family, "case": label, "dofs": s["dofs"], "steps": s["steps"],
                      "explicit": s["explicit_steps"], "newton": s["newton_iterations"],
                      "linear": s["linear_iterations"], "wall": m["wall"], "cpu": m["cpu"], "rss": m["max_rss_mb"],
@@ -78,7 +78,7 @@ def main():
             ("peak", "peak reaction (N/mm)", ".4f"), ("err", "error", "+.2%"), ("error", "|error|", ".2%"),
             ("status", "status", "")]
     rec = wpl.recommendations(best, ".1f")
-    notes = f"""Runs one after another, alone on the machine. Reference: the splitting load pi D f_t / 2 =
+    notes = f"""Runs one after another. Reference: the splitting load pi D f_t / 2 =
 {P_REF:.4f} N/mm. Error: the largest support reaction against it. The mesh rows keep the bearing
 strips at t = {STRIP} mm (halo {STRIP} / h_surface); the other rows vary one setting of the scene
 (P1, h_surface 0.01, halo 1.0 h = 0.01 mm, k = 1.5e-4 E, hybrid), and the penalty and halo rows
@@ -87,10 +87,15 @@ change the strips, that is the load's distribution, not only the discretisation.
 
 {chr(10).join(rec)}
 
-The closed form assumes a line load; the strips spread it over a width of a few surface elements,
-which lowers the centre's tensile stress at a given load, so the computed peak lies above the
-closed form wherever the strips are soft or wide and converges to it only as long as their width
-stays small against D."""
+The computed peak is within 1% of the closed form at h_surface 0.01 and 0.005 at both orders
+(P1 at 0.0025: -1.3%), but it does not converge monotonically towards it: the split begins where the first link
+fails, a discrete event on each mesh, and the strips spread the load that the closed form takes as
+a line load (Hondros' strip solution lowers the centre stress by about 4b^2/(3R^2) for a contact
+half-width b: 1% at b = 0.02 mm). The study resolves the splitting load to about 1%, not below.
+Most runs lose their energy balance after the split (the energy guard's stop, status column):
+the post-peak failure is not a clean split (docs/fracture.md); the peak comes before. A run whose
+reaction never rose (explicit throughout, diverged before the bottom platen carried load) or in
+which no link failed is no measurement of the splitting load."""
     benchlib.write_study("work_precision_brazilian", "Work precision: Brazilian disc (issue 8)", rows, cols, notes)
 
 

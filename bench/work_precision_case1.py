@@ -17,7 +17,8 @@ before density 0.92 is compared over the travel it reached and cannot be recomme
 
 The sweep: the reference levels, P1 at the two finer meshes, and around the fine scene one setting
 at a time: the largest load step, the penalty, the halo, and the stage (implicit alone; explicit
-throughout with the mass scaled to 2e-5 s, as case 2 runs). Runs are kept in --out
+throughout with the mass scaled to 2e-5 s, as case 2 runs), and Newton's relative tolerance (1e-6
+against the formulation's 1e-9). Runs are kept in --out
 (default out/work_precision_case1) and reused: delete a run's directory to time it again.
 --only 2 and --only 0,1,3,... run parts of the sweep in two processes (the very fine level takes
 most of the time); a call without --only then reports.
@@ -57,7 +58,8 @@ def cases():
             ("halo", "halo 0.3 h", ["-contact_halo", 0.3]),
             ("stage", "implicit", ["-solver_mode", "implicit"]),
             ("stage", "explicit 2e-5", ["-solver_mode", "explicit", "-explicit_mass_scaling_dt", 2e-5,
-                                        "-explicit_mass_scaling_local", "true", "-explicit_output_every", 500])]
+                                        "-explicit_mass_scaling_local", "true", "-explicit_output_every", 500]),
+            ("Newton tolerance", "snes_rtol 1e-6", ["-snes_rtol", 1e-6])]
     return out
 
 
@@ -135,12 +137,13 @@ def main(argv=None):
     how = (f"the Richardson extrapolation with the observed order p = {p:.2f}" if extrapolated else
            f"the finest curve itself: the observed order p = {p:.2f} is outside [0.5, 4], so the three levels "
            "are not in the asymptotic range and an extrapolation would amplify their scatter")
-    notes = f"""Runs one after another on {benchlib.machine()}. Reference: {how}. The level differences
+    notes = f"""Runs on {benchlib.machine()}; parts of the sweep run with --only in two processes share the
+machine, which costs each some speed. Reference: {how}. The level differences
 are {d12 / scale:.2%} (0.04 against 0.02) and {d23 / scale:.2%} (0.02 against 0.01) of the largest
 reference force, on 200 travel points up to {ref[0][-1]:.3f} mm, the travel all three reached on
 their quasi-static rows. Error: the largest deviation of a run's quasi-static rows from the
 reference, relative to its largest force. Rows other than the mesh grids vary one setting of the
-fine scene (P2, 0.02/0.08, halo 0.1 h, k = E, hybrid). A run that stopped before density 0.92 is
+fine scene (P2, 0.02/0.08, halo 0.1 h, k = E, hybrid, snes_rtol 1e-9). A run that stopped before density 0.92 is
 compared over the travel it reached and is not recommended. Plot: `docs/work_precision_case1.png`.
 Fastest settings of the sweep:
 
