@@ -61,10 +61,7 @@ def main():
     for family, label, opts in cases():
         m = benchlib.measure(SCENE, opts)
         eP, ea = error_of(m)
-        s = m["summary"]
-        rows.append({"family": family, "case": label, "dofs": s["dofs"], "steps": s["steps"],
-                     "newton": s["newton_iterations"], "linear": s["linear_iterations"], "wall": m["wall"],
-                     "cpu": m["cpu"], "rss": m["max_rss_mb"], "err_P": eP, "err_a": ea, "error": abs(eP)})
+        rows.append(dict(wpl.record(family, label, m), err_P=eP, err_a=ea, error=abs(eP)))
         print(rows[-1], flush=True)
     best = wpl.fastest(rows)
     wpl.plot(rows, PLOT, "Hertz disc: run time against error", "|force error|")

@@ -41,8 +41,8 @@ def mesh(order, h):
 
 def cases():
     """(family, label, options) of every run, in a fixed order."""
-    out = [(f"P1 h_surface", f"P1 h {h}", mesh(1, h)) for h in (0.02, 0.01, 0.005, 0.0025)]
-    out += [(f"P2 h_surface", f"P2 h {h}", mesh(2, h)) for h in (0.02, 0.01, 0.005)]
+    out = [("P1 h_surface", f"P1 h {h}", mesh(1, h)) for h in (0.02, 0.01, 0.005, 0.0025)]
+    out += [("P2 h_surface", f"P2 h {h}", mesh(2, h)) for h in (0.02, 0.01, 0.005)]
     out += [("load step", f"dt_max {dt}", ["-load_dt_max", dt]) for dt in (0.1, 0.01)]
     out += [("penalty", f"k {k:g} E", ["-contact_penalty", k]) for k in (5e-5, 5e-4)]
     out += [("halo", f"halo {t:g} h", ["-contact_halo", t]) for t in (0.5, 2.0)]
@@ -62,10 +62,7 @@ def main():
         # fails where the path is lost). A run without either never reached the splitting load: its
         # largest reaction is no measurement of it.
         reached = peak > 0.0 and (max(h["failed_links"]) > 0 or "load step" in m["error"])
-        rows.append({"family": family, "case": label, "dofs": s["dofs"], "steps": s["steps"],
-                     "explicit": s["explicit_steps"], "newton": s["newton_iterations"],
-                     "linear": s["linear_iterations"], "wall": m["wall"], "cpu": m["cpu"], "rss": m["max_rss_mb"],
-                     "peak": peak, "err": peak / P_REF - 1,
+        rows.append({**wpl.record(family, label, m), "peak": peak, "err": peak / P_REF - 1,
                      "error": abs(peak / P_REF - 1) if reached else float("inf"),
                      "status": (s["status"] if not m["error"] else m["error"].replace("compax: error: ", ""))
                      + ("" if reached else "; no link failed: the split was not reached")})

@@ -121,10 +121,7 @@ def main(argv=None):
         mask = ref[0] <= reach
         err = float(np.max(np.abs(np.interp(ref[0][mask], *c) - ref[1][mask])) / scale)
         done = s["status"] == "completed"
-        rows.append({"family": family, "case": label, "dofs": s["dofs"], "steps": s["steps"],
-                     "explicit": s["explicit_steps"], "switches": s["stage_switches"],
-                     "newton": s["newton_iterations"], "linear": s["linear_iterations"], "wall": m["wall"],
-                     "cpu": m["cpu"], "rss": m["max_rss_mb"], "reached": reach, "err": err,
+        rows.append({**wpl.record(family, label, m), "reached": reach, "err": err,
                      "error": err if done else float("inf"),
                      "status": s["status"] if not m["error"] else m["error"].replace("compax: error: ", "")})
     best = wpl.fastest(rows)

@@ -11,6 +11,16 @@ import matplotlib.pyplot as plt  # noqa: E402
 TOLERANCES = (0.01, 0.05)
 
 
+def record(family, label, m):
+    """The row fields every work-precision study records of a run measured by benchlib.measure (a
+    study's columns pick those it shows): what varied, size, steps, iterations, wall and CPU time
+    and peak memory."""
+    s = m["summary"]
+    return {"family": family, "case": label, "dofs": s["dofs"], "steps": s["steps"], "explicit": s["explicit_steps"],
+            "switches": s["stage_switches"], "newton": s["newton_iterations"], "linear": s["linear_iterations"],
+            "cutbacks": s["cutbacks"], "wall": m["wall"], "cpu": m["cpu"], "rss": m["max_rss_mb"]}
+
+
 def fastest(rows, tolerances=TOLERANCES):
     """{tolerance: the row with the least wall time among those with error <= tolerance, or None}."""
     best = {}

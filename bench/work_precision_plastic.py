@@ -71,10 +71,7 @@ def main():
     scale = np.max(np.abs(ref))
     rows = []
     for family, label, m, f in runs:
-        s = m["summary"]
-        rows.append({"family": family, "case": label, "dofs": s["dofs"], "steps": s["steps"],
-                     "newton": s["newton_iterations"], "cutbacks": s["cutbacks"], "wall": m["wall"],
-                     "cpu": m["cpu"], "rss": m["max_rss_mb"], "final": float(f[-1]),
+        rows.append({**wpl.record(family, label, m), "final": float(f[-1]),
                      "error": float(np.max(np.abs(f - ref)) / scale)})
     best = wpl.fastest(rows)
     wpl.plot(rows, PLOT, "Soft plastic disc: run time against error", "max |F - F_ref| / max F_ref")

@@ -3,7 +3,7 @@
 // changes, and leave the assembled tangent identical to the last bit.
 //
 // Scenes: a hand-made pattern of three P1 triangles (dim 2) for the positions; one elastic disc
-// squeezed between platens (P1 and P2, finite strain, a non-rigid displacement field) for the
+// squeezed between platens (P1 and P2, finite strain, test::SmoothField) for the
 // tangent.
 #include "PetscTestMain.hh"
 #include "solver_support.hh"
@@ -37,20 +37,6 @@ PetscErrorCode PatternMatrix(Mat *K)
   PetscFunctionReturn(0);
 }
 
-// A smooth, non-rigid displacement field (stretch, shear, bending).
-Eigen::VectorXd Field(Model<2> &model)
-{
-  const auto &X = model.disc().X();
-  const int n = model.disc().numNodes();
-  Eigen::VectorXd u(2 * n);
-  for (int k = 0; k < n; ++k) {
-    const double x = X[2 * k], y = X[2 * k + 1];
-    u(2 * k) = 1e-3 * (0.5 * x + 0.2 * y * y);
-    u(2 * k + 1) = 1e-3 * (-0.4 * y + 0.3 * x * y);
-  }
-  return u;
-}
-
 // The tangent after two evaluations (the first builds the positions, the second uses them).
 PetscErrorCode TwiceAssembled(int order, bool cached, Eigen::MatrixXd &D, bool &used)
 {
@@ -63,7 +49,7 @@ PetscErrorCode TwiceAssembled(int order, bool cached, Eigen::MatrixXd &D, bool &
   PetscFunctionBeginUser;
   PetscCall(dm.ierr);
   PetscCall(dm.model.createVector(&U));
-  PetscCall(FromEigen(Field(dm.model), U));
+  PetscCall(FromEigen(SmoothField(dm.model), U));
   PetscCall(dm.model.createMatrix(&K));
   PetscCall(dm.model.jacobian(U, K));
   PetscCall(dm.model.cachedPositionsValid(K, used));

@@ -29,20 +29,6 @@ DiscSetup Floating()
   return s;
 }
 
-// A smooth field with stretch, shear and translation: every node moves, differently.
-Eigen::VectorXd Field(Model<2> &model)
-{
-  const auto &X = model.disc().X();
-  const int n = model.disc().numNodes();
-  Eigen::VectorXd u(2 * n);
-  for (int k = 0; k < n; ++k) {
-    const double x = X[2 * k], y = X[2 * k + 1];
-    u(2 * k) = 1e-3 * (0.3 + 0.5 * x + 0.2 * y * y);
-    u(2 * k + 1) = 1e-3 * (-0.1 + 0.4 * x * y - 0.3 * y);
-  }
-  return u;
-}
-
 // The closed-form dashpot coefficient of every node.
 Eigen::VectorXd Coefficients(Model<2> &model)
 {
@@ -60,7 +46,7 @@ TEST(Stabilization, DashpotForceTangentAndWork)
   ASSERT_EQ(dm.ierr, 0);
   Model<2> &model = dm.model;
   ASSERT_TRUE(model.stabilized());
-  const Eigen::VectorXd u = Field(model), c = Coefficients(model);
+  const Eigen::VectorXd u = SmoothField(model), c = Coefficients(model);
   const int n = model.disc().numNodes();
   model.setTrialTime(kDt);
   Eigen::VectorXd rOn, rOff;
@@ -116,7 +102,7 @@ TEST(Stabilization, NothingAtZeroStepOrWhenOff)
   DiscModel dm(Floating());
   ASSERT_EQ(dm.ierr, 0);
   Model<2> &model = dm.model;
-  const Eigen::VectorXd u = Field(model);
+  const Eigen::VectorXd u = SmoothField(model);
   Eigen::VectorXd rOn, rOff;
   model.setTrialTime(model.committedTime());
   ASSERT_EQ(Residual(model, u, rOn), 0);

@@ -157,6 +157,21 @@ inline PetscErrorCode FromEigen(const Eigen::VectorXd &e, Vec v)
   PetscFunctionReturn(0);
 }
 
+// A smooth displacement field with stretch, shear and translation (1e-3 mm): every node moves,
+// differently, and the field is not a rigid motion.
+inline Eigen::VectorXd SmoothField(Model<2> &model)
+{
+  const auto &X = model.disc().X();
+  const int n = model.disc().numNodes();
+  Eigen::VectorXd u(2 * n);
+  for (int k = 0; k < n; ++k) {
+    const double x = X[2 * k], y = X[2 * k + 1];
+    u(2 * k) = 1e-3 * (0.3 + 0.5 * x + 0.2 * y * y);
+    u(2 * k + 1) = 1e-3 * (-0.1 + 0.4 * x * y - 0.3 * y);
+  }
+  return u;
+}
+
 // Residual R(u) of the model at its trial time, as an Eigen vector.
 inline PetscErrorCode Residual(Model<2> &model, const Eigen::VectorXd &u, Eigen::VectorXd &r)
 {
