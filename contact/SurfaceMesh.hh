@@ -7,13 +7,13 @@
 namespace compax {
 
 struct SurfaceMesh {
-  int nfn = 2;                    // nodes per face (2D: 2 linear, 3 quadratic [v0 v1 n01])
+  int nfn = 2;                    // nodes per face (2D: 2 or 3 [v0 v1 n01]; 3D: 3 or 6 [v0 v1 v2 n01 n12 n20])
   int nqp = 0;                    // Gauss points per face
   std::vector<int> faceNodes;     // face-major, nfn per face, oriented with the body on the left
   std::vector<int> faceParticle;  // particle of each face
   std::vector<double> N;          // nqp x nfn shape values at the Gauss points (same for every face)
-  std::vector<double> dN;         // nqp x nfn parameter derivatives of the shape values
-  std::vector<double> dS;         // faces x nqp: Gauss weight times reference length element
+  std::vector<double> dN;         // nqp x nfn (x 2 in 3D) parameter derivatives of the shape values
+  std::vector<double> dS;         // faces x nqp: weight times reference length (area) element
   std::vector<double> h;          // reference size of each face (for penetration ratios)
   // Neighbours along the boundary loop: facePrev[f] ends at f's first node, faceNext[f] starts at
   // its second (-1 at an open end). They carry the smoothed master normals of the contact.

@@ -3,12 +3,14 @@
 #include <petsctime.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <tuple>
 
 #include "meshing/CohesiveSplitter.hh"
 #include "meshing/DiscMesher.hh"
+#include "meshing/SphereMesher.hh"
 #include "solver/ReferenceElement.hh"
 
 namespace compax {
@@ -33,7 +35,8 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, co
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_size(comm, &size));
   PetscCheck(size == 1, comm, PETSC_ERR_SUP, "compax runs serially for now (got %d MPI ranks)", size);
-  PetscCheck(dim == 2, comm, PETSC_ERR_SUP, "only 2D particles (discs) are implemented");
+  PetscCheck(dim == 2 || std::none_of(split.begin(), split.end(), [](char s) { return s != 0; }), comm,
+             PETSC_ERR_SUP, "brittle particles (cohesive splitting) are implemented in 2D only");
   order_ = scene.mesh.order;
   numParticles_ = static_cast<int>(scene.particles.size());
   hSurface_ = scene.mesh.h_surface;
@@ -50,16 +53,28 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, co
       meshes[k] = T;
       continue;
     }
-    DiscMeshParams p;
-    p.radius = scene.particles[k].radius;
-    p.h_surface = scene.mesh.h_surface;
-    p.h_interior = scene.mesh.h_interior;
-    p.grading_distance = scene.mesh.grading_distance;
-    p.order = scene.mesh.order;
-    p.symmetric = scene.mesh.symmetric;
-    p.diagonal = scene.mesh.diagonal_symmetry;
+    // Discs in 2D, spheres in 3D, from the same mesh options.
     std::string err;
-    meshes[k] = &DiscMesher::get(p, err);
+    if constexpr (dim == 2) {
+      DiscMeshParams p;
+      p.radius = scene.particles[k].radius;
+      p.h_surface = scene.mesh.h_surface;
+      p.h_interior = scene.mesh.h_interior;
+      p.grading_distance = scene.mesh.grading_distance;
+      p.order = scene.mesh.order;
+      p.symmetric = scene.mesh.symmetric;
+      p.diagonal = scene.mesh.diagonal_symmetry;
+      meshes[k] = &DiscMesher::get(p, err);
+    } else {
+      SphereMeshParams p;
+      p.radius = scene.particles[k].radius;
+      p.h_surface = scene.mesh.h_surface;
+      p.h_interior = scene.mesh.h_interior;
+      p.grading_distance = scene.mesh.grading_distance;
+      p.order = scene.mesh.order;
+      p.symmetric = scene.mesh.symmetric;
+      meshes[k] = &SphereMesher::get(p, err);
+    }
     PetscCheck(meshes[k]->numCells() > 0, comm, PETSC_ERR_LIB, "meshing particle %d: %s", k,
                err.c_str());
   }
@@ -104,10 +119,11 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, co
                                           vcoords.data(), &dm_));
   PetscCall(PetscObjectSetName((PetscObject)dm_, "particles"));
 
-  PetscInt pStart, pEnd, vStart, vEnd, eStart, eEnd;
+  PetscInt pStart, pEnd, vStart, vEnd, eStart, eEnd, fStart, fEnd;
   PetscCall(DMPlexGetChart(dm_, &pStart, &pEnd));
   PetscCall(DMPlexGetDepthStratum(dm_, 0, &vStart, &vEnd));
   PetscCall(DMPlexGetDepthStratum(dm_, 1, &eStart, &eEnd));
+  PetscCall(DMPlexGetHeightStratum(dm_, 1, &fStart, &fEnd));
   PetscSection sec;
   PetscCall(PetscSectionCreate(comm, &sec));
   PetscCall(PetscSectionSetChart(sec, pStart, pEnd));
@@ -139,12 +155,28 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, co
     PetscFunctionReturn(0);
   };
 
+  // The DMPlex face of three vertices (3D): the full join, since no edge holds all three.
+  auto faceOf = [&](const std::int32_t *v, int off, PetscInt &face) -> PetscErrorCode {
+    const PetscInt pts[3] = {vStart + off + v[0], vStart + off + v[1], vStart + off + v[2]};
+    PetscInt n;
+    const PetscInt *join;
+    PetscFunctionBeginUser;
+    PetscCall(DMPlexGetFullJoin(dm_, 3, pts, &n, &join));
+    PetscCheck(n == 1 && join[0] >= fStart && join[0] < fEnd, comm, PETSC_ERR_PLIB,
+               "vertices %d %d %d share %d faces", (int)pts[0], (int)pts[1], (int)pts[2], (int)n);
+    face = join[0];
+    PetscCall(DMPlexRestoreJoin(dm_, 3, pts, &n, &join));
+    PetscFunctionReturn(0);
+  };
+
   PetscInt ndofs;
   PetscCall(PetscSectionGetStorageSize(sec, &ndofs));
   X_.assign(ndofs, 0.0);
   nodeParticle_.assign(ndofs / dim, -1);
   cellNodes_.resize((size_t)nc * nen_);
-  static const int edgeCorners[3][2] = {{0, 1}, {1, 2}, {2, 0}};
+  // The edges of a cell in the gmsh order of its edge nodes (triangle: n01 n12 n20; tetrahedron:
+  // n01 n12 n20 n03 n23 n13); a 3D face's three edges are the triangle's.
+  static const int edgeCorners[6][2] = {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {2, 3}, {1, 3}};
   PetscCall(DMCreateLabel(dm_, "particle"));
   PetscCall(DMCreateLabel(dm_, "particle_boundary"));
   for (int k = 0; k < numParticles_; ++k) {
@@ -169,20 +201,32 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, co
           X_[(size_t)node * dim + d] = T.X[(size_t)tn[a] * dim + d] + scene.particles[k].center[d];
       }
     }
-    // Boundary faces (edges in 2D), labelled by particle for the contact search.
+    // Boundary faces (edges in 2D, triangles in 3D), labelled by particle for the contact search:
+    // corner nodes, then (P2) the edge nodes.
     for (int f = 0; f < T.numFaces(); ++f) {
       const std::int32_t *fn = &T.faces[(size_t)f * T.nodesPerFace];
-      PetscInt e = -1, n0 = -1, n1 = -1;
-      PetscCall(edgeOf(vOff[k] + fn[0], vOff[k] + fn[1], e));
-      PetscCall(DMSetLabelValue(dm_, "particle_boundary", e, k));
-      PetscCall(nodeOf(vStart + vOff[k] + fn[0], n0));
-      PetscCall(nodeOf(vStart + vOff[k] + fn[1], n1));
-      surface_.faceNodes.push_back((int)n0);
-      surface_.faceNodes.push_back((int)n1);
+      PetscInt face = -1;
+      if constexpr (dim == 2) PetscCall(edgeOf(vOff[k] + fn[0], vOff[k] + fn[1], face));
+      else PetscCall(faceOf(fn, vOff[k], face));
+      PetscCall(DMSetLabelValue(dm_, "particle_boundary", face, k));
+      for (int a = 0; a < dim; ++a) {
+        PetscInt n = -1;
+        PetscCall(nodeOf(vStart + vOff[k] + fn[a], n));
+        surface_.faceNodes.push_back((int)n);
+      }
       if (order_ == 2) {
         PetscInt nm = -1;
-        PetscCall(nodeOf(e, nm));
-        surface_.faceNodes.push_back((int)nm);
+        if constexpr (dim == 2) {
+          PetscCall(nodeOf(face, nm));
+          surface_.faceNodes.push_back((int)nm);
+        } else {
+          for (int e = 0; e < 3; ++e) {
+            PetscInt edge = -1;
+            PetscCall(edgeOf(vOff[k] + fn[edgeCorners[e][0]], vOff[k] + fn[edgeCorners[e][1]], edge));
+            PetscCall(nodeOf(edge, nm));
+            surface_.faceNodes.push_back((int)nm);
+          }
+        }
       }
       surface_.faceParticle.push_back(k);
       surface_.active.push_back(1);
@@ -222,13 +266,21 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, co
       linkCells_.push_back(cB);
     }
   }
-  surface_.nfn = order_ == 1 ? 2 : 3;
+  surface_.nfn = dim == 2 ? (order_ == 1 ? 2 : 3) : (order_ == 1 ? 3 : 6);
   // No brittle particles: every face is active, and SurfaceMesh says so by an empty list.
   if (linkCells_.empty()) surface_.active.clear();
-  buildSurfaceLoops();
-  int fq = scene.contact.quadrature > 0 ? scene.contact.quadrature : order_ + 1;
-  if (order_ == 1) computeGeometry<Triangle<3>, Line<2>>(fq);
-  else computeGeometry<Triangle<6>, Line<3>>(fq);
+  const int fq = scene.contact.quadrature > 0 ? scene.contact.quadrature : order_ + 1;
+  if constexpr (dim == 2) {
+    buildSurfaceLoops();
+    if (order_ == 1) computeGeometry<Triangle<3>, Line<2>>(fq);
+    else computeGeometry<Triangle<6>, Line<3>>(fq);
+  } else {
+    // Triangle faces have no boundary loop: their neighbours are not used in 3D.
+    surface_.facePrev.assign(surface_.numFaces(), -1);
+    surface_.faceNext.assign(surface_.numFaces(), -1);
+    if (order_ == 1) computeGeometry<Tetrahedron<4>, Triangle<3>>(fq);
+    else computeGeometry<Tetrahedron<10>, Triangle<6>>(fq);
+  }
   for (size_t c = 0; c < wdetJ_.size(); ++c)
     PetscCheck(wdetJ_[c] > 0.0, comm, PETSC_ERR_PLIB, "cell %d is inverted in the reference mesh",
                (int)(c / nqp_));
@@ -260,27 +312,27 @@ template <int dim>
 template <class Cell, class Face>
 void Discretization<dim>::computeGeometry(int faceQuadrature)
 {
-  constexpr int nen = Cell::nen, nfn = Face::nfn;
-  const QuadraturePoint2 *qp;
-  nqp_ = TriangleRule(Cell::order == 1 ? 1 : 2, &qp);
+  constexpr int nen = Cell::nen;
+  const QuadraturePoint<dim> *qp;
+  nqp_ = SimplexRule<dim>(Cell::order == 1 ? 1 : 2, &qp);
   const int nc = numCells();
   gradN_.assign((size_t)nc * nqp_ * nen * dim, 0.0);
   wdetJ_.assign((size_t)nc * nqp_, 0.0);
   shapeN_.assign((size_t)nqp_ * nen, 0.0);
-  double N[nen], dN[nen][2];
+  double N[nen], dN[nen][dim];
   for (int q = 0; q < nqp_; ++q) {
     Cell::shape(qp[q].xi, N, dN);
     for (int a = 0; a < nen; ++a) shapeN_[q * nen + a] = N[a];
   }
   // HRZ lumping: diagonal of the consistent mass (degree-4 rule, exact for P2 products), scaled
   // per cell to the cell's volume. Positive for P2, where row sums give zero corner masses.
-  const QuadraturePoint2 *mq;
-  const int nmq = TriangleRule(4, &mq);
+  const QuadraturePoint<dim> *mq;
+  const int nmq = SimplexRule<dim>(4, &mq);
   nodeVolume_.assign(numNodes(), 0.0);
   using Mat = Eigen::Matrix<double, dim, dim>;
   for (int c = 0; c < nc; ++c) {
     const int *cn = &cellNodes_[(size_t)c * nen];
-    auto jacobian = [&](const double *xi, double *Nq, double (*dNq)[2], Mat &J) {
+    auto jacobian = [&](const double *xi, double *Nq, double (*dNq)[dim], Mat &J) {
       Cell::shape(xi, Nq, dNq);
       J.setZero();
       for (int a = 0; a < nen; ++a)
@@ -313,14 +365,23 @@ void Discretization<dim>::computeGeometry(int faceQuadrature)
     for (int a = 0; a < nen; ++a) nodeVolume_[cn[a]] += vol * diag[a] / dsum;
   }
 
+  if constexpr (dim == 2) lineFaceGeometry<Face>(faceQuadrature);
+  else triangleFaceGeometry<Face>(faceQuadrature);
+}
+
+template <int dim>
+template <class Face>
+void Discretization<dim>::lineFaceGeometry(int faceQuadrature)
+{
+  constexpr int nfn = Face::nfn;
   const double *gx, *gw;
   surface_.nqp = GaussLegendre(faceQuadrature, &gx, &gw);
   const int nf = surface_.numFaces();
   surface_.N.assign((size_t)surface_.nqp * nfn, 0.0);
+  surface_.dN.assign((size_t)surface_.nqp * nfn, 0.0);
   surface_.dS.assign((size_t)nf * surface_.nqp, 0.0);
   surface_.h.assign(nf, 0.0);
   double Nf[nfn], dNf[nfn];
-  surface_.dN.assign((size_t)surface_.nqp * nfn, 0.0);
   for (int q = 0; q < surface_.nqp; ++q) {
     Face::shape(gx[q], Nf, dNf);
     for (int a = 0; a < nfn; ++a) surface_.N[q * nfn + a] = Nf[a], surface_.dN[q * nfn + a] = dNf[a];
@@ -345,6 +406,55 @@ void Discretization<dim>::computeGeometry(int faceQuadrature)
   }
 }
 
+template <int dim>
+template <class Face>
+void Discretization<dim>::triangleFaceGeometry(int faceQuadrature)
+{
+  constexpr int nfn = Face::nen;  // a triangle face's nodes (Face::nfn counts its edges' nodes)
+  // n Gauss points per direction on a line integrate degree 2n - 1: the triangle rule of that
+  // degree does the same on a face.
+  const QuadraturePoint2 *qp;
+  surface_.nqp = TriangleRule(2 * faceQuadrature - 1, &qp);
+  const int nf = surface_.numFaces();
+  surface_.N.assign((size_t)surface_.nqp * nfn, 0.0);
+  surface_.dN.assign((size_t)surface_.nqp * nfn * 2, 0.0);
+  surface_.dS.assign((size_t)nf * surface_.nqp, 0.0);
+  surface_.h.assign(nf, 0.0);
+  double Nf[nfn], dNf[nfn][2];
+  for (int q = 0; q < surface_.nqp; ++q) {
+    Face::shape(qp[q].xi, Nf, dNf);
+    for (int a = 0; a < nfn; ++a) {
+      surface_.N[q * nfn + a] = Nf[a];
+      for (int r = 0; r < 2; ++r) surface_.dN[((size_t)q * nfn + a) * 2 + r] = dNf[a][r];
+    }
+  }
+  for (int f = 0; f < nf; ++f) {
+    const int *fn = &surface_.faceNodes[(size_t)f * nfn];
+    for (int q = 0; q < surface_.nqp; ++q) {
+      Face::shape(qp[q].xi, Nf, dNf);
+      Eigen::Vector3d t0 = Eigen::Vector3d::Zero(), t1 = Eigen::Vector3d::Zero();
+      for (int a = 0; a < nfn; ++a)
+        for (int d = 0; d < 3; ++d) {
+          t0(d) += dNf[a][0] * X_[(size_t)fn[a] * dim + d];
+          t1(d) += dNf[a][1] * X_[(size_t)fn[a] * dim + d];
+        }
+      surface_.dS[(size_t)f * surface_.nqp + q] = qp[q].w * t0.cross(t1).norm();
+    }
+    // Size of a triangle face: the mean of its three corner-to-corner edges.
+    double hsum = 0.0;
+    for (int e = 0; e < 3; ++e) {
+      double h2 = 0.0;
+      for (int d = 0; d < dim; ++d) {
+        const double dx = X_[(size_t)fn[(e + 1) % 3] * dim + d] - X_[(size_t)fn[e] * dim + d];
+        h2 += dx * dx;
+      }
+      hsum += std::sqrt(h2);
+    }
+    surface_.h[f] = hsum / 3.0;
+  }
+}
+
 template class Discretization<2>;
+template class Discretization<3>;
 
 }  // namespace compax

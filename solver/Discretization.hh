@@ -21,7 +21,8 @@ class Discretization {
   Discretization(const Discretization &) = delete;
   Discretization &operator=(const Discretization &) = delete;
 
-  // Meshes each distinct particle once (gmsh), replicates, and builds the DMPlex. A particle with
+  // Meshes each distinct particle once (gmsh: discs in 2D, spheres in 3D), replicates, and builds
+  // the DMPlex (triangles or tetrahedra, P1 or isoparametric P2). A particle with
   // a prebuilt mesh (ParticleDesc::mesh, e.g. an AnnulusMesher ring) uses it instead of a disc.
   // Particles with split[k] set (brittle ones) are split at every interior edge
   // (meshing/CohesiveSplitter.hh): their triangles get private nodes, their interior edges become
@@ -60,12 +61,18 @@ class Discretization {
   const std::vector<int> &linkCells() const { return linkCells_; }
   double hSurface() const { return hSurface_; }
   double meshingTime() const { return meshingTime_; }  // seconds spent in gmsh
-  // XDMF topology name of the cells ("Triangle", "Triangle_6").
+  // XDMF topology name of the cells ("Triangle", "Triangle_6", "Tetrahedron", "Tetrahedron_10").
   const char *xdmfTopology() const;
 
  private:
   template <class Cell, class Face>
   void computeGeometry(int faceQuadrature);
+  // Face quadrature data: Gauss-Legendre on the line faces of 2D cells (faceQuadrature points),
+  // the triangle rule of degree 2 faceQuadrature - 1 on the triangle faces of 3D cells.
+  template <class Face>
+  void lineFaceGeometry(int faceQuadrature);
+  template <class Face>
+  void triangleFaceGeometry(int faceQuadrature);
   // The surface loops (SurfaceMesh::facePrev/faceNext) of the active faces: a face's next is the
   // active face starting at (a copy of) its end vertex.
   void buildSurfaceLoops();

@@ -1,5 +1,7 @@
 #include "solver/ReferenceElement.hh"
 
+#include <vector>
+
 namespace compax {
 
 namespace {
@@ -44,6 +46,55 @@ int TriangleRule(int degree, const QuadraturePoint2 **pts)
   if (degree == 2) return *pts = tri3, 3;
   if (degree <= 4) return *pts = tri6, 6;
   return *pts = tri7, 7;
+}
+
+namespace {
+// Collapsed product rule with n Gauss points per direction: (u, v, w) in [0, 1]^3 maps to
+// ξ = (u, v (1 - u), w (1 - u)(1 - v)) with Jacobian (1 - u)^2 (1 - v).
+std::vector<QuadraturePoint3> CollapsedRule(int n)
+{
+  const double *x, *w;
+  GaussLegendre(n, &x, &w);
+  std::vector<QuadraturePoint3> out;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        const double u = 0.5 * (1 + x[i]), v = 0.5 * (1 + x[j]), t = 0.5 * (1 + x[k]);
+        const double jac = (1 - u) * (1 - u) * (1 - v);
+        out.push_back({{u, v * (1 - u), t * (1 - u) * (1 - v)}, 0.125 * w[i] * w[j] * w[k] * jac});
+      }
+  return out;
+}
+
+constexpr double t4a = 0.5854101966249685, t4b = 0.1381966011250105;
+const QuadraturePoint3 tet1[] = {{{0.25, 0.25, 0.25}, 1.0 / 6}};
+const QuadraturePoint3 tet4[] = {{{t4b, t4b, t4b}, 1.0 / 24},
+                                 {{t4a, t4b, t4b}, 1.0 / 24},
+                                 {{t4b, t4a, t4b}, 1.0 / 24},
+                                 {{t4b, t4b, t4a}, 1.0 / 24}};
+}  // namespace
+
+int TetrahedronRule(int degree, const QuadraturePoint3 **pts)
+{
+  if (degree <= 1) return *pts = tet1, 1;
+  if (degree == 2) return *pts = tet4, 4;
+  // Built once (thread-safe static initialisation): n = 3, 4, 5 for degrees 3, 4-5, 6-7.
+  static const std::vector<QuadraturePoint3> c3 = CollapsedRule(3), c4 = CollapsedRule(4), c5 = CollapsedRule(5);
+  const std::vector<QuadraturePoint3> &r = degree <= 3 ? c3 : (degree <= 5 ? c4 : c5);
+  *pts = r.data();
+  return static_cast<int>(r.size());
+}
+
+template <>
+int SimplexRule<2>(int degree, const QuadraturePoint<2> **pts)
+{
+  return TriangleRule(degree, pts);
+}
+
+template <>
+int SimplexRule<3>(int degree, const QuadraturePoint<3> **pts)
+{
+  return TetrahedronRule(degree, pts);
 }
 
 int GaussLegendre(int n, const double **x, const double **w)
