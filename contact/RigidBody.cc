@@ -2,6 +2,7 @@
 
 #include "solver/Options.hh"
 
+#include <algorithm>
 #include <cmath>
 
 namespace compax {
@@ -11,17 +12,23 @@ PetscErrorCode RigidBody<dim>::setFromOptions(MPI_Comm comm, const std::string &
 {
   const std::string pre = "rigid_" + name + "_";
   const char *nm = name.c_str();
-  std::vector<double> seg, normal, times = {0.0, 1.0};
+  std::vector<double> seg, rect, normal, times = {0.0, 1.0};
   std::vector<double> comp[3] = {{0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}};
-  PetscBool hasSeg = PETSC_FALSE, hasNormal = PETSC_FALSE, hasTimes = PETSC_FALSE;
+  PetscBool hasSeg = PETSC_FALSE, hasRect = PETSC_FALSE, hasNormal = PETSC_FALSE, hasTimes = PETSC_FALSE;
   PetscBool hasComp[3] = {PETSC_FALSE, PETSC_FALSE, PETSC_FALSE};
   PetscReal mu = 0.0;
   PetscFunctionBeginUser;
   name_ = name;
   PetscOptionsBegin(comm, pre.c_str(), ("Rigid body " + name).c_str(), "contact");
-  PetscCall(OptionsRealArray(PetscOptionsObject, "-segment",
-                             "Face of the body in the reference configuration: x0,y0,x1,y1 (mm)",
-                             nullptr, seg, &hasSeg));
+  if (dim == 2)
+    PetscCall(OptionsRealArray(PetscOptionsObject, "-segment",
+                               "Face of the body in the reference configuration: x0,y0,x1,y1 (mm)",
+                               nullptr, seg, &hasSeg));
+  else
+    PetscCall(OptionsRealArray(PetscOptionsObject, "-rectangle",
+                               "Face of the body in the reference configuration (3D): a corner and the "
+                               "ends of its two edges, x0,y0,z0,x1,y1,z1,x2,y2,z2 (mm)",
+                               nullptr, rect, &hasRect));
   PetscCall(OptionsRealArray(PetscOptionsObject, "-normal",
                              "Unit normal of the face, pointing towards the particles", nullptr,
                              normal, &hasNormal));
@@ -39,27 +46,43 @@ PetscErrorCode RigidBody<dim>::setFromOptions(MPI_Comm comm, const std::string &
                              mu, &mu, nullptr));
   PetscOptionsEnd();
 
-  PetscCheck(dim == 2, comm, PETSC_ERR_SUP, "rigid body '%s': only 2D faces are implemented", nm);
-  PetscCheck(hasSeg && seg.size() == 4, comm, PETSC_ERR_USER_INPUT,
-             "rigid body '%s': -%ssegment x0,y0,x1,y1 is required (4 numbers)", nm, pre.c_str());
+  if (dim == 2)
+    PetscCheck(hasSeg && seg.size() == 4, comm, PETSC_ERR_USER_INPUT,
+               "rigid body '%s': -%ssegment x0,y0,x1,y1 is required (4 numbers)", nm, pre.c_str());
+  else
+    PetscCheck(hasRect && rect.size() == 9, comm, PETSC_ERR_USER_INPUT,
+               "rigid body '%s': -%srectangle x0,y0,z0,x1,y1,z1,x2,y2,z2 is required (9 numbers)", nm,
+               pre.c_str());
   PetscCheck(hasNormal && normal.size() == (size_t)dim, comm, PETSC_ERR_USER_INPUT,
              "rigid body '%s': -%snormal needs %d numbers", nm, pre.c_str(), dim);
   PetscCheck(mu >= 0.0, comm, PETSC_ERR_USER_INPUT,
              "rigid body '%s': -%sfriction = %g must be non-negative", nm, pre.c_str(), (double)mu);
   mu_ = mu;
-  Vec a, b, n;
-  for (int d = 0; d < dim; ++d) a(d) = seg[d], b(d) = seg[dim + d], n(d) = normal[d];
-  const double L = (b - a).norm();
-  PetscCheck(L > 0.0, comm, PETSC_ERR_USER_INPUT, "rigid body '%s': -%ssegment has zero length", nm,
-             pre.c_str());
+  // The face: its first corner and the ends of its dim - 1 edges from that corner.
+  const std::vector<double> &pts = dim == 2 ? seg : rect;
+  const char *what = dim == 2 ? "segment" : "rectangle";
+  Vec o, n;
+  for (int d = 0; d < dim; ++d) o(d) = pts[d], n(d) = normal[d];
   PetscCheck(std::abs(n.norm() - 1.0) < 1e-6, comm, PETSC_ERR_USER_INPUT,
              "rigid body '%s': -%snormal must be a unit vector", nm, pre.c_str());
-  const Vec t = (b - a) / L;
-  PetscCheck(std::abs(t.dot(n)) < 1e-6, comm, PETSC_ERR_USER_INPUT,
-             "rigid body '%s': -%snormal must be perpendicular to the segment", nm, pre.c_str());
-  o_ = a, n_ = n, axes_[0] = t, lo_[0] = 0.0, hi_[0] = L;
-  // Points a hair beyond the ends still project onto the face (round-off at die corners).
-  tol_ = 1e-9 * L;
+  o_ = o, n_ = n;
+  double size = 0.0;
+  for (int k = 0; k < dim - 1; ++k) {
+    Vec e;
+    for (int d = 0; d < dim; ++d) e(d) = pts[(k + 1) * dim + d] - o(d);
+    const double L = e.norm();
+    PetscCheck(L > 0.0, comm, PETSC_ERR_USER_INPUT, "rigid body '%s': -%s%s has %szero length", nm,
+               pre.c_str(), what, dim == 2 ? "" : "an edge of ");
+    axes_[k] = e / L, lo_[k] = 0.0, hi_[k] = L;
+    size = std::max(size, L);
+    PetscCheck(std::abs(axes_[k].dot(n)) < 1e-6, comm, PETSC_ERR_USER_INPUT,
+               "rigid body '%s': -%snormal must be perpendicular to the %s", nm, pre.c_str(), what);
+  }
+  if (dim == 3)
+    PetscCheck(std::abs(axes_[0].dot(axes_[dim - 2])) < 1e-6, comm, PETSC_ERR_USER_INPUT,
+               "rigid body '%s': -%srectangle needs perpendicular edges", nm, pre.c_str());
+  // Points a hair beyond the edges still project onto the face (round-off at die corners).
+  tol_ = 1e-9 * size;
 
   PetscCheck(!times.empty(), comm, PETSC_ERR_USER_INPUT, "rigid body '%s': -%stimes is empty", nm,
              pre.c_str());
@@ -98,5 +121,6 @@ bool RigidBody<dim>::moves() const
 }
 
 template class RigidBody<2>;
+template class RigidBody<3>;
 
 }  // namespace compax

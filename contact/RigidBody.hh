@@ -58,6 +58,13 @@ class RigidBody {
   const Vec &axis(int k) const { return axes_[k]; }
   // Current length (2D) of the face, used to turn forces into stresses.
   double length() const { return hi_[0] - lo_[0]; }
+  // Size of the face: its length in 2D (per unit thickness), its area in 3D.
+  double area() const
+  {
+    double a = 1.0;
+    for (int k = 0; k < dim - 1; ++k) a *= hi_[k] - lo_[k];
+    return a;
+  }
 
   // Friction coefficient against particles (0: frictionless, no friction terms assembled).
   double friction() const { return mu_; }

@@ -69,8 +69,10 @@ PetscErrorCode RigidContact<dim>::evaluate(const double *x, double t, double *R,
   res.bodyPenetration.assign(nb, 0.0);
   res.bodySticking.assign(nb, 0);
   res.bodySlipping.assign(nb, 0);
-  PetscInt idx[3];
-  double Ke[3 * dim * 3 * dim];
+  // Face nodes: up to 3 in 2D ([v0 v1 n01]), up to 6 in 3D ([v0 v1 v2 n01 n12 n20]).
+  constexpr int kMaxFaceNodes = dim == 2 ? 3 : 6;
+  PetscInt idx[kMaxFaceNodes];
+  double Ke[kMaxFaceNodes * dim * kMaxFaceNodes * dim];
   // Signature ids of slipping points are offset past every sticking or frictionless one, so a
   // stick/slip switch changes the active set like a contact entering or leaving.
   const std::uint64_t slipOffset = (std::uint64_t)surf_->numFaces() * nqp * nb;
@@ -321,18 +323,20 @@ void RigidContact<dim>::widths(const double *x, double t, std::vector<double> &w
     for (int b = 0; b < nb; ++b) {
       if (!nearBody(x, f, b, t)) continue;
       const RigidBody<dim> &body = (*bodies_)[b];
-      // Gap and tangential coordinate along the face are polynomials in the face parameter s
-      // (linear for P1, quadratic for P2, since the face is isoparametric and the body flat):
-      // the penetrating part of the face is found exactly from the roots of the gap.
-      double g[3], tau[3];
+      // The gap is interpolated along the face with the face's own shape functions (exact for an
+      // isoparametric face against a flat body): in 2D the penetrating part of a line face is
+      // found from the gap's roots, in 3D that of a triangle face by clipping (ContactGeometry.hh).
+      double g[6], tau[6], xf[6 * 3];
       bool onFace = true;
       for (int a = 0; a < nfn; ++a) {
         Vec xa = Eigen::Map<const Vec>(&x[(size_t)fn[a] * dim]);
         onFace = body.gap(xa, t, g[a]) && onFace;
         tau[a] = body.tangential(xa, t);
+        for (int d = 0; d < dim; ++d) xf[a * 3 + d] = xa(d);
       }
       if (!onFace) continue;
-      width[b] += NegativeSpan(nfn, g, tau);
+      if constexpr (dim == 2) width[b] += NegativeSpan(nfn, g, tau);
+      else width[b] += NegativeArea(nfn, g, xf);
     }
   }
 }
@@ -360,5 +364,6 @@ void RigidContact<dim>::nodalPressure(const double *x, double t, std::vector<dou
 }
 
 template class RigidContact<2>;
+template class RigidContact<3>;
 
 }  // namespace compax

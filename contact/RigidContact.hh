@@ -112,8 +112,9 @@ class RigidContact {
   // fraction `tau` of its remaining halo (halo law only: the barrier must never be crossed).
   double stepLimit(const double *x, const double *du, double t, double tau) const;
 
-  // Post-processing at the nodes: contact width on each body (length of the surface in
-  // penetration, from the gap interpolated along each face) and nodal contact pressure.
+  // Post-processing at the nodes: contact width on each body (2D: length of the surface in
+  // penetration, from the gap interpolated along each face; 3D: its area) and nodal contact
+  // pressure.
   void widths(const double *x, double t, std::vector<double> &width) const;
   // p[n] = largest contact pressure at node n over all bodies; peak[b] = largest over body b.
   void nodalPressure(const double *x, double t, std::vector<double> &p, std::vector<double> *peak = nullptr) const;
