@@ -5,7 +5,10 @@ behaviour it replaces, both in this one run of the script.
 
 Cases, one after another:
 
-1. Case 1 fine (inputs/case1_mesh_fine.yaml, to density 0.92), profiled with -log_view.
+1. Case 1 fine (inputs/case1_mesh_fine.yaml, to density 0.92) at k = E (-contact_penalty 1, the
+   scene's setting when the cuts were made: its mixture loses the static path there, which the
+   stabilized hand-back is about; the scene now uses 0.1 E, bench/case1.py profiles that),
+   profiled with -log_view. Runs 2 and 3 below share the k = E.
 2. The same with -hybrid_stabilized_handback false: an explicit stage whose settled state plain
    Newton cannot balance goes on explicitly at the failed step's increment instead of handing the
    state to a stabilised stage (the behaviour before the cut). It crawls, so it runs under
@@ -78,17 +81,18 @@ def main(argv=None):
     ap.add_argument("--case2-t-end", type=float, default=0.3, help="load time of the case 2 profile")
     a = ap.parse_args(argv)
     rows = []
-    after = profiled("case1_mesh_fine.yaml", [])
-    rows.append(row("case 1 fine", "default", after))
-    before = profiled("case1_mesh_fine.yaml", ["-hybrid_stabilized_handback", "false",
-                                               "-load_max_wall_time", a.before_limit])
+    k_e = ["-contact_penalty", 1]
+    after = profiled("case1_mesh_fine.yaml", k_e)
+    rows.append(row("case 1 fine", "k = E (then the default)", after))
+    before = profiled("case1_mesh_fine.yaml", k_e + ["-hybrid_stabilized_handback", "false",
+                                                     "-load_max_wall_time", a.before_limit])
     rb = row("case 1 fine", "-hybrid_stabilized_handback false", before)
     d_before = rb["density"]
     w_before = before["history"]["wall_time"][-1]
     w_after = wall_at_density(after["history"], d_before)
     rb["ratio"] = f"{w_before / w_after:.1f}x at density {d_before:.4f} ({w_before:.0f} s against {w_after:.0f} s)"
     rows.append(rb)
-    nocache = profiled("case1_mesh_fine.yaml", ["-assembly_cached_positions", "false"])
+    nocache = profiled("case1_mesh_fine.yaml", k_e + ["-assembly_cached_positions", "false"])
     rc = row("case 1 fine", "-assembly_cached_positions false", nocache)
     rc["ratio"] = (f"{rc['wall'] / rows[0]['wall']:.2f}x the wall time, {rc['jac'] / rows[0]['jac']:.2f}x the "
                    "tangent assembly")

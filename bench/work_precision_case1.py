@@ -15,6 +15,9 @@ The error of a run is max |F - F_ref| over its quasi-static rows (explicit-stage
 inertia of a mechanism snapping through) relative to the largest reference force. A run that stops
 before density 0.92 is compared over the travel it reached and cannot be recommended.
 
+Every run pins k = E (-contact_penalty 1), the fine scene's contact modulus when the study was
+made: the "k 0.1 E" row is the study's recommendation, which the case-1 scenes now use.
+
 The sweep: the reference levels, P1 at the two finer meshes, and around the fine scene one setting
 at a time: the largest load step, the penalty, the halo, and the stage (implicit alone; explicit
 throughout with the mass scaled to 2e-5 s, as case 2 runs), and Newton's relative tolerance (1e-6
@@ -43,6 +46,7 @@ import curve_study  # noqa: E402
 SCENE = "case1_mesh_fine.yaml"
 PLOT = benchlib.ROOT / "docs" / "work_precision_case1.png"
 LEVELS = ((0.04, 0.16), (0.02, 0.08), (0.01, 0.04))
+BASE = ["-contact_penalty", 1]  # the study's base contact modulus (see the module's docstring)
 
 
 def mesh(order, hs, hi):
@@ -72,7 +76,7 @@ def run(outdir, opts):
         with open(outdir / "summary.json") as f:
             m["summary"] = json.load(f)
         return m
-    m = benchlib.measure(SCENE, opts, outdir=outdir, allow_failure=True)
+    m = benchlib.measure(SCENE, BASE + list(opts), outdir=outdir, allow_failure=True)
     keep = {k: m[k] for k in ("wall", "cpu", "max_rss_mb", "error")}
     tmp = outdir / "measure.json.tmp"
     tmp.write_text(json.dumps(keep))
@@ -140,7 +144,8 @@ are {d12 / scale:.2%} (0.04 against 0.02) and {d23 / scale:.2%} (0.02 against 0.
 reference force, on 200 travel points up to {ref[0][-1]:.3f} mm, the travel all three reached on
 their quasi-static rows. Error: the largest deviation of a run's quasi-static rows from the
 reference, relative to its largest force. Rows other than the mesh grids vary one setting of the
-fine scene (P2, 0.02/0.08, halo 0.1 h, k = E, hybrid, snes_rtol 1e-9). A run that stopped before density 0.92 is
+fine scene (P2, 0.02/0.08, halo 0.1 h, hybrid, snes_rtol 1e-9) at k = E, the scene's modulus
+when the study was made (it now uses the recommended 0.1 E). A run that stopped before density 0.92 is
 compared over the travel it reached and is not recommended. Plot: `docs/work_precision_case1.png`.
 Fastest settings of the sweep:
 

@@ -35,6 +35,12 @@ rigid_punch_times: 0,1
 # ends at the density.
 rigid_punch_uy: 0,-0.5
 
+# Contact modulus 0.1 E, not the default E: the work-precision study of case 1 fine
+# (bench/work_precision_case1.py, docs/benchmarks.md) found it within the same 1% of the
+# Richardson reference (0.62% against 0.60%) in 1.6x less time, with no explicit stage (the
+# softer contacts keep Newton's path). The four levels share it so that they differ only in mesh.
+contact_penalty: 0.1
+
 die_walls: left,right,bottom,punch
 stop_relative_density: 0.92
 

@@ -92,7 +92,9 @@ def test_explicit_stage_hands_an_unbalanced_state_to_a_stabilized_stage(tmp_path
     (measured: 1272 against 3097 explicit steps, 13 s against 30 s; the fine mesh crawled for more
     than 33000 steps without the hand-back, bench/waste.py)."""
     scene = compax_run.scene("case1_mesh_very_coarse.yaml")
-    opts = ["-stop_relative_density", "0.803", *FAST]
+    # k = E, not the scene's 0.1 E: the stiffer contacts are what make this mixture lose its static
+    # path (at 0.1 E case 1 runs without an explicit stage), and the hand-back needs a lost path.
+    opts = ["-contact_penalty", "1", "-stop_relative_density", "0.803", *FAST]
     runs = {}
     for handback in ("true", "false"):
         out = tmp_path / handback
