@@ -476,5 +476,6 @@ void ParticleContact<dim>::nodalPressure(std::vector<double> &p) const
 }
 
 template class ParticleContact<2>;
+template class ParticleContact<3>;
 
 }  // namespace compax

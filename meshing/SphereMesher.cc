@@ -53,6 +53,7 @@ struct Geometry {
   int volume = -1;
   std::vector<int> spherePatches;
   std::array<int, 3> mirrorPlanes = {-1, -1, -1};  // surfaces x = 0, y = 0, z = 0 (octant only)
+  std::vector<int> poles;  // points (0, 0, ±1) of the geometry (the octant has one)
 };
 
 // Unit sphere, or its octant x, y, z >= 0, in gmsh's built-in kernel. Every surface loop
@@ -65,6 +66,7 @@ Geometry buildGeometry(bool octant) {
   std::vector<int> shell;
   if (octant) {
     const int px = geo::addPoint(1, 0, 0), py = geo::addPoint(0, 1, 0), pz = geo::addPoint(0, 0, 1);
+    g.poles = {pz};
     const int lx = geo::addLine(centre, px), ly = geo::addLine(centre, py),
               lz = geo::addLine(centre, pz);
     const int axy = geo::addCircleArc(px, centre, py), ayz = geo::addCircleArc(py, centre, pz),
@@ -85,6 +87,7 @@ Geometry buildGeometry(bool octant) {
         axis[k][s] = geo::addPoint(c[0], c[1], c[2]);
       }
     }
+    g.poles = {axis[2][0], axis[2][1]};
     std::map<std::pair<int, int>, int> arcs;
     auto arc = [&](int a, int b) {  // signed tag of the arc a -> b
       auto it = arcs.find({b, a});
@@ -116,10 +119,12 @@ Geometry buildGeometry(bool octant) {
 // distance to the sphere would be sampled on a point cloud): h_interior for r <= 1 - d,
 // then linear down to h_surface at r = 1. Threshold interpolates linearly between its two
 // sizes whichever is larger, so the sizes are simply given in reverse.
-void setSizeField(const SphereMeshParams &unit, int centrePoint) {
+// With pole refinement, the smaller of that and a second threshold on the distance to the poles
+// (exact too): h_pole up to pole_radius, then linear up to h_surface at 2 pole_radius.
+void setSizeField(const SphereMeshParams &unit, const Geometry &g) {
   namespace field = gmsh::model::mesh::field;
   const int dist = field::add("Distance");
-  field::setNumbers(dist, "PointsList", {static_cast<double>(centrePoint)});
+  field::setNumbers(dist, "PointsList", {static_cast<double>(g.centre)});
   const int thr = field::add("Threshold");
   field::setNumber(thr, "InField", dist);
   field::setNumber(thr, "SizeMin", unit.h_interior);
@@ -128,7 +133,22 @@ void setSizeField(const SphereMeshParams &unit, int centrePoint) {
   field::setNumber(thr, "DistMax", 1.0);
   field::setNumber(thr, "Sigmoid", 0);
   field::setNumber(thr, "StopAtDistMax", 0);
-  field::setAsBackgroundMesh(thr);
+  if (!(unit.h_pole > 0.0 && unit.h_pole < unit.h_surface)) {
+    field::setAsBackgroundMesh(thr);
+    return;
+  }
+  const int pdist = field::add("Distance");
+  field::setNumbers(pdist, "PointsList", std::vector<double>(g.poles.begin(), g.poles.end()));
+  const int pthr = field::add("Threshold");
+  field::setNumber(pthr, "InField", pdist);
+  field::setNumber(pthr, "SizeMin", unit.h_pole);
+  field::setNumber(pthr, "SizeMax", unit.h_surface);
+  field::setNumber(pthr, "DistMin", unit.pole_radius);
+  field::setNumber(pthr, "DistMax", 2.0 * unit.pole_radius);
+  field::setNumber(pthr, "Sigmoid", 0);
+  const int both = field::add("Min");
+  field::setNumbers(both, "FieldsList", {static_cast<double>(thr), static_cast<double>(pthr)});
+  field::setAsBackgroundMesh(both);
 }
 
 void flagSurfaceNodes(int surface, const std::vector<int> &tagToLocal, std::vector<char> &flags,
@@ -153,6 +173,8 @@ bool meshWithGmsh(const SphereMeshParams &p, RawMesh &raw, std::string &error) {
   unit.h_surface = p.h_surface / p.radius;
   unit.h_interior = p.h_interior / p.radius;
   unit.grading_distance = std::min(1.0, SphereMesher::gradingDistance(p) / p.radius);
+  unit.h_pole = p.h_pole / p.radius;
+  unit.pole_radius = p.pole_radius / p.radius;
   GmshSession session("compax_sphere");
   gmsh::option::setNumber("Mesh.Algorithm", 6);    // Frontal-Delaunay surfaces
   gmsh::option::setNumber("Mesh.Algorithm3D", 1);  // Delaunay volumes
@@ -160,7 +182,7 @@ bool meshWithGmsh(const SphereMeshParams &p, RawMesh &raw, std::string &error) {
   gmsh::option::setNumber("Mesh.OptimizeNetgen", 0);
   gmsh::option::setNumber("Mesh.MeshSizeMax", unit.h_interior);
   const Geometry g = buildGeometry(p.symmetric);
-  setSizeField(unit, g.centre);
+  setSizeField(unit, g);
   gmsh::model::mesh::generate(3);
   if (p.order == 2) gmsh::model::mesh::setOrder(2);
 
@@ -371,7 +393,7 @@ bool assemble(RawMesh raw, const SphereMeshParams &p, TemplateMesh &out, std::st
   return true;
 }
 
-using CacheKey = std::tuple<double, double, double, double, int, bool>;
+using CacheKey = std::tuple<double, double, double, double, int, bool, double, double>;
 
 }  // namespace
 
@@ -395,6 +417,11 @@ std::string SphereMesher::validate(const SphereMeshParams &p) {
     msg << "sphere mesh: grading_distance must be finite (<= 0 selects 0.5 * radius)";
   } else if (p.order != 1 && p.order != 2) {
     msg << "sphere mesh: order must be 1 or 2 (got " << p.order << ")";
+  } else if (!std::isfinite(p.h_pole) || p.h_pole > p.h_surface) {
+    msg << "sphere mesh: h_pole must be finite and <= h_surface (got h_pole = " << p.h_pole
+        << ", h_surface = " << p.h_surface << "; <= 0: no pole refinement)";
+  } else if (p.h_pole > 0 && !(std::isfinite(p.pole_radius) && p.pole_radius > 0 && p.pole_radius <= 0.5 * p.radius)) {
+    msg << "sphere mesh: pole_radius must be in (0, radius / 2] with h_pole set (got " << p.pole_radius << ")";
   }
   return msg.str();
 }
@@ -435,7 +462,9 @@ const TemplateMesh &SphereMesher::get(const SphereMeshParams &p, std::string &er
   error = validate(p);
   if (!error.empty()) return empty;
   std::lock_guard<std::mutex> lock(cacheMutex);
-  const CacheKey key{p.radius, p.h_surface, p.h_interior, gradingDistance(p), p.order, p.symmetric};
+  const bool poles = p.h_pole > 0.0 && p.h_pole < p.h_surface;
+  const CacheKey key{p.radius, p.h_surface, p.h_interior, gradingDistance(p), p.order, p.symmetric,
+                     poles ? p.h_pole : 0.0, poles ? p.pole_radius : 0.0};
   auto it = cache.find(key);
   if (it != cache.end()) return it->second;
   TemplateMesh mesh;

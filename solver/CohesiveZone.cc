@@ -375,5 +375,6 @@ void CohesiveZone<dim>::fragmentSizes(std::vector<std::pair<int, double>> &out) 
 }
 
 template class CohesiveZone<2>;
+template class CohesiveZone<3>;
 
 }  // namespace compax

@@ -31,8 +31,6 @@ class Model;
 
 template <int dim>
 class DieMeasures {
-  static_assert(dim == 2, "die regions are implemented in 2D (polygon clipping)");
-
  public:
   using Point = typename RigidBody<dim>::Vec;
 

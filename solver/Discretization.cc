@@ -73,6 +73,8 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, co
       p.grading_distance = scene.mesh.grading_distance;
       p.order = scene.mesh.order;
       p.symmetric = scene.mesh.symmetric;
+      p.h_pole = scene.mesh.h_pole;
+      p.pole_radius = scene.mesh.pole_radius;
       meshes[k] = &SphereMesher::get(p, err);
     }
     PetscCheck(meshes[k]->numCells() > 0, comm, PETSC_ERR_LIB, "meshing particle %d: %s", k,

@@ -323,5 +323,6 @@ PetscErrorCode ExplicitSolver<dim>::step(double tEnd)
 }
 
 template class ExplicitSolver<2>;
+template class ExplicitSolver<3>;
 
 }  // namespace compax

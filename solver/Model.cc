@@ -103,16 +103,20 @@ PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
   for (size_t k = 0; k < laws.size(); ++k) {
     laws[k].type = scene.contact.law;
     laws[k].k = scene.contact.penalty * materials_[particleMaterial_[k]]->youngsModulus();
-    laws[k].t = scene.contact.halo * scene.mesh.h_surface;
+    laws[k].t = scene.contact.halo * scene.mesh.contactSize();
   }
   rigid_.setup(&disc_.surface(), &bodies_, laws, scene.contact.friction_penalty, scene.contact.damping);
   // Particle–particle contact, when particles can meet: several particles, or self-contact (of
   // the fragments of a brittle particle, or asked for).
-  if (scene.particles.size() > 1 || scene.contact.self || anyBrittle) {
+  const bool particleContact = scene.particles.size() > 1 || scene.contact.self || anyBrittle;
+  PetscCheck(dim == 2 || !particleContact, comm, PETSC_ERR_SUP,
+             "%d particles: particle-particle contact in 3D is not implemented yet (a 3D scene holds one "
+             "particle, against rigid bodies)", (int)scene.particles.size());
+  if (particleContact) {
     typename ParticleContact<dim>::Settings ps;
     ps.law = scene.contact.law;
     ps.penalty = scene.contact.penalty;
-    ps.halo = scene.contact.halo * scene.mesh.h_surface;
+    ps.halo = scene.contact.halo * scene.mesh.contactSize();
     ps.frictionPenalty = scene.contact.friction_penalty;
     ps.selfContact = scene.contact.self;
     if (anyBrittle) ps.selfParticle = brittle;
@@ -269,6 +273,61 @@ PetscErrorCode Model<dim>::createMatrix(Mat *K) const
     PetscCall(MatSetOption(*K, MAT_SYMMETRIC, PETSC_TRUE));
     PetscCall(MatSetOption(*K, MAT_SYMMETRY_ETERNAL, PETSC_TRUE));
   }
+  if (nearNullSpace_) PetscCall(attachRigidBodyModes(*K));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode Model<dim>::attachRigidBodyModes(Mat K) const
+{
+  // Per particle: dim translations and dim(dim-1)/2 rotations about its centroid, nonzero on its
+  // own nodes only (separate particles move as separate rigid bodies), orthonormalised by modified
+  // Gram-Schmidt within the particle (modes of different particles are disjoint, so orthogonal).
+  constexpr int nm = dim * (dim + 1) / 2;
+  const int np = disc_.numParticles(), nn = disc_.numNodes();
+  const std::vector<double> &X = disc_.X();
+  const std::vector<int> &owner = disc_.nodeParticle();
+  std::vector<Eigen::Matrix<double, dim, 1>> centre(np, Eigen::Matrix<double, dim, 1>::Zero());
+  std::vector<int> count(np, 0);
+  for (int n = 0; n < nn; ++n) {
+    centre[owner[n]] += Eigen::Map<const Eigen::Matrix<double, dim, 1>>(&X[(size_t)n * dim]);
+    count[owner[n]]++;
+  }
+  std::vector<Vec> modes((size_t)np * nm);
+  PetscFunctionBeginUser;
+  for (int k = 0; k < np; ++k) centre[k] /= std::max(count[k], 1);
+  for (int k = 0; k < np; ++k) {
+    Vec *v = &modes[(size_t)k * nm];
+    for (int m = 0; m < nm; ++m) {
+      PetscScalar *a;
+      PetscCall(createVector(&v[m]));
+      PetscCall(VecGetArray(v[m], &a));
+      for (int n = 0; n < nn; ++n) {
+        if (owner[n] != k) continue;
+        const Eigen::Matrix<double, dim, 1> r = Eigen::Map<const Eigen::Matrix<double, dim, 1>>(&X[(size_t)n * dim]) - centre[k];
+        double *an = &a[(size_t)n * dim];
+        if (m < dim) an[m] = 1.0;
+        else if constexpr (dim == 2) an[0] = -r(1), an[1] = r(0);
+        else {
+          // Rotation about axis m - dim: ω × r with ω the unit axis.
+          const int ax = m - dim, i = (ax + 1) % 3, j = (ax + 2) % 3;
+          an[i] = -r(j), an[j] = r(i);
+        }
+      }
+      PetscCall(VecRestoreArray(v[m], &a));
+      for (int l = 0; l < m; ++l) {
+        PetscScalar dot;
+        PetscCall(VecDot(v[m], v[l], &dot));
+        PetscCall(VecAXPY(v[m], -dot, v[l]));
+      }
+      PetscCall(VecNormalize(v[m], nullptr));
+    }
+  }
+  MatNullSpace ns;
+  PetscCall(MatNullSpaceCreate(PetscObjectComm((PetscObject)K), PETSC_FALSE, (PetscInt)modes.size(), modes.data(), &ns));
+  PetscCall(MatSetNearNullSpace(K, ns));
+  PetscCall(MatNullSpaceDestroy(&ns));
+  for (Vec &v : modes) PetscCall(VecDestroy(&v));
   PetscFunctionReturn(0);
 }
 
@@ -316,10 +375,12 @@ PetscErrorCode Model<dim>::evaluate(Vec U, double *R, Mat K)
   if (K && cachedPositions_) PetscCall(scatter_.valid(K, direct));
   if (direct) PetscCall(MatSeqAIJGetArray(K, &kv));
   const CellScatter *sc = direct ? &scatter_ : nullptr;
-  if (disc_.nodesPerCell() == 3)
-    PetscCall((AssembleCells<dim, 3>(disc_, cellMaterial_, kin_, u, points_, R, K, sc, kv, cellTotals_)));
+  // Linear cells (3-node triangles, 4-node tetrahedra) or quadratic ones (6 and 10 nodes).
+  constexpr int nenLinear = dim + 1, nenQuadratic = (dim + 1) * (dim + 2) / 2;
+  if (disc_.nodesPerCell() == nenLinear)
+    PetscCall((AssembleCells<dim, nenLinear>(disc_, cellMaterial_, kin_, u, points_, R, K, sc, kv, cellTotals_)));
   else
-    PetscCall((AssembleCells<dim, 6>(disc_, cellMaterial_, kin_, u, points_, R, K, sc, kv, cellTotals_)));
+    PetscCall((AssembleCells<dim, nenQuadratic>(disc_, cellMaterial_, kin_, u, points_, R, K, sc, kv, cellTotals_)));
   if (direct) PetscCall(MatSeqAIJRestoreArray(K, &kv));
   if (cohesive_.active()) PetscCall(cohesive_.evaluate(x_.data(), R, K, cres_));
   PetscCall(PetscLogEventEnd(evAssembly, 0, 0, 0, 0));
@@ -496,5 +557,6 @@ double Model<dim>::plasticDissipation() const
 }
 
 template class Model<2>;
+template class Model<3>;
 
 }  // namespace compax

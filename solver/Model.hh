@@ -39,6 +39,9 @@ class Model {
   // the residual again before using them.
   PetscErrorCode probeStiffness(Vec U, Mat K);
   PetscErrorCode createMatrix(Mat *K) const;
+  // Matrices made from now on carry each particle's rigid-body modes as their near-null space
+  // (what algebraic multigrid needs for elasticity; unused by direct solvers).
+  void setNearNullSpace(bool on) { nearNullSpace_ = on; }
   PetscErrorCode createVector(Vec *U) const;
 
   // Sets the load time of the next solve (and starts its contact chatter guard).
@@ -170,6 +173,8 @@ class Model {
   std::vector<BodyVec> forceN_;
   double workN_ = 0.0, strainN_ = 0.0, contactEnergyN_ = 0.0, dampingN_ = 0.0, particleFrictionN_ = 0.0;
   bool regularize_ = true;
+  bool nearNullSpace_ = false;
+  PetscErrorCode attachRigidBodyModes(Mat K) const;
 };
 
 }  // namespace compax

@@ -138,6 +138,27 @@ PetscErrorCode QuasiStaticSolver<dim>::setup(Model<dim> *model, const LoadSettin
   PetscFunctionBeginUser;
   model_ = model;
   load_ = load;
+  // The linear solver of the Newton steps. Direct factorizations fill in badly in 3D (measured on a
+  // P2 sphere of 176k dofs: 29 s per Cholesky factorization, against 4.5 s per CG + GAMG solve
+  // without any near-null space); in 2D they are fast at every size the suite runs.
+  const char *linear[] = {"auto", "direct", "iterative"};
+  PetscInt mode = 0, minDofs = 30000;
+  MPI_Comm ocomm = PetscObjectComm((PetscObject)model_->disc().dm());
+  PetscOptionsBegin(ocomm, "", "Linear solver", "solver");
+  PetscCall(PetscOptionsEList("-solver_linear",
+                              "Linear solver of the Newton steps: auto (iterative for 3D scenes of at least "
+                              "-solver_iterative_min_dofs dofs, else direct), direct (MUMPS Cholesky or LU) or "
+                              "iterative (CG, or GMRES for unsymmetric tangents, with algebraic multigrid and "
+                              "each particle's rigid-body modes as near-null space)",
+                              nullptr, linear, 3, linear[mode], &mode, nullptr));
+  PetscCall(PetscOptionsInt("-solver_iterative_min_dofs",
+                            "-solver_linear auto: smallest 3D scene (dofs) solved iteratively", nullptr, minDofs,
+                            &minDofs, nullptr));
+  PetscOptionsEnd();
+  PetscCheck(minDofs >= 0, ocomm, PETSC_ERR_USER_INPUT, "-solver_iterative_min_dofs = %d must be non-negative",
+             (int)minDofs);
+  iterative_ = mode == 2 || (mode == 0 && dim == 3 && model_->disc().numDofs() >= minDofs);
+  model_->setNearNullSpace(iterative_);
   PetscCall(model_->createMatrix(&K_));
   PetscCall(model_->createVector(&U_));
   PetscCall(model_->createVector(&dUprev_));
@@ -160,12 +181,20 @@ PetscErrorCode QuasiStaticSolver<dim>::setup(Model<dim> *model, const LoadSettin
   // than the cut-back that replaces them.
   PetscCall(SNESSetTolerances(snes_, 1e-11 * forceScale, 1e-9, 0.0, 8, 100000));
   PetscCall(SNESGetKSP(snes_, &ksp));
-  PetscCall(KSPSetType(ksp, KSPPREONLY));
   PetscCall(KSPGetPC(ksp, &pc));
-  // MUMPS: measured on the Hertz disc (bench/solvers.py), its factorizations are 1.1-1.7x faster
-  // than CHOLMOD's and 1.5-2x faster than UMFPACK's at 30k-63k dofs on this machine.
-  PetscCall(PCSetType(pc, model_->symmetricTangent() ? PCCHOLESKY : PCLU));
-  PetscCall(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+  if (iterative_) {
+    // A relative linear tolerance of 1e-10 keeps Newton's convergence that of exact steps down to
+    // its own relative tolerance 1e-9.
+    PetscCall(KSPSetType(ksp, model_->symmetricTangent() ? KSPCG : KSPGMRES));
+    PetscCall(KSPSetTolerances(ksp, 1e-10, PETSC_DEFAULT, PETSC_DEFAULT, 2000));
+    PetscCall(PCSetType(pc, PCGAMG));
+  } else {
+    PetscCall(KSPSetType(ksp, KSPPREONLY));
+    // MUMPS: measured on the Hertz disc (bench/solvers.py), its factorizations are 1.1-1.7x faster
+    // than CHOLMOD's and 1.5-2x faster than UMFPACK's at 30k-63k dofs on this machine.
+    PetscCall(PCSetType(pc, model_->symmetricTangent() ? PCCHOLESKY : PCLU));
+    PetscCall(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+  }
   PetscCall(SNESGetLineSearch(snes_, &ls));
   PetscCall(SNESLineSearchSetType(ls, SNESLINESEARCHBT));
   PetscCall(SNESLineSearchSetPreCheck(ls, PreCheck, this));
@@ -458,5 +487,6 @@ PetscErrorCode QuasiStaticSolver<dim>::run(const AcceptedFn &accepted)
 }
 
 template class QuasiStaticSolver<2>;
+template class QuasiStaticSolver<3>;
 
 }  // namespace compax

@@ -110,6 +110,7 @@ class QuasiStaticSolver {
   double committedRatio_ = 0.0;  // max penetration ratio of the last accepted state
   LostFn lost_;
   bool singular_ = false;  // the last failed solve's correction dwarfed the step's motion
+  bool iterative_ = false;  // Krylov + algebraic multigrid instead of a direct factorization
   int lostCutbacks_ = 0;
   bool stabStages_ = false;
   double stabReturnTol_ = 0.0;

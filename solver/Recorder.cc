@@ -1,5 +1,7 @@
 #include "solver/Recorder.hh"
 
+#include <utility>
+
 #include <petsctime.h>
 
 #include <cmath>
@@ -42,12 +44,20 @@ PetscErrorCode Recorder<dim>::setup(const Scene &scene, const Model<dim> *model)
   dir_ = scene.output.dir;
   PetscCall(MakeDirectories(dir_));
   columns_ = {"step", "time", "newton_its"};
-  for (const auto &b : model->bodies())
-    for (const char *s : {"_ux", "_uy", "_fx", "_fy", "_contact_width"}) columns_.push_back(b.name() + s);
+  // Per body: displacement and force components, and the contact width (2D, per unit thickness)
+  // or area (3D).
+  const char *xyz[] = {"x", "y", "z"};
+  for (const auto &b : model->bodies()) {
+    for (int d = 0; d < dim; ++d) columns_.push_back(b.name() + "_u" + xyz[d]);
+    for (int d = 0; d < dim; ++d) columns_.push_back(b.name() + "_f" + xyz[d]);
+    columns_.push_back(b.name() + (dim == 2 ? "_contact_width" : "_contact_area"));
+  }
   columns_.push_back("max_penetration_ratio");
   for (const char *s : {"load_dt", "linear_its", "wall_time", "E_strain", "E_contact", "W_ext",
-                        "D_plastic", "yielded_points", "E_kin", "D_contact", "D_damping", "energy_error", "momentum_x", "momentum_y", "stage"})
+                        "D_plastic", "yielded_points", "E_kin", "D_contact", "D_damping", "energy_error"})
     columns_.push_back(s);
+  for (int d = 0; d < dim; ++d) columns_.push_back(std::string("momentum_") + xyz[d]);
+  columns_.push_back("stage");
   for (const auto &b : model->bodies()) {
     columns_.push_back(b.name() + "_penetration");
     columns_.push_back(b.name() + "_peak_pressure");
@@ -90,10 +100,8 @@ PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
   std::vector<std::string> row = {std::to_string(st.steps), Num(t), std::to_string(st.lastNewtonIts)};
   for (size_t b = 0; b < m.bodies().size(); ++b) {
     const auto u = m.bodies()[b].displacement(t);
-    row.push_back(Num(u(0)));
-    row.push_back(Num(u(1)));
-    row.push_back(Num(m.bodyForce()[b](0)));
-    row.push_back(Num(m.bodyForce()[b](1)));
+    for (int d = 0; d < dim; ++d) row.push_back(Num(u(d)));
+    for (int d = 0; d < dim; ++d) row.push_back(Num(m.bodyForce()[b](d)));
     row.push_back(Num(width[b]));
   }
   row.push_back(Num(m.maxPenetrationRatio()));
@@ -118,7 +126,7 @@ PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
     row.push_back(Num(Dd));
     energyError_ = std::abs(W - stored) / scale;
     row.push_back(Num(energyError_));
-    for (int d = 0; d < 2; ++d) row.push_back(Num(st.stage == "explicit" ? st.momentum[d] : 0.0));
+    for (int d = 0; d < dim; ++d) row.push_back(Num(st.stage == "explicit" ? st.momentum[d] : 0.0));
     row.push_back(st.stage);  // the one text column
   }
   for (size_t b = 0; b < m.bodies().size(); ++b) {
@@ -187,6 +195,10 @@ PetscErrorCode Recorder<dim>::writeFields(Vec U)
   PetscFunctionBeginUser;
   if (!fieldsOpen_) {
     std::vector<std::int64_t> conn(d.cellNodes().begin(), d.cellNodes().end());
+    // XDMF (and VTK, meshio) order a 10-node tetrahedron's last two edge nodes (1,3), (2,3); gmsh
+    // and compax order them (2,3), (1,3).
+    if (dim == 3 && nen == 10)
+      for (int c = 0; c < nc; ++c) std::swap(conn[(size_t)c * 10 + 8], conn[(size_t)c * 10 + 9]);
     PetscCall(xdmf_.open(dir_, dim, d.X(), d.xdmfTopology(), nen, conn));
     fieldsOpen_ = true;
   }
@@ -310,5 +322,6 @@ PetscErrorCode Recorder<dim>::finish(const SolverStats &st, Vec U,
 }
 
 template class Recorder<2>;
+template class Recorder<3>;
 
 }  // namespace compax

@@ -49,7 +49,7 @@ PetscErrorCode Scene::readParticles(MPI_Comm comm)
   PetscCall(PetscOptionsEList("-layout", "How particles are placed", nullptr, layouts, 3,
                               layouts[layout], &layout, nullptr));
   PetscCall(OptionsRealArray(PetscOptionsObject, "-centers",
-                             "layout list: particle centres x0,y0,x1,y1,... (mm)", nullptr, centers,
+                             "layout list: particle centres x0,y0,x1,y1,... (x0,y0,z0,... in 3D) (mm)", nullptr, centers,
                              &hasCenters));
   PetscCall(OptionsRealArray(PetscOptionsObject, "-radii",
                              "layout list: radius of each particle, or one for all (mm)", nullptr,
@@ -75,6 +75,9 @@ PetscErrorCode Scene::readParticles(MPI_Comm comm)
   PetscOptionsEnd();
 
   particles.clear();
+  PetscCheck(dim == 2 || layout == 0, comm, PETSC_ERR_USER_INPUT,
+             "-particles_layout %s places discs in 2D: use -particles_layout list with -dimension 3",
+             layouts[layout]);
   if (layout == 0) {
     PetscCheck(centers.size() % dim == 0, comm, PETSC_ERR_USER_INPUT,
                "-particles_centers has %d numbers, not a multiple of %d", (int)centers.size(), dim);
@@ -190,7 +193,15 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
   PetscBool elsFlag = PETSC_FALSE, selfFlag = contact.self ? PETSC_TRUE : PETSC_FALSE;
   PetscReal muAll = 0.0;
   char dir[PETSC_MAX_PATH_LEN];
+  PetscInt dimension = dim;
   PetscFunctionBeginUser;
+  PetscOptionsBegin(comm, "", "Scene", "scene");
+  PetscCall(PetscOptionsInt("-dimension", "Space dimension: 2 (discs, plane strain) or 3 (spheres)", nullptr,
+                            dimension, &dimension, nullptr));
+  PetscOptionsEnd();
+  PetscCheck(dimension == 2 || dimension == 3, comm, PETSC_ERR_USER_INPUT, "-dimension = %d must be 2 or 3",
+             (int)dimension);
+  dim = (int)dimension;
   PetscCall(DefinedMaterials(materials));
   PetscCall(readParticles(comm));
   double rmin = 0.0;
@@ -212,6 +223,14 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
                              "Also mirror each disc mesh about the diagonal x = y (8-fold symmetric "
                              "meshes, for square packings under equal x and y loading)",
                              nullptr, diag, &diag, nullptr));
+  PetscCall(PetscOptionsReal("-h_pole",
+                             "3D: element size at the spheres' poles (0,0,+-R), where contacts along z "
+                             "form (mm; 0: h_surface); the halo is a fraction of it",
+                             nullptr, mesh.h_pole, &mesh.h_pole, nullptr));
+  PetscCall(PetscOptionsReal("-pole_radius",
+                             "3D: distance from a pole within which -mesh_h_pole holds; the size grows "
+                             "to h_surface over as much again (mm)",
+                             nullptr, mesh.pole_radius, &mesh.pole_radius, nullptr));
   PetscOptionsEnd();
   mesh.order = (int)order;
   mesh.symmetric = sym;
@@ -372,6 +391,15 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
              "-mesh_h_surface = %s and -mesh_h_interior = %s: need 0 < h_surface <= h_interior, "
              "finite",
              Num(mesh.h_surface).c_str(), Num(mesh.h_interior).c_str());
+  PetscCheck(mesh.h_pole == 0.0 || dim == 3, comm, PETSC_ERR_USER_INPUT,
+             "-mesh_h_pole refines the poles of spheres: it needs -dimension 3");
+  PetscCheck(mesh.h_pole == 0.0 || (mesh.h_pole > 0.0 && mesh.h_pole <= mesh.h_surface), comm, PETSC_ERR_USER_INPUT,
+             "-mesh_h_pole = %s must be positive and at most -mesh_h_surface = %s", Num(mesh.h_pole).c_str(),
+             Num(mesh.h_surface).c_str());
+  PetscCheck(mesh.h_pole == 0.0 || (mesh.pole_radius > 0.0 && 2.0 * mesh.pole_radius <= rmin), comm,
+             PETSC_ERR_USER_INPUT,
+             "-mesh_pole_radius = %s must be positive and at most half the smallest radius (%s) with -mesh_h_pole",
+             Num(mesh.pole_radius).c_str(), Num(0.5 * rmin).c_str());
   PetscCheck(mesh.grading_distance >= 0.0 && std::isfinite(mesh.grading_distance), comm,
              PETSC_ERR_USER_INPUT,
              "-mesh_grading_distance = %s must be non-negative and finite (0: R/2)",

@@ -36,6 +36,11 @@ struct MeshSettings {
   int order = 2;
   bool symmetric = true;
   bool diagonal_symmetry = false;  // also mirror about x = y (needs symmetric; DiscMeshParams)
+  // 3D: element size at the spheres' poles (0, 0, ±R) within pole_radius of them (0: none;
+  // SphereMeshParams).
+  double h_pole = 0.0, pole_radius = 0.0;
+  // The element size where contact happens, which the halo thickness is a fraction of.
+  double contactSize() const { return h_pole > 0.0 ? h_pole : h_surface; }
 };
 
 struct ContactSettings {

@@ -26,7 +26,7 @@ template <int dim>
 PetscErrorCode CheckInitialPlacement(MPI_Comm comm, const Scene &scene)
 {
   PetscFunctionBeginUser;
-  const double halo = scene.contact.halo * scene.mesh.h_surface;
+  const double halo = scene.contact.halo * scene.mesh.contactSize();
   for (const std::string &name : scene.rigidBodies) {
     RigidBody<dim> body;
     PetscCall(body.setFromOptions(comm, name));
@@ -200,7 +200,8 @@ PetscErrorCode RunSimulation(MPI_Comm comm, const std::string &sceneName)
   Scene scene;
   scene.name = sceneName;
   PetscCall(scene.setFromOptions(comm));
-  PetscCall(Run<2>(comm, scene, start));
+  if (scene.dim == 2) PetscCall(Run<2>(comm, scene, start));
+  else PetscCall(Run<3>(comm, scene, start));
   PetscFunctionReturn(0);
 }
 

@@ -112,5 +112,6 @@ PetscErrorCode StableTimeStep<dim>::rowAbsSums(std::vector<double> &rows) const
 }
 
 template class StableTimeStep<2>;
+template class StableTimeStep<3>;
 
 }  // namespace compax

@@ -278,5 +278,6 @@ PetscErrorCode StageController<dim>::run(const AcceptedFn &accepted)
 }
 
 template class StageController<2>;
+template class StageController<3>;
 
 }  // namespace compax

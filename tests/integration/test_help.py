@@ -21,7 +21,8 @@ OPTIONS = [
     ("materials_file", "YAML file of named materials (lowest precedence: scenes and the command line "
      "override it)", str(ROOT / "inputs" / "materials.yaml")),
     ("particles_layout", "How particles are placed", "list"),
-    ("particles_centers", "layout list: particle centres x0,y0,x1,y1,... (mm)", "none"),
+    ("particles_centers", "layout list: particle centres x0,y0,x1,y1,... (x0,y0,z0,... in 3D) (mm)", "none"),
+    ("dimension", "Space dimension: 2 (discs, plane strain) or 3 (spheres)", "2"),
     ("particles_radii", "layout list: radius of each particle, or one for all (mm)", "none"),
     ("particles_nx", "layout rect/hex: particles per row", "0"),
     ("particles_ny", "layout rect/hex: number of rows", "0"),
@@ -41,6 +42,10 @@ OPTIONS = [
     ("mesh_symmetric", "Mirror-symmetric particle meshes (quarter mirrored)", "true"),
     ("mesh_diagonal_symmetry", "Also mirror each disc mesh about the diagonal x = y (8-fold symmetric "
      "meshes, for square packings under equal x and y loading)", "false"),
+    ("mesh_h_pole", "3D: element size at the spheres' poles (0,0,+-R), where contacts along z form (mm; 0: "
+     "h_surface); the halo is a fraction of it", "0"),
+    ("mesh_pole_radius", "3D: distance from a pole within which -mesh_h_pole holds; the size grows to "
+     "h_surface over as much again (mm)", "0"),
     ("contact_law", "Normal contact law: halo p = k x/(t-x), or linear p = (k/t) x", "halo"),
     ("contact_penalty", "Contact modulus k relative to Young's modulus E", "1"),
     ("contact_halo", "Halo thickness t relative to the surface element size", "0.1"),
@@ -71,6 +76,11 @@ OPTIONS = [
      "explicit runs)", "none"),
     ("solver_mode", "implicit (quasi-static Newton only), explicit (central differences only) or hybrid "
      "(Newton, explicit where the static path is lost)", "hybrid"),
+    ("solver_linear", "Linear solver of the Newton steps: auto (iterative for 3D scenes of at least "
+     "-solver_iterative_min_dofs dofs, else direct), direct (MUMPS Cholesky or LU) or iterative (CG, or GMRES "
+     "for unsymmetric tangents, with algebraic multigrid and each particle's rigid-body modes as near-null "
+     "space)", "auto"),
+    ("solver_iterative_min_dofs", "-solver_linear auto: smallest 3D scene (dofs) solved iteratively", "30000"),
     ("hybrid_max_cutbacks", "Failed attempts of one load step before the hybrid controller switches to "
      "the explicit stage", "3"),
     ("hybrid_kinetic_tol", "Hand back to Newton when E_kin is below this fraction of the stored energy",
