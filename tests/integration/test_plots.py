@@ -192,3 +192,47 @@ def test_case_study_bad_arguments_are_exit_2(tmp_path):
     r = run("case_study.py", "case1", "--out", tmp_path, "--jobs", "0")
     assert r.returncode == 2 and not (tmp_path / "run0").exists()
     assert r.stderr.strip().splitlines()[-1] == "case_study.py: error: --jobs must be at least 1, got 0"
+
+
+def cube_tetra10():
+    """The unit cube as 6 tetrahedra around its diagonal (0,0,0)-(1,1,1), with edge nodes in
+    meshio's tetra10 order: (points, conn)."""
+    corners = np.array([(x, y, z) for z in (0, 1) for y in (0, 1) for x in (0, 1)], dtype=float)
+    paths = [(1, 3), (3, 2), (2, 6), (6, 4), (4, 5), (5, 1)]  # cube corners around the diagonal 0-7
+    points, conn, mids = list(corners), [], {}
+
+    def mid(a, b):
+        key = tuple(sorted((a, b)))
+        if key not in mids:
+            mids[key] = len(points)
+            points.append(0.5 * (points[a] + points[b]))
+        return mids[key]
+
+    for a, b in paths:
+        v = [0, a, b, 7]
+        if np.dot(np.cross(corners[a] - corners[0], corners[b] - corners[0]), corners[7] - corners[0]) < 0:
+            v = [0, b, a, 7]
+        conn.append(v + [mid(v[0], v[1]), mid(v[1], v[2]), mid(v[0], v[2]), mid(v[0], v[3]), mid(v[1], v[3]),
+                         mid(v[2], v[3])])
+    return np.array(points), np.array(conn)
+
+
+def test_plot_fields_3d_draws_the_boundary(tmp_path):
+    """3D runs (tetra10 cells) are drawn through their boundary faces: the unit cube's 6 tetrahedra
+    have 12 boundary triangles (48 quarters) of total area 6, and the PNG shows the field."""
+    import plot_fields
+
+    points, conn = cube_tetra10()
+    tris, parent = plot_fields.boundary_triangles([("tetra10", conn)])
+    assert len(tris) == 48 and set(parent) == set(range(6))
+    area = sum(0.5 * np.linalg.norm(np.cross(points[b] - points[a], points[c] - points[a])) for a, b, c in tris)
+    assert abs(area - 6.0) < 1e-12
+    tris1, _ = plot_fields.boundary_triangles([("tetra", conn[:, :4])])
+    assert len(tris1) == 12
+    u = 0.05 * points * points[:, [2]]
+    vm = 100.0 * (1 + points[:, 0] + np.sin(3 * points[:, 1]))
+    write_series(tmp_path, points, "Tetrahedron_10", conn,
+                 [(1.0, points + u, {"displacement": u, "von_mises": vm}, {"particle_id": np.zeros(len(conn))})])
+    r = run("plot_fields.py", tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert_nontrivial_png(tmp_path / "von_mises.png")
