@@ -14,13 +14,13 @@ struct SphereMeshParams {
   double h_interior = 0.3;        // element size reached at grading_distance from the sphere
   double grading_distance = 0.0;  // <= 0 selects 0.5 * radius
   int order = 2;                  // 1: 4-node tetrahedra, 2: 10-node isoparametric tetrahedra
+  // Mesh one octant and mirror it about x = 0, y = 0 and z = 0.
+  bool symmetric = true;
   // Refinement at the poles (0, 0, ±radius), where platens or neighbours along z touch first:
   // size h_pole within pole_radius of a pole, growing linearly to h_surface over the next
   // pole_radius. h_pole <= 0: no pole refinement.
   double h_pole = 0.0;
   double pole_radius = 0.0;
-  // Mesh one octant and mirror it about x = 0, y = 0 and z = 0.
-  bool symmetric = true;
 };
 
 // Meshes spheres centred at the origin. Same guarantees as DiscMesher (serialised, no

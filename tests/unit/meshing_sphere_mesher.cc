@@ -381,6 +381,42 @@ TEST(SphereMesher, FineMeshTiming) {
   }
 }
 
+// Requirement: pole refinement puts faces of about h_pole within pole_radius of the poles
+// (0, 0, ±R), leaves faces of about h_surface far from them, and keeps the mesh mirror-symmetric
+// about z = 0 (both poles refined alike).
+TEST(SphereMesher, PoleRefinement) {
+  SphereMeshParams p{1.0, 0.2, 0.4, 0.0, 2, true};
+  p.h_pole = 0.04;
+  p.pole_radius = 0.2;
+  const TemplateMesh m = buildOrDie(p);
+  double nearSum[2] = {0, 0}, farSum = 0.0;
+  int nearCount[2] = {0, 0}, farCount = 0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const std::int32_t *fn = &m.faces[(size_t)f * m.nodesPerFace];
+    Point c = {0, 0, 0};
+    double edge = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      const Point x = node(m, fn[a]), y = node(m, fn[(a + 1) % 3]);
+      for (int k = 0; k < 3; ++k) c[k] += x[k] / 3.0;
+      edge += std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2])) / 3.0;
+    }
+    const double rxy = std::sqrt(c[0] * c[0] + c[1] * c[1]);
+    if (rxy < p.pole_radius) {
+      nearSum[c[2] > 0] += edge;
+      nearCount[c[2] > 0]++;
+    } else if (std::abs(c[2]) < 0.5) {
+      farSum += edge;
+      farCount++;
+    }
+  }
+  const double nearTop = nearSum[1] / nearCount[1], nearBottom = nearSum[0] / nearCount[0], far = farSum / farCount;
+  std::printf("  mean edge: %.4f at the top pole, %.4f at the bottom pole, %.4f at the equator\n", nearTop, nearBottom, far);
+  // gmsh meets sizes to within about 30% on average (SurfaceRefinement above).
+  EXPECT_NEAR(nearTop / p.h_pole, 1.0, 0.3);
+  EXPECT_EQ(nearCount[0], nearCount[1]);
+  EXPECT_NEAR(far / p.h_surface, 1.0, 0.3);
+}
+
 }  // namespace
 }  // namespace compax
 
