@@ -27,6 +27,8 @@ class RigidBody {
   const Vec &normal() const { return n_; }
   // Prescribed displacement at load time t (constant beyond the last time point).
   Vec displacement(double t) const;
+  // The face's reference corner moved to time t (a point of its plane).
+  Vec origin(double t) const { return o_ + displacement(t); }
   // Latest time of the history (the natural end of a run driven by this body).
   double endTime() const { return times_.back(); }
   bool moves() const;

@@ -52,7 +52,6 @@ PetscErrorCode DieMeasures<dim>::setup(MPI_Comm comm, const std::vector<std::str
 {
   PetscFunctionBeginUser;
   label_ = "-die_walls " + Join(walls);
-  PetscCheck(dim == 2, comm, PETSC_ERR_SUP, "%s: die regions are implemented in 2D only", label_.c_str());
   walls_.clear();
   index_.clear();
   axis_.clear();
@@ -64,10 +63,18 @@ PetscErrorCode DieMeasures<dim>::setup(MPI_Comm comm, const std::vector<std::str
     PetscCheck(idx >= 0, comm, PETSC_ERR_PLIB, "-die_walls: '%s' is not a rigid body", w.c_str());
     walls_.push_back(bodies[idx]);
     index_.push_back(idx);
+    // The axis the wall's normal lies along, or -1 (oblique: 2D only).
     const Point n = bodies[idx].normal();
-    axis_.push_back(std::abs(n(1)) <= 1e-6 * std::abs(n(0)) ? 0
-                    : std::abs(n(0)) <= 1e-6 * std::abs(n(1)) ? 1
-                                                               : -1);
+    int axis = -1;
+    for (int a = 0; a < dim; ++a) {
+      bool along = true;
+      for (int b = 0; b < dim; ++b)
+        if (b != a && std::abs(n(b)) > 1e-6 * std::abs(n(a))) along = false;
+      if (along) axis = a;
+    }
+    PetscCheck(dim == 2 || axis >= 0, comm, PETSC_ERR_USER_INPUT,
+               "%s: wall '%s' is oblique: 3D dies need walls normal to x, y or z", label_.c_str(), w.c_str());
+    axis_.push_back(axis);
   }
   Region r;
   PetscCall(region(t, r));
@@ -76,10 +83,10 @@ PetscErrorCode DieMeasures<dim>::setup(MPI_Comm comm, const std::vector<std::str
                "%s: wall '%s' does not bound the die region (the other walls' region lies entirely "
                "on its particle side)",
                label_.c_str(), walls_[k].name().c_str());
-  for (int a = 0; a < 2; ++a)
+  for (int a = 0; a < dim; ++a)
     PetscCheck(std::find(axis_.begin(), axis_.end(), a) != axis_.end(), comm, PETSC_ERR_USER_INPUT,
-               "%s: no wall has its normal along %c (needed for sigma_%c)", label_.c_str(), "xy"[a],
-               "xy"[a]);
+               "%s: no wall has its normal along %c (needed for sigma_%c)", label_.c_str(), "xyz"[a],
+               "xyz"[a]);
   PetscFunctionReturn(0);
 }
 
@@ -87,9 +94,8 @@ template <int dim>
 PetscErrorCode DieMeasures<dim>::region(const std::string &label, const std::vector<RigidBody<dim>> &walls,
                                         double t, Region &r)
 {
-  if constexpr (dim != 2) {
-    // A 3D die (a polyhedron of wall half-spaces) is not implemented.
-    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SUP, "%s: die regions are implemented in 2D only", label.c_str());
+  if constexpr (dim == 3) {
+    PetscCall(boxRegion(label, walls, t, r));
   } else {
     struct Vertex {
       Point2 x;
@@ -174,12 +180,56 @@ PetscErrorCode DieMeasures<dim>::region(const std::string &label, const std::vec
 }
 
 template <int dim>
+PetscErrorCode DieMeasures<dim>::boxRegion(const std::string &label, const std::vector<RigidBody<dim>> &walls,
+                                           double t, Region &r)
+{
+  // Each wall bounds one coordinate: x_a >= c (normal +e_a) or x_a <= c (normal -e_a), with c the
+  // coordinate of its plane at time t. The region is the box of the tightest bounds.
+  const size_t nw = walls.size();
+  std::vector<int> axis(nw, -1);
+  std::vector<double> plane(nw, 0.0);
+  double lo[3] = {-INFINITY, -INFINITY, -INFINITY}, hi[3] = {INFINITY, INFINITY, INFINITY};
+  const std::string when = t == 0.0 ? "" : " at t = " + Num(t);
+  PetscFunctionBeginUser;
+  for (size_t k = 0; k < nw; ++k) {
+    const Point n = walls[k].normal();
+    for (int a = 0; a < dim; ++a)
+      if (std::abs(n(a)) > 0.5) axis[k] = a;
+    PetscCheck(axis[k] >= 0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT,
+               "%s: wall '%s' is oblique: 3D dies need walls normal to x, y or z", label.c_str(),
+               walls[k].name().c_str());
+    const int a = axis[k];
+    plane[k] = walls[k].origin(t)(a);
+    if (n(a) > 0) lo[a] = std::max(lo[a], plane[k]);
+    else hi[a] = std::min(hi[a], plane[k]);
+  }
+  r.vertices.clear();
+  r.area = 1.0;
+  for (int a = 0; a < dim; ++a) {
+    PetscCheck(std::isfinite(lo[a]) && std::isfinite(hi[a]), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT,
+               "%s: the walls do not bound a finite region%s (a 3D die needs a wall on each side along x, y "
+               "and z)",
+               label.c_str(), when.c_str());
+    PetscCheck(hi[a] > lo[a], PETSC_COMM_SELF, PETSC_ERR_USER_INPUT,
+               "%s: the particle sides of the walls do not overlap%s: there is no die region (check the "
+               "-rigid_<name>_normal directions)",
+               label.c_str(), when.c_str());
+    r.area *= hi[a] - lo[a];
+  }
+  // A wall's face on the box: the box's cross-section normal to its axis, if its plane is the bound.
+  r.wallLength.assign(nw, 0.0);
+  for (size_t k = 0; k < nw; ++k) {
+    const int a = axis[k];
+    const bool bounds = walls[k].normal()(a) > 0 ? plane[k] == lo[a] : plane[k] == hi[a];
+    if (bounds) r.wallLength[k] = r.area / (hi[a] - lo[a]);
+  }
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
 PetscErrorCode DieMeasures<dim>::compute(const Model<dim> &model, Vec U, Values &v) const
 {
-  if constexpr (dim != 2) {
-    // A 3D die (a polyhedron of wall half-spaces) is not implemented.
-    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SUP, "%s: die regions are implemented in 2D only", label_.c_str());
-  } else {
+  {
     const Discretization<dim> &d = model.disc();
     const int nc = d.numCells(), nqp = d.quadraturePoints(), nen = d.nodesPerCell();
     const int *cn = d.cellNodes().data();
@@ -205,8 +255,15 @@ PetscErrorCode DieMeasures<dim>::compute(const Model<dim> &model, Vec U, Values 
         for (int a = 0; a < nen; ++a)
           for (int i = 0; i < dim; ++i)
             for (int J = 0; J < dim; ++J) H[i][J] += u[(size_t)nodes[a] * dim + i] * g[a * dim + J];
-        const double Jac = small ? 1.0 + H[0][0] + H[1][1]
-                                 : (1.0 + H[0][0]) * (1.0 + H[1][1]) - H[0][1] * H[1][0];
+        double Jac;
+        if constexpr (dim == 2) {
+          Jac = small ? 1.0 + H[0][0] + H[1][1] : (1.0 + H[0][0]) * (1.0 + H[1][1]) - H[0][1] * H[1][0];
+        } else {
+          Eigen::Matrix3d F;
+          for (int i = 0; i < 3; ++i)
+            for (int J = 0; J < 3; ++J) F(i, J) = (i == J ? 1.0 : 0.0) + H[i][J];
+          Jac = small ? 1.0 + H[0][0] + H[1][1] + H[2][2] : F.determinant();
+        }
         const double w = Jac * W[cq];
         area += w;
         sz += w * S[cq * 6 + 2];
@@ -218,8 +275,8 @@ PetscErrorCode DieMeasures<dim>::compute(const Model<dim> &model, Vec U, Values 
     v.dieArea = r.area;
     v.relativeDensity = area / r.area;
     // σ_b = −(f_b·n_b)/L_b: the wall pushing on the particles (f·n > 0) is compression.
-    double sum[2] = {0.0, 0.0};
-    int count[2] = {0, 0};
+    double sum[3] = {0.0, 0.0, 0.0};
+    int count[3] = {0, 0, 0};
     for (size_t k = 0; k < walls_.size(); ++k) {
       if (axis_[k] < 0) continue;
       PetscCheck(r.wallLength[k] > 0.0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT,
@@ -230,8 +287,9 @@ PetscErrorCode DieMeasures<dim>::compute(const Model<dim> &model, Vec U, Values 
       count[axis_[k]]++;
     }
     // + 0.0 turns −0 (no force) into 0.
-    for (int a = 0; a < 2; ++a) v.sigma[a] = sum[a] / count[a] + 0.0;
-    v.sigma[2] = sz / area + 0.0;
+    for (int a = 0; a < dim; ++a) v.sigma[a] = sum[a] / count[a] + 0.0;
+    // Plane strain: σz is the particles' own (no wall along z).
+    if (dim == 2) v.sigma[2] = sz / area + 0.0;
     const double *s = v.sigma;
     const double m = (s[0] + s[1] + s[2]) / 3.0;
     v.p = -m + 0.0;

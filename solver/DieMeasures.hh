@@ -14,6 +14,9 @@
 // - σz = Σ J w σzz / Σ J w over the Gauss points (volume average of the plane-strain σzz over the
 //   current particle volume);
 // - p = −(σx+σy+σz)/3 (compression positive), q = von Mises of (σx, σy, σz), q_paper = ½√Σ(σi−m)².
+//
+// In 3D the walls must be normal to x, y or z: the region is the box between them, the density
+// Σ ∫ J dV0 / box volume, and σx, σy, σz are all wall stresses −(f_b·n_b)/A_b over the box faces.
 #pragma once
 
 #include <petscvec.h>
@@ -39,8 +42,9 @@ class DieMeasures {
     double sigma[3] = {0.0, 0.0, 0.0};  // σx, σy, σz (MPa, tension positive)
     double p = 0.0, q = 0.0, qPaper = 0.0;
   };
-  // The die region at one time: its polygon (counter-clockwise) and the length of its edge on each
-  // wall (in the order of the walls given to setup).
+  // The die region at one time: its polygon (2D, counter-clockwise; empty in 3D) and the length of
+  // its edge (2D) or the area of its face (3D) on each wall (in the order of the walls given to
+  // setup); area is the region's area (2D) or volume (3D).
   struct Region {
     std::vector<Point> vertices;
     std::vector<double> wallLength;
@@ -58,6 +62,9 @@ class DieMeasures {
   // The region bounded by any walls at time t (label: how messages name the walls).
   static PetscErrorCode region(const std::string &label, const std::vector<RigidBody<dim>> &walls,
                                double t, Region &r);
+  // 3D: the box between walls normal to x, y and z (region() in 3D).
+  static PetscErrorCode boxRegion(const std::string &label, const std::vector<RigidBody<dim>> &walls, double t,
+                                  Region &r);
   // The quantities of the committed state of the model (U: its displacement).
   PetscErrorCode compute(const Model<dim> &model, Vec U, Values &v) const;
 

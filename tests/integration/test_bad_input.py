@@ -487,7 +487,8 @@ SPHERE_COARSE = ["-mesh_h_surface", "0.1", "-mesh_h_interior", "0.1", "-mesh_h_p
     (["-options_file_yaml", SPHERE, *SPHERE_COARSE, "-rigid_top_rectangle", "-0.3,-0.3,0.25,0.3,-0.3,0.25"],
      "rigid body 'top': -rigid_top_rectangle x0,y0,z0,x1,y1,z1,x2,y2,z2 is required (9 numbers)"),
     (["-options_file_yaml", SPHERE, *SPHERE_COARSE, "-die_walls", "top,bottom"],
-     "-die_walls top,bottom: die regions are implemented in 2D only"),
+     "-die_walls top,bottom: the walls do not bound a finite region (a 3D die needs a wall on each side along "
+     "x, y and z)"),
     (["-options_file_yaml", SPHERE, *SPHERE_COARSE, "-particles_centers", "0,0,0,0.6,0,0"],
      "2 particles: particle-particle contact in 3D is not implemented yet (a 3D scene holds one particle, "
      "against rigid bodies)"),
