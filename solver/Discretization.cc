@@ -55,24 +55,22 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, co
     }
     // Discs in 2D, spheres in 3D, from the same mesh options.
     std::string err;
-    if constexpr (dim == 2) {
-      DiscMeshParams p;
+    auto common = [&](auto &p) {
       p.radius = scene.particles[k].radius;
       p.h_surface = scene.mesh.h_surface;
       p.h_interior = scene.mesh.h_interior;
       p.grading_distance = scene.mesh.grading_distance;
       p.order = scene.mesh.order;
       p.symmetric = scene.mesh.symmetric;
+    };
+    if constexpr (dim == 2) {
+      DiscMeshParams p;
+      common(p);
       p.diagonal = scene.mesh.diagonal_symmetry;
       meshes[k] = &DiscMesher::get(p, err);
     } else {
       SphereMeshParams p;
-      p.radius = scene.particles[k].radius;
-      p.h_surface = scene.mesh.h_surface;
-      p.h_interior = scene.mesh.h_interior;
-      p.grading_distance = scene.mesh.grading_distance;
-      p.order = scene.mesh.order;
-      p.symmetric = scene.mesh.symmetric;
+      common(p);
       p.h_pole = scene.mesh.h_pole;
       p.pole_radius = scene.mesh.pole_radius;
       meshes[k] = &SphereMesher::get(p, err);

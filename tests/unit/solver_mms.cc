@@ -8,6 +8,7 @@
 // through the isoparametric map, so curved P2 boundary cells are integrated on their true shape.
 #include "PetscTestMain.hh"
 #include "solver/ReferenceElement.hh"
+#include "solver_convergence.hh"
 #include "solver_support.hh"
 
 #include <cstdio>
@@ -44,11 +45,6 @@ void BodyForce(const double *x, double f[2])
     f[i] = -((kLambda + kMu) * graddiv + kMu * lap);
   }
 }
-
-struct Level {
-  double h = 0.0, hEff = 0.0, err = 0.0, relErr = 0.0;
-  int dofs = 0;
-};
 
 // Isoparametric map of cell c at ξ: shape values N, position x and det J.
 template <class Cell>
@@ -168,18 +164,6 @@ PetscErrorCode Solve(const DiscSetup &s, Level &lev)
   PetscFunctionReturn(0);
 }
 
-// Least-squares slope of log(err) against log(h).
-double FitRate(const std::vector<Level> &L)
-{
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  const double n = L.size();
-  for (const Level &l : L) {
-    const double x = std::log(l.hEff), y = std::log(l.err);
-    sx += x, sy += y, sxx += x * x, sxy += x * y;
-  }
-  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
-}
-
 template <class Cell>
 void ConvergenceStudy(int order, double expected)
 {
@@ -191,21 +175,9 @@ void ConvergenceStudy(int order, double expected)
     s.radius = 1.0, s.h = hs[k], s.order = order, s.kinematics = "small", s.regularization = 0.0;
     ASSERT_EQ(Solve<Cell>(s, levels[k]), 0);
   }
-  std::printf("P%d manufactured solution, L2 error (uniform disc meshes, R = 1):\n", order);
-  std::printf("  %8s %10s %8s %12s %12s %6s\n", "h", "h_eff", "dofs", "||e||", "||e||/||u*||", "rate");
-  for (size_t k = 0; k < levels.size(); ++k) {
-    const Level &l = levels[k];
-    if (k == 0)
-      std::printf("  %8.4f %10.5f %8d %12.4e %12.4e %6s\n", l.h, l.hEff, l.dofs, l.err, l.relErr, "-");
-    else
-      std::printf("  %8.4f %10.5f %8d %12.4e %12.4e %6.3f\n", l.h, l.hEff, l.dofs, l.err, l.relErr,
-                  std::log(levels[k - 1].err / l.err) / std::log(levels[k - 1].hEff / l.hEff));
-  }
-  const Level &a = levels[levels.size() - 2], &b = levels.back();
-  const double finest = std::log(a.err / b.err) / std::log(a.hEff / b.hEff);
-  const double fit = FitRate(levels);
-  std::printf("  rate from the two finest levels %.3f, least-squares fit over all levels %.3f\n",
-              finest, fit);
+  char title[96];
+  std::snprintf(title, sizeof title, "P%d manufactured solution, L2 error (uniform disc meshes, R = 1):", order);
+  const double fit = ReportConvergence(title, levels);
   // Asserted: the least-squares rate over all seven levels (h from 0.2 to 0.025, a factor 8), with
   // the tolerance ±0.2. On unstructured gmsh meshes the error constant fluctuates from
   // level to level (P2 pairwise rates range over 2.75-3.52), so a two-level rate measures mesh

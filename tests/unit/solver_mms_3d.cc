@@ -9,7 +9,9 @@
 #include "PetscTestMain.hh"
 #include "materials/LinearElastic.hh"
 #include "solver/ReferenceElement.hh"
+#include "solver_convergence.hh"
 #include "solver_sphere_support.hh"
+#include "solver_support.hh"
 
 #include <petscksp.h>
 
@@ -22,8 +24,7 @@ using namespace compax::test;
 
 namespace {
 
-constexpr double kE = 2e5, kNu = 0.3, kA = 1e-3;  // MPa; amplitude (mm): only rates matter
-const double kLambda = kE * kNu / ((1 + kNu) * (1 - 2 * kNu)), kMu = kE / (2 * (1 + kNu));
+constexpr double kA = 1e-3;  // amplitude (mm): only rates matter (E, nu, Lamé: solver_support.hh)
 
 // u*_1 = A sin(2x + y + z/2), u*_2 = A e^{x/2} cos(3y/2 − z), u*_3 = A cos(x − 2y) e^{z/2}: value
 // and second derivatives d2[i][j][k] = ∂²u_i/∂x_j∂x_k.
@@ -55,11 +56,6 @@ void BodyForce(const double *x, double f[3])
     f[i] = -((kLambda + kMu) * graddiv + kMu * lap);
   }
 }
-
-struct Level {
-  double h = 0.0, hEff = 0.0, err = 0.0, relErr = 0.0;
-  int dofs = 0;
-};
 
 // Isoparametric map of cell c at ξ: shape values N, position x and det J.
 template <class Cell>
@@ -178,35 +174,14 @@ PetscErrorCode Solve(int order, double h, Level &lev)
   PetscFunctionReturn(0);
 }
 
-// Least-squares slope of log(err) against log(h_eff).
-double FitRate(const std::vector<Level> &L)
-{
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  const double n = L.size();
-  for (const Level &l : L) {
-    const double x = std::log(l.hEff), y = std::log(l.err);
-    sx += x, sy += y, sxx += x * x, sxy += x * y;
-  }
-  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
-}
-
 template <class Cell>
 void ConvergenceStudy(int order, const std::vector<double> &hs, double expected)
 {
   std::vector<Level> levels(hs.size());
   for (size_t k = 0; k < hs.size(); ++k) ASSERT_EQ(Solve<Cell>(order, hs[k], levels[k]), 0);
-  std::printf("P%d manufactured solution in 3D, L2 error (uniform sphere meshes, R = 1):\n", order);
-  std::printf("  %8s %10s %8s %12s %12s %6s\n", "h", "h_eff", "dofs", "||e||", "||e||/||u*||", "rate");
-  for (size_t k = 0; k < levels.size(); ++k) {
-    const Level &l = levels[k];
-    if (k == 0)
-      std::printf("  %8.4f %10.5f %8d %12.4e %12.4e %6s\n", l.h, l.hEff, l.dofs, l.err, l.relErr, "-");
-    else
-      std::printf("  %8.4f %10.5f %8d %12.4e %12.4e %6.3f\n", l.h, l.hEff, l.dofs, l.err, l.relErr,
-                  std::log(levels[k - 1].err / l.err) / std::log(levels[k - 1].hEff / l.hEff));
-  }
-  const double fit = FitRate(levels);
-  std::printf("  least-squares rate over all levels %.3f\n", fit);
+  char title[96];
+  std::snprintf(title, sizeof title, "P%d manufactured solution in 3D, L2 error (uniform sphere meshes, R = 1):", order);
+  const double fit = ReportConvergence(title, levels);
   // Asserted: the least-squares rate over all levels (h over a factor 4), with the tolerance ±0.2
   // of the 2D study (tests/unit/solver_mms.cc): on unstructured gmsh meshes the error constant
   // fluctuates from level to level, and the fit averages that out.

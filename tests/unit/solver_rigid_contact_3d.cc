@@ -6,6 +6,7 @@
 #include "contact/RigidContact.hh"
 #include "materials/LinearElastic.hh"
 #include "solver_sphere_support.hh"
+#include "solver_support.hh"
 
 #include <cstdio>
 #include <random>
@@ -14,8 +15,6 @@ using namespace compax;
 using namespace compax::test;
 
 namespace {
-
-constexpr double kE = 2e5, kNu = 0.3;
 
 // Platens `top` (z = +R, normal −z) and `bottom` (z = −R, normal +z), 3R square, moving towards
 // the centre by `squeeze` each at t = 1; friction mu on both.
@@ -217,15 +216,8 @@ TEST_P(ContactTangent3D, MatchesCentralDifferences)
   active = res.active;
   EXPECT_TRUE(res.admissible);
   EXPECT_GT(active, 4);
-  Eigen::MatrixXd Kd = Eigen::MatrixXd::Zero(n, n);
-  for (PetscInt r = 0; r < n; ++r) {
-    PetscInt ncols;
-    const PetscInt *cols;
-    const PetscScalar *vals;
-    ASSERT_EQ(MatGetRow(K, r, &ncols, &cols, &vals), 0);
-    for (PetscInt j = 0; j < ncols; ++j) Kd(r, cols[j]) = vals[j];
-    ASSERT_EQ(MatRestoreRow(K, r, &ncols, &cols, &vals), 0);
-  }
+  Eigen::MatrixXd Kd;
+  ASSERT_EQ(ToDense(K, Kd), 0);
   ASSERT_EQ(MatDestroy(&K), 0);
   double worst = 0.0, contactWorst = 0.0;
   int contactCols = 0;

@@ -12,6 +12,7 @@
 #include "materials/LinearElastic.hh"
 #include "materials/VonMises.hh"
 #include "solver_sphere_support.hh"
+#include "solver_support.hh"
 
 #include <cstdio>
 #include <memory>
@@ -22,7 +23,6 @@ using namespace compax::test;
 
 namespace {
 
-constexpr double kE = 2e5, kNu = 0.3;
 constexpr double kStrain = 0.03;
 constexpr double kEps = 1e-7;  // FD step relative to max|u|
 
@@ -75,15 +75,8 @@ TEST_P(Tangent3D, MatchesCentralDifferences)
   const int npts = (int)ps.yielded.size();
   if (std::string(c.model) == "elastic") EXPECT_EQ(yielded, 0);
   else EXPECT_EQ(yielded, npts);  // a plastic step everywhere: the consistent tangent is what is tested
-  Eigen::MatrixXd Kd = Eigen::MatrixXd::Zero(n, n);
-  for (PetscInt r = 0; r < n; ++r) {
-    PetscInt ncols;
-    const PetscInt *cols;
-    const PetscScalar *vals;
-    ASSERT_EQ(MatGetRow(K, r, &ncols, &cols, &vals), 0);
-    for (PetscInt j = 0; j < ncols; ++j) Kd(r, cols[j]) = vals[j];
-    ASSERT_EQ(MatRestoreRow(K, r, &ncols, &cols, &vals), 0);
-  }
+  Eigen::MatrixXd Kd;
+  ASSERT_EQ(ToDense(K, Kd), 0);
   ASSERT_EQ(MatDestroy(&K), 0);
   const double delta = kEps * u.cwiseAbs().maxCoeff();
   double worst = 0.0;
