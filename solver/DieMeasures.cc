@@ -18,21 +18,6 @@ struct HalfPlane {
   double c;
 };
 
-// c of the wall's half-plane at time t, i.e. (o + u(t))·n. RigidBody exposes the face coordinates
-// of a point (tangential() along the face axis, gap() along the normal) but not the face origin o,
-// so it is recovered from them: x1 below projects onto the middle of the face, where gap() is
-// defined, and gap(x1) = x1·n − c.
-// TODO: use an origin accessor of RigidBody when it has one (asked for; contact/ is not ours).
-double Offset(const RigidBody<2> &b, double t)
-{
-  const Point2 n = b.normal(), a = b.axis(0);
-  const double s0 = b.tangential(Point2::Zero(), t);  // = −(o + u)·a
-  const Point2 x1 = (0.5 * b.length() - s0) * a;
-  double g = 0.0;
-  b.gap(x1, t, g);  // x1 projects onto the face, so g is set
-  return x1.dot(n) - g;
-}
-
 // A number for a message (no trailing '.' on integral values).
 std::string Num(double v) { return FormatReals({v}); }
 
@@ -95,7 +80,10 @@ PetscErrorCode DieMeasures<dim>::region(const std::string &label, const std::vec
                                         double t, Region &r)
 {
   if constexpr (dim == 3) {
+    // The box between walls normal to x, y and z.
+    PetscFunctionBeginUser;
     PetscCall(boxRegion(label, walls, t, r));
+    PetscFunctionReturn(0);
   } else {
     struct Vertex {
       Point2 x;
@@ -109,7 +97,7 @@ PetscErrorCode DieMeasures<dim>::region(const std::string &label, const std::vec
     PetscFunctionBeginUser;
     for (size_t k = 0; k < nw; ++k) {
       hp[k].n = walls[k].normal();
-      hp[k].c = Offset(walls[k], t);
+      hp[k].c = walls[k].origin(t).dot(hp[k].n);  // (o + u(t))·n
       anchor[k] = hp[k].c / hp[k].n.squaredNorm() * hp[k].n;
       centre += anchor[k] / nw;
       scale = std::max(scale, walls[k].length());
