@@ -24,7 +24,8 @@ void ParticleContact<dim>::setup(const SurfaceMesh *surface, const Settings &s,
   for (double m : mu_) hasFriction_ = hasFriction_ || m > 0.0;
   const size_t npts = (size_t)surf_->numFaces() * surf_->nqp;
   gpPressure_.assign(npts, 0.0);
-  if (hasFriction_) tOld_.assign(npts, 0.0), tNew_.assign(npts, 0.0);
+  const size_t nt = dim == 2 ? 1 : 3;  // tangential traction components per point
+  if (hasFriction_) tOld_.assign(npts * nt, 0.0), tNew_.assign(npts * nt, 0.0);
   if (hasFriction_ || set_.damping > 0.0) mOld_.assign(npts, -1), mNew_.assign(npts, -1);
   if (set_.damping > 0.0) penOld_.assign(npts, 0.0), penNew_.assign(npts, 0.0);
   ignOld_.assign(npts * kIgnoredSlots, -1);
@@ -69,8 +70,8 @@ void ParticleContact<dim>::buildBoxes(const double *x, double margin) const
   hi_.assign((size_t)nf * dim, -1e300);
   for (int f = 0; f < nf; ++f) {
     const int *fn = &surf_->faceNodes[(size_t)f * nfn];
-    // P2 faces bulge beyond their nodes by at most a small fraction of their length.
-    const double m = margin + (nfn == 3 ? 0.1 * surf_->h[f] : 0.0);
+    // P2 faces (3 nodes in 2D, 6 in 3D) bulge beyond their nodes by a small fraction of their size.
+    const double m = margin + (nfn > dim ? 0.1 * surf_->h[f] : 0.0);
     for (int a = 0; a < nfn; ++a)
       for (int d = 0; d < dim; ++d) {
         const double v = x[(size_t)fn[a] * dim + d];
@@ -96,8 +97,13 @@ PetscErrorCode ParticleContact<dim>::evaluate(const double *x, const double *xn,
 {
   PetscFunctionBeginUser;
   res = Result();
-  if (surf_->nfn == 2) PetscCall(evaluateT<2>(x, xn, R, K, res));
-  else PetscCall(evaluateT<3>(x, xn, R, K, res));
+  if constexpr (dim == 3) {
+    if (surf_->nfn == 3) PetscCall(evaluateTri<3>(x, xn, R, K, res));
+    else PetscCall(evaluateTri<6>(x, xn, R, K, res));
+  } else {
+    if (surf_->nfn == 2) PetscCall(evaluateT<2>(x, xn, R, K, res));
+    else PetscCall(evaluateT<3>(x, xn, R, K, res));
+  }
   PetscFunctionReturn(0);
 }
 
@@ -365,6 +371,7 @@ int ParticleContact<dim>::findMaster(int f, const double *xq, double nsx, double
 template <int dim>
 double ParticleContact<dim>::contactWidth(const double *x) const
 {
+  if constexpr (dim == 3) return surf_->nfn == 3 ? contactAreaTri<3>(x) : contactAreaTri<6>(x);
   const int nf = surf_->numFaces(), nfn = surf_->nfn;
   buildBoxes(x, set_.halo);
   double width = 0.0;
@@ -419,7 +426,8 @@ template <int dim>
 double ParticleContact<dim>::stepLimit(const double *x, const double *du, double tau)
 {
   if (set_.law != ContactLawType::Halo) return 1.0;
-  return surf_->nfn == 2 ? stepLimitT<2>(x, du, tau) : stepLimitT<3>(x, du, tau);
+  if constexpr (dim == 3) return surf_->nfn == 3 ? stepLimitTri<3>(x, du, tau) : stepLimitTri<6>(x, du, tau);
+  else return surf_->nfn == 2 ? stepLimitT<2>(x, du, tau) : stepLimitT<3>(x, du, tau);
 }
 
 template <int dim>

@@ -26,6 +26,7 @@ namespace compax {
 
 template <class U, int nfn>
 struct MasterFace;
+struct TriangleProjection;
 
 template <int dim>
 class ParticleContact {
@@ -107,8 +108,9 @@ class ParticleContact {
   double stepLimit(const double *x, const double *du, double tau);
   // Largest contact pressure at each face's nodes (for output).
   void nodalPressure(std::vector<double> &p) const;
-  // Total length of particle surface in contact with other particles (each contact counted once):
-  // nodal gaps against the master found for each face, interpolated along the face.
+  // Total length (2D) or area (3D) of particle surface in contact with other particles (each
+  // contact counted once): nodal gaps against the master found for each face, interpolated over
+  // the face.
   double contactWidth(const double *x) const;
   // Wall time (s) spent in detection by evaluate(): the broad phase and the closest-point
   // projections of every slave point (a part of the contact time).
@@ -135,6 +137,16 @@ class ParticleContact {
   double stepLimitT(const double *x, const double *du, double tau);
   template <int nfn>
   PetscErrorCode evaluateT(const double *x, const double *xn, double *R, Mat K, Result &res);
+  // 3D, triangle faces (ParticleContactTriangles.cc): the counterparts of findMaster (ns: the
+  // slave's outward normal), evaluateT, stepLimitT and contactWidth.
+  template <int nfn>
+  int findMasterTri(int f, const double *xq, const double *ns, const double *x, TriangleProjection &bp) const;
+  template <int nfn>
+  PetscErrorCode evaluateTri(const double *x, const double *xn, double *R, Mat K, Result &res);
+  template <int nfn>
+  double stepLimitTri(const double *x, const double *du, double tau);
+  template <int nfn>
+  double contactAreaTri(const double *x) const;
   void buildBoxes(const double *x, double margin) const;
   double faceSize(int f) const { return surf_->h[f]; }
   ContactLaw pairLaw(int pa, int pb) const;
@@ -155,7 +167,8 @@ class ParticleContact {
   // flips in this solve, held in contact.
   std::vector<signed char> lastIn_;
   std::vector<unsigned char> flips_, held_;
-  // Per slave point (face × Gauss point): committed and trial friction traction, master particle.
+  // Per slave point (face × Gauss point): committed and trial friction traction (a component
+  // along the tangent in 2D, three in 3D), master particle.
   std::vector<double> tOld_, tNew_;
   std::vector<int> mOld_, mNew_;  // also with damping alone
   // Damping: committed and trial penetration per slave point (empty with c = 0), and Δt.

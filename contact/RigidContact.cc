@@ -13,6 +13,8 @@ void RigidContact<dim>::setup(const SurfaceMesh *surface, const std::vector<Rigi
 {
   surf_ = surface;
   bodies_ = bodies;
+  numParticles_ = 0;
+  for (int k : surf_->faceParticle) numParticles_ = std::max(numParticles_, k + 1);
   laws_ = std::move(laws);
   frictionPenalty_ = frictionPenalty;
   frictionIndex_.assign(bodies_->size(), -1);
@@ -66,6 +68,8 @@ PetscErrorCode RigidContact<dim>::evaluate(const double *x, double t, double *R,
   PetscFunctionBeginUser;
   res = Result();
   res.bodyForce.assign(nb, Vec::Zero());
+  const int np = numParticles();
+  res.particleForce.assign((size_t)nb * np, Vec::Zero());
   res.bodyPenetration.assign(nb, 0.0);
   res.bodySticking.assign(nb, 0);
   res.bodySlipping.assign(nb, 0);
@@ -149,6 +153,7 @@ PetscErrorCode RigidContact<dim>::evaluate(const double *x, double t, double *R,
         }
         if (law.significant(pen)) res.signature = res.signature * 1000003u + id;
         res.bodyForce[b] += traction * dS;
+        res.particleForce[(size_t)b * np + surf_->faceParticle[f]] += traction * dS;
         if (R)
           for (int a = 0; a < nfn; ++a)
             for (int i = 0; i < dim; ++i) R[(size_t)fn[a] * dim + i] -= N[a] * traction(i) * dS;
@@ -314,10 +319,12 @@ double RigidContact<dim>::stepLimit(const double *x, const double *du, double t,
 }
 
 template <int dim>
-void RigidContact<dim>::widths(const double *x, double t, std::vector<double> &width) const
+void RigidContact<dim>::widths(const double *x, double t, std::vector<double> &width,
+                              std::vector<double> *perParticle) const
 {
-  const int nfn = surf_->nfn, nb = (int)bodies_->size();
+  const int nfn = surf_->nfn, nb = (int)bodies_->size(), np = numParticles();
   width.assign(nb, 0.0);
+  if (perParticle) perParticle->assign((size_t)nb * np, 0.0);
   for (int f = 0; f < surf_->numFaces(); ++f) {
     const int *fn = &surf_->faceNodes[(size_t)f * nfn];
     for (int b = 0; b < nb; ++b) {
@@ -335,8 +342,9 @@ void RigidContact<dim>::widths(const double *x, double t, std::vector<double> &w
         for (int d = 0; d < dim; ++d) xf[a * 3 + d] = xa(d);
       }
       if (!onFace) continue;
-      if constexpr (dim == 2) width[b] += NegativeSpan(nfn, g, tau);
-      else width[b] += NegativeArea(nfn, g, xf);
+      const double w = dim == 2 ? NegativeSpan(nfn, g, tau) : NegativeArea(nfn, g, xf);
+      width[b] += w;
+      if (perParticle) (*perParticle)[(size_t)b * np + surf_->faceParticle[f]] += w;
     }
   }
 }

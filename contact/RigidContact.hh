@@ -45,6 +45,7 @@ class RigidContact {
   struct Result {
     bool admissible = true;         // false: some point reached the halo barrier (x >= t)
     std::vector<Vec> bodyForce;     // force each body exerts on the particles
+    std::vector<Vec> particleForce;  // the same per body and particle (body-major: b × particles + k)
     double maxPenetrationRatio = 0.0;
     std::vector<double> bodyPenetration;  // largest penetration per body (mm)
     double energy = 0.0;            // stored contact energy Σ∫φ
@@ -115,11 +116,15 @@ class RigidContact {
   // Post-processing at the nodes: contact width on each body (2D: length of the surface in
   // penetration, from the gap interpolated along each face; 3D: its area) and nodal contact
   // pressure.
-  void widths(const double *x, double t, std::vector<double> &width) const;
+  // perParticle (optional): the same per body and particle (body-major, as Result::particleForce).
+  void widths(const double *x, double t, std::vector<double> &width, std::vector<double> *perParticle = nullptr) const;
+  // Particles of the surface (those with faces): the range of SurfaceMesh::faceParticle.
+  int numParticles() const { return numParticles_; }
   // p[n] = largest contact pressure at node n over all bodies; peak[b] = largest over body b.
   void nodalPressure(const double *x, double t, std::vector<double> &p, std::vector<double> *peak = nullptr) const;
 
  private:
+  int numParticles_ = 0;
   // Broad phase: can face f touch body b at all? (nodes within one face size of the face)
   bool nearBody(const double *x, int f, int b, double t) const;
 

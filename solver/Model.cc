@@ -109,9 +109,6 @@ PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
   // Particle–particle contact, when particles can meet: several particles, or self-contact (of
   // the fragments of a brittle particle, or asked for).
   const bool particleContact = scene.particles.size() > 1 || scene.contact.self || anyBrittle;
-  PetscCheck(dim == 2 || !particleContact, comm, PETSC_ERR_SUP,
-             "%d particles: particle-particle contact in 3D is not implemented yet (a 3D scene holds one "
-             "particle, against rigid bodies)", (int)scene.particles.size());
   if (particleContact) {
     typename ParticleContact<dim>::Settings ps;
     ps.law = scene.contact.law;
@@ -163,6 +160,7 @@ PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
   stabilized_ = scene.load.stabilization > 0.0;
   PetscCall(createVector(&Un_));
   forceN_.assign(bodies_.size(), BodyVec::Zero());
+  particleForceN_.assign(bodies_.size() * scene.particles.size(), BodyVec::Zero());
   time_ = timeN_ = 0.0;
   // The initial configuration must be admissible: nothing may start past a halo barrier.
   PetscCall(currentCoordinates(Un_, x_));
@@ -504,6 +502,7 @@ PetscErrorCode Model<dim>::commit(Vec U, bool reevaluate)
     workN_ += 0.5 * (forceN_[b] + contact_.bodyForce[b]).dot(du);
     forceN_[b] = contact_.bodyForce[b];
   }
+  particleForceN_ = contact_.particleForce;
   points_.histOld = points_.histNew;
   if (particles_.active()) particles_.commit();
   lastFailed_ = 0;

@@ -81,6 +81,8 @@ class Model {
   PetscErrorCode updateContactPattern(Vec U, bool &changed);
   // Committed quantities for output.
   const std::vector<BodyVec> &bodyForce() const { return forceN_; }
+  // The same per body and particle at the last accepted state (body-major: b × particles + k).
+  const std::vector<BodyVec> &particleForce() const { return particleForceN_; }
   // Σ |force| over the rigid bodies (N/mm): the scale of the static residual tolerances.
   double bodyForceSum() const
   {
@@ -170,7 +172,7 @@ class Model {
   Kinematics kin_ = Kinematics::Finite;
   Vec Un_ = nullptr;
   double time_ = 0.0, timeN_ = 0.0;
-  std::vector<BodyVec> forceN_;
+  std::vector<BodyVec> forceN_, particleForceN_;
   double workN_ = 0.0, strainN_ = 0.0, contactEnergyN_ = 0.0, dampingN_ = 0.0, particleFrictionN_ = 0.0;
   bool regularize_ = true;
   bool nearNullSpace_ = false;

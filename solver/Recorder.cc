@@ -58,13 +58,21 @@ PetscErrorCode Recorder<dim>::setup(const Scene &scene, const Model<dim> *model)
     columns_.push_back(s);
   for (int d = 0; d < dim; ++d) columns_.push_back(std::string("momentum_") + xyz[d]);
   columns_.push_back("stage");
+  if (scene.output.particle_forces)
+    for (const auto &b : model->bodies())
+      for (int k = 0; k < model->contact().numParticles(); ++k) {
+        const std::string pre = b.name() + "_p" + std::to_string(k);
+        for (int d = 0; d < dim; ++d) columns_.push_back(pre + "_f" + xyz[d]);
+        columns_.push_back(pre + (dim == 2 ? "_contact_width" : "_contact_area"));
+      }
   for (const auto &b : model->bodies()) {
     columns_.push_back(b.name() + "_penetration");
     columns_.push_back(b.name() + "_peak_pressure");
   }
   // Particle-particle contact, where particles can meet.
   hasParticleContact_ = model->particleContact().active();
-  if (hasParticleContact_) columns_.push_back("particle_contact_width");
+  // In contact with other particles: a length in 2D, an area in 3D (ParticleContact::contactWidth).
+  if (hasParticleContact_) columns_.push_back(dim == 2 ? "particle_contact_width" : "particle_contact_area");
   // Brittle particles: energy dissipated by fracture, pieces of brittle particles, broken particles.
   hasFracture_ = model->fracture().active();
   if (hasFracture_)
@@ -91,8 +99,8 @@ PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
   const double t = m.committedTime();
   std::vector<double> x;
   PetscCall(m.currentCoordinates(U, x));
-  std::vector<double> width, nodal(m.disc().numNodes(), 0.0), peak;
-  m.contact().widths(x.data(), t, width);
+  std::vector<double> width, nodal(m.disc().numNodes(), 0.0), peak, particleWidth;
+  m.contact().widths(x.data(), t, width, scene_->output.particle_forces ? &particleWidth : nullptr);
   m.contact().nodalPressure(x.data(), t, nodal, &peak);
   const auto &cr = m.contactResult();
   int yielded = 0;
@@ -128,6 +136,10 @@ PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
     row.push_back(Num(energyError_));
     for (int d = 0; d < dim; ++d) row.push_back(Num(st.stage == "explicit" ? st.momentum[d] : 0.0));
     row.push_back(st.stage);  // the one text column
+  }
+  for (size_t i = 0; i < particleWidth.size(); ++i) {
+    for (int d = 0; d < dim; ++d) row.push_back(Num(m.particleForce()[i](d)));
+    row.push_back(Num(particleWidth[i]));
   }
   for (size_t b = 0; b < m.bodies().size(); ++b) {
     row.push_back(Num(cr.bodyPenetration[b]));

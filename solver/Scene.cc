@@ -39,9 +39,10 @@ PetscErrorCode DefinedMaterials(std::vector<std::string> &names)
 PetscErrorCode Scene::readParticles(MPI_Comm comm)
 {
   const char *layouts[] = {"list", "rect", "hex"};
-  PetscInt layout = 0, nx = 0, ny = 0;
+  PetscInt layout = 0, nx = 0, ny = 0, nz = 1;
   PetscReal radius = 0.0, gap = 0.0;
-  std::vector<double> centers, radii, origin = {0.0, 0.0}, velocity;
+  std::vector<double> centers, radii, origin, velocity;
+  PetscBool hasNz = PETSC_FALSE;
   std::vector<std::string> mats, pattern;
   PetscBool hasMats = PETSC_FALSE, hasPattern = PETSC_FALSE, hasCenters = PETSC_FALSE;
   PetscFunctionBeginUser;
@@ -56,12 +57,14 @@ PetscErrorCode Scene::readParticles(MPI_Comm comm)
                              radii, nullptr));
   PetscCall(PetscOptionsInt("-nx", "layout rect/hex: particles per row", nullptr, nx, &nx, nullptr));
   PetscCall(PetscOptionsInt("-ny", "layout rect/hex: number of rows", nullptr, ny, &ny, nullptr));
+  PetscCall(PetscOptionsInt("-nz", "layout rect in 3D: number of layers (a simple-cubic lattice)", nullptr, nz, &nz,
+                            &hasNz));
   PetscCall(PetscOptionsReal("-radius", "layout rect/hex: particle radius (mm)", nullptr, radius,
                              &radius, nullptr));
   PetscCall(PetscOptionsReal("-gap", "layout rect/hex: surface gap between neighbours (mm)", nullptr,
                              gap, &gap, nullptr));
   PetscCall(OptionsRealArray(PetscOptionsObject, "-origin",
-                             "layout rect/hex: lower-left corner of the lattice's bounding box (mm)",
+                             "layout rect/hex: lower-left corner of the lattice's bounding box (mm; 0 by default)",
                              nullptr, origin, nullptr));
   PetscCall(OptionsStringList(PetscOptionsObject, "-material",
                               "Material of each particle, or one material for all", nullptr, mats,
@@ -75,9 +78,12 @@ PetscErrorCode Scene::readParticles(MPI_Comm comm)
   PetscOptionsEnd();
 
   particles.clear();
-  PetscCheck(dim == 2 || layout == 0, comm, PETSC_ERR_USER_INPUT,
-             "-particles_layout %s places discs in 2D: use -particles_layout list with -dimension 3",
-             layouts[layout]);
+  PetscCheck(dim == 2 || layout != 2, comm, PETSC_ERR_USER_INPUT,
+             "-particles_layout hex places discs in 2D: use -particles_layout rect (simple cubic) or list with "
+             "-dimension 3");
+  PetscCheck(dim == 3 || !hasNz, comm, PETSC_ERR_USER_INPUT,
+             "-particles_nz stacks layers of spheres: it needs -dimension 3");
+  if (origin.empty()) origin.assign(dim, 0.0);
   if (layout == 0) {
     PetscCheck(centers.size() % dim == 0, comm, PETSC_ERR_USER_INPUT,
                "-particles_centers has %d numbers, not a multiple of %d", (int)centers.size(), dim);
@@ -96,6 +102,7 @@ PetscErrorCode Scene::readParticles(MPI_Comm comm)
   } else {
     PetscCheck(nx >= 0 && ny >= 0, comm, PETSC_ERR_USER_INPUT,
                "-particles_nx and -particles_ny must be non-negative");
+    PetscCheck(nz >= 1, comm, PETSC_ERR_USER_INPUT, "-particles_nz = %d must be at least 1", (int)nz);
     PetscCheck(origin.size() == (size_t)dim, comm, PETSC_ERR_USER_INPUT,
                "-particles_origin needs %d numbers", dim);
     PetscCheck(gap >= 0.0 && std::isfinite(gap), comm, PETSC_ERR_USER_INPUT,
@@ -104,20 +111,24 @@ PetscErrorCode Scene::readParticles(MPI_Comm comm)
                "-particles_radius = %s must be positive and finite (required by -particles_layout %s)",
                Num(radius).c_str(), layouts[layout]);
     const double pitch = 2 * radius + gap;
-    for (PetscInt j = 0; j < ny; ++j)
-      for (PetscInt i = 0; i < nx; ++i) {
-        ParticleDesc p;
-        p.radius = radius;
-        if (layout == 1) {
-          p.center[0] = origin[0] + radius + i * pitch;
-          p.center[1] = origin[1] + radius + j * pitch;
-        } else {
-          // Hexagonal: odd rows shifted by half a pitch, rows √3/2 pitch apart.
-          p.center[0] = origin[0] + radius + i * pitch + (j % 2 ? 0.5 * pitch : 0.0);
-          p.center[1] = origin[1] + radius + j * pitch * std::sqrt(3.0) / 2;
+    for (PetscInt k = 0; k < nz; ++k)
+      for (PetscInt j = 0; j < ny; ++j)
+        for (PetscInt i = 0; i < nx; ++i) {
+          ParticleDesc p;
+          p.radius = radius;
+          if (layout == 1) {
+            // Square packing; in 3D its layers stacked straight above each other (simple cubic,
+            // packing density π/6 = 0.524, the paper's "about 52%").
+            p.center[0] = origin[0] + radius + i * pitch;
+            p.center[1] = origin[1] + radius + j * pitch;
+            if (dim == 3) p.center[2] = origin[2] + radius + k * pitch;
+          } else {
+            // Hexagonal: odd rows shifted by half a pitch, rows √3/2 pitch apart.
+            p.center[0] = origin[0] + radius + i * pitch + (j % 2 ? 0.5 * pitch : 0.0);
+            p.center[1] = origin[1] + radius + j * pitch * std::sqrt(3.0) / 2;
+          }
+          particles.push_back(p);
         }
-        particles.push_back(p);
-      }
   }
   const size_t n = particles.size();
   PetscCheck(velocity.empty() || velocity.size() == (size_t)dim || velocity.size() == dim * n, comm,
@@ -355,6 +366,12 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
                                sizeof(dir), nullptr));
   PetscCall(PetscOptionsInt("-output_fields_every", "Write fields every N recorded steps (history rows) and at the last",
                             nullptr, output.fields_every, &output.fields_every, nullptr));
+  PetscBool pf = output.particle_forces ? PETSC_TRUE : PETSC_FALSE;
+  PetscCall(PetscOptionsBool("-output_particle_forces",
+                             "history.csv: each rigid body's force and contact width (area in 3D) on each "
+                             "particle, columns <body>_p<k>_f<x|y|z> and <body>_p<k>_contact_width|area",
+                             nullptr, pf, &pf, nullptr));
+  output.particle_forces = pf;
   PetscOptionsEnd();
   load.kinematics = kin == 0 ? Kinematics::Small : Kinematics::Finite;
   output.dir = dir;

@@ -81,6 +81,7 @@ struct LoadSettings {
 struct OutputSettings {
   std::string dir;
   int fields_every = 1;
+  bool particle_forces = false;  // history.csv: each rigid body's force and contact area per particle
 };
 
 // A die: the rigid bodies whose particle-side half-planes bound it (solver/DieMeasures.hh).

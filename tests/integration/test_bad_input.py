@@ -479,9 +479,13 @@ SPHERE_COARSE = ["-mesh_h_surface", "0.1", "-mesh_h_interior", "0.1", "-mesh_h_p
     (hertz("-dimension", "4"), "-dimension = 4 must be 2 or 3"),
     (hertz("-mesh_h_pole", "0.001", "-mesh_pole_radius", "0.05"),
      "-mesh_h_pole refines the poles of spheres: it needs -dimension 3"),
-    (["-options_file_yaml", SPHERE, *SPHERE_COARSE, "-particles_layout", "rect", "-particles_nx", "1",
+    (["-options_file_yaml", SPHERE, *SPHERE_COARSE, "-particles_layout", "hex", "-particles_nx", "1",
       "-particles_ny", "1", "-particles_radius", "0.25"],
-     "-particles_layout rect places discs in 2D: use -particles_layout list with -dimension 3"),
+     "-particles_layout hex places discs in 2D: use -particles_layout rect (simple cubic) or list with -dimension 3"),
+    (hertz("-particles_nz", "2"), "-particles_nz stacks layers of spheres: it needs -dimension 3"),
+    (["-options_file_yaml", SPHERE, *SPHERE_COARSE, "-particles_layout", "rect", "-particles_nx", "1",
+      "-particles_ny", "1", "-particles_nz", "0", "-particles_radius", "0.25"],
+     "-particles_nz = 0 must be at least 1"),
     (["-options_file_yaml", SPHERE, *SPHERE_COARSE, "-mesh_h_pole", "0.01", "-mesh_pole_radius", "0.2"],
      "-mesh_pole_radius = 0.2 must be positive and at most half the smallest radius (0.125) with -mesh_h_pole"),
     (["-options_file_yaml", SPHERE, *SPHERE_COARSE, "-rigid_top_rectangle", "-0.3,-0.3,0.25,0.3,-0.3,0.25"],
@@ -489,12 +493,9 @@ SPHERE_COARSE = ["-mesh_h_surface", "0.1", "-mesh_h_interior", "0.1", "-mesh_h_p
     (["-options_file_yaml", SPHERE, *SPHERE_COARSE, "-die_walls", "top,bottom"],
      "-die_walls top,bottom: the walls do not bound a finite region (a 3D die needs a wall on each side along "
      "x, y and z)"),
-    (["-options_file_yaml", SPHERE, *SPHERE_COARSE, "-particles_centers", "0,0,0,0.6,0,0"],
-     "2 particles: particle-particle contact in 3D is not implemented yet (a 3D scene holds one particle, "
-     "against rigid bodies)"),
     (hertz("-solver_linear", "fast"), "Unknown option fast for -solver_linear. Available options: auto direct iterative"),
     (hertz("-solver_iterative_min_dofs", "-5"), "-solver_iterative_min_dofs = -5 must be non-negative"),
-], ids=["dimension", "pole_in_2d", "layout_in_3d", "pole_radius", "rectangle", "die_in_3d", "two_spheres",
+], ids=["dimension", "pole_in_2d", "hex_in_3d", "nz_in_2d", "nz_zero", "pole_radius", "rectangle", "die_in_3d",
         "linear_solver", "min_dofs"])
 def test_3d_scene_errors(outdir, scene_args, message):
     """3D settings that are wrong, or not implemented yet in 3D, are refused naming the option."""

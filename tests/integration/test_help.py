@@ -26,9 +26,11 @@ OPTIONS = [
     ("particles_radii", "layout list: radius of each particle, or one for all (mm)", "none"),
     ("particles_nx", "layout rect/hex: particles per row", "0"),
     ("particles_ny", "layout rect/hex: number of rows", "0"),
+    ("particles_nz", "layout rect in 3D: number of layers (a simple-cubic lattice)", "1"),
     ("particles_radius", "layout rect/hex: particle radius (mm)", "0"),
     ("particles_gap", "layout rect/hex: surface gap between neighbours (mm)", "0"),
-    ("particles_origin", "layout rect/hex: lower-left corner of the lattice's bounding box (mm)", "0,0"),
+    ("particles_origin", "layout rect/hex: lower-left corner of the lattice's bounding box (mm; 0 by default)",
+     "none"),
     ("particles_material", "Material of each particle, or one material for all", "none"),
     ("particles_material_pattern", "Materials assigned cyclically in particle order", "none"),
     ("n_ductile", "Number of particles that take -n_ductile_material, chosen in a fixed pseudo-random order "
@@ -120,6 +122,8 @@ OPTIONS = [
      "been at most half of it; 0: no check)", "0.1"),
     ("output_dir", "Directory for results", "out/hertz_disc"),
     ("output_fields_every", "Write fields every N recorded steps (history rows) and at the last", "1"),
+    ("output_particle_forces", "history.csv: each rigid body's force and contact width (area in 3D) on each "
+     "particle, columns <body>_p<k>_f<x|y|z> and <body>_p<k>_contact_width|area", "false"),
     ("contact_weighting", "Particle-particle half-passes: balanced (each loads both surfaces, "
      "action = reaction) or unbiased (each loads its slave, patch-test exact)", "balanced"),
     ("contact_tangent_regularization", "Spring on the tangential slip of each particle-particle "

@@ -173,7 +173,8 @@ inline Eigen::VectorXd SmoothField(Model<2> &model)
 }
 
 // Residual R(u) of the model at its trial time, as an Eigen vector.
-inline PetscErrorCode Residual(Model<2> &model, const Eigen::VectorXd &u, Eigen::VectorXd &r)
+template <int dim>
+PetscErrorCode Residual(Model<dim> &model, const Eigen::VectorXd &u, Eigen::VectorXd &r)
 {
   Vec U, R;
   PetscFunctionBeginUser;
@@ -188,7 +189,8 @@ inline PetscErrorCode Residual(Model<2> &model, const Eigen::VectorXd &u, Eigen:
 }
 
 // Assembled tangent K(u) of the model at its trial time (caller destroys K).
-inline PetscErrorCode Tangent(Model<2> &model, const Eigen::VectorXd &u, Mat *K)
+template <int dim>
+PetscErrorCode Tangent(Model<dim> &model, const Eigen::VectorXd &u, Mat *K)
 {
   Vec U;
   PetscFunctionBeginUser;
