@@ -338,8 +338,10 @@ bool Model<dim>::symmetricTangent() const
     if (b.friction() > 0.0) return false;
   // The links' frame turns with them: their force is not an energy gradient.
   if (cohesive_.active()) return false;
-  // Particle contact projects along smoothed normals: its force is not an energy gradient
-  // (contact/ContactPair.hh), so its tangent is unsymmetric even without friction.
+  // Particle contact projects along smoothed normals in 2D: its force is not an energy gradient
+  // (contact/ContactPair.hh), so its tangent is unsymmetric even without friction. In 3D the
+  // closest-point normal force is one, but the tangential regularisation's spring acts in a plane
+  // that turns with the master face (contact/TriangleContactPair.hh), so it is not either.
   return !particles_.active();
 }
 

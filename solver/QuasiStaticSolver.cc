@@ -147,7 +147,8 @@ PetscErrorCode QuasiStaticSolver<dim>::setup(Model<dim> *model, const LoadSettin
   PetscOptionsBegin(ocomm, "", "Linear solver", "solver");
   PetscCall(PetscOptionsEList("-solver_linear",
                               "Linear solver of the Newton steps: auto (iterative for 3D scenes of at least "
-                              "-solver_iterative_min_dofs dofs, else direct), direct (MUMPS Cholesky or LU) or "
+                              "-solver_iterative_min_dofs dofs with a symmetric tangent, else direct), direct "
+                              "(MUMPS Cholesky or LU) or "
                               "iterative (CG, or GMRES for unsymmetric tangents, with algebraic multigrid and "
                               "each particle's rigid-body modes as near-null space)",
                               nullptr, linear, 3, linear[mode], &mode, nullptr));
@@ -157,7 +158,12 @@ PetscErrorCode QuasiStaticSolver<dim>::setup(Model<dim> *model, const LoadSettin
   PetscOptionsEnd();
   PetscCheck(minDofs >= 0, ocomm, PETSC_ERR_USER_INPUT, "-solver_iterative_min_dofs = %d must be non-negative",
              (int)minDofs);
-  iterative_ = mode == 2 || (mode == 0 && dim == 3 && model_->disc().numDofs() >= minDofs);
+  // auto: only symmetric tangents go to CG + GAMG. The unsymmetric ones (particle-particle contact,
+  // friction) need GMRES, and on them it lost: on the two spheres of case 4 at 33846 dofs, 2.4 s per
+  // Newton iteration (1.65 s of it GAMG set-up) against 1.0 s per MUMPS LU, and at 5838 dofs its
+  // inexact solves broke Newton's convergence so often that 68 of 87 steps needed stabilisation
+  // (bench/case4_spheres.py).
+  iterative_ = mode == 2 || (mode == 0 && dim == 3 && model_->disc().numDofs() >= minDofs && model_->symmetricTangent());
   model_->setNearNullSpace(iterative_);
   PetscCall(model_->createMatrix(&K_));
   PetscCall(model_->createVector(&U_));

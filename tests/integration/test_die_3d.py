@@ -66,3 +66,16 @@ def test_die_stresses_are_wall_forces_over_box_faces(run):
         assert np.all(np.abs(np.asarray(h[f"{a}_f{c}"]) + np.asarray(h[f"{b}_f{c}"])) <= tol), c
     print(f"at density {h['relative_density'][-1]:.3f}: sigma_x {h['sigma_x'][-1]:.1f}, sigma_y {h['sigma_y'][-1]:.1f}, "
           f"sigma_z {h['sigma_z'][-1]:.1f} MPa, p {h['p'][-1]:.1f}, q {h['q'][-1]:.1f} MPa")
+
+
+def test_simple_cubic_lattice_fills_the_die_to_pi_over_6(tmp_path):
+    """The 2 x 2 x 2 simple-cubic lattice of inputs/case4_die_3d.yaml (-particles_layout rect,
+    -particles_nz 2): eight spheres of radius R at (R + 2R i, R + 2R j, R + 2R k), touching their
+    neighbours and the walls, so the die starts at pi/6 (one load step is run). Bound 1e-3: the
+    faceted P2 spheres at h = 0.12 (about R/2) miss the sphere's volume by O(h^4), measured 2e-4."""
+    compax_run.run(compax_run.scene("case4_die_3d.yaml"), tmp_path, "-mesh_h_surface", "0.12", "-mesh_h_interior",
+                   "0.15", "-load_max_steps", "1")
+    h, s = compax_run.history(tmp_path), compax_run.summary(tmp_path)
+    assert s["particles"] == 8
+    assert abs(h["relative_density"][0] / (math.pi / 6) - 1.0) < 1e-3
+    print(f"initial density {h['relative_density'][0]:.5f} (pi/6 = {math.pi / 6:.5f})")

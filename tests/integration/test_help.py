@@ -79,7 +79,8 @@ OPTIONS = [
     ("solver_mode", "implicit (quasi-static Newton only), explicit (central differences only) or hybrid "
      "(Newton, explicit where the static path is lost)", "hybrid"),
     ("solver_linear", "Linear solver of the Newton steps: auto (iterative for 3D scenes of at least "
-     "-solver_iterative_min_dofs dofs, else direct), direct (MUMPS Cholesky or LU) or iterative (CG, or GMRES "
+     "-solver_iterative_min_dofs dofs with a symmetric tangent, else direct), direct (MUMPS Cholesky or LU) or "
+     "iterative (CG, or GMRES "
      "for unsymmetric tangents, with algebraic multigrid and each particle's rigid-body modes as near-null "
      "space)", "auto"),
     ("solver_iterative_min_dofs", "-solver_linear auto: smallest 3D scene (dofs) solved iteratively", "30000"),

@@ -20,6 +20,7 @@
 
 #include "PetscTestMain.hh"
 #include "meshing/AnnulusMesher.hh"
+#include "solver_prism_mesh.hh"
 #include "solver/Model.hh"
 #include "solver/Scene.hh"
 
@@ -62,13 +63,16 @@ struct IncrementStats {
   int yieldedPoints = 0;  // quadrature points that flowed in the accepted increment
 };
 
-class ThickCylinder {
+// dim = 2: the quarter annulus in plane strain; dim = 3: the quarter-annulus prism of thickness h
+// (solver_prism_mesh.hh) with u_z = 0 on both of its z faces, the same plane-strain problem.
+template <int dim>
+class ThickCylinderT {
  public:
-  explicit ThickCylinder(const CylinderSetup &s) : setup(s), options_(Options(s).c_str())
+  explicit ThickCylinderT(const CylinderSetup &s) : setup(s), options_(Options(s).c_str())
   {
     ierr = init();
   }
-  ~ThickCylinder()
+  ~ThickCylinderT()
   {
     KSPDestroy(&ksp_);
     MatDestroy(&K);
@@ -78,8 +82,8 @@ class ThickCylinder {
     VecDestroy(&B_);
     VecDestroy(&X_);
   }
-  ThickCylinder(const ThickCylinder &) = delete;
-  ThickCylinder &operator=(const ThickCylinder &) = delete;
+  ThickCylinderT(const ThickCylinderT &) = delete;
+  ThickCylinderT &operator=(const ThickCylinderT &) = delete;
 
   // Newton from the committed state for the inner displacement δ_n + dd; commits on success (U
   // then holds the new committed state, R the residual there). On failure U is left at the last
@@ -140,7 +144,8 @@ class ThickCylinder {
     PetscFunctionReturn(0);
   }
 
-  // Internal pressure from the reaction: Σ_inner R_a·e_r(X_a) / (length of the inner boundary).
+  // Internal pressure from the reaction: Σ_inner R_a·e_r(X_a) / (length, in 3D area, of the inner
+  // boundary).
   PetscErrorCode pressure(double &p) const
   {
     const PetscScalar *r;
@@ -149,8 +154,8 @@ class ThickCylinder {
     PetscCall(VecGetArrayRead(R, &r));
     double s = 0.0;
     for (int n : innerNodes) {
-      const double x = X[2 * n], y = X[2 * n + 1], rr = std::hypot(x, y);
-      s += (r[2 * n] * x + r[2 * n + 1] * y) / rr;
+      const double x = X[dim * n], y = X[dim * n + 1], rr = std::hypot(x, y);
+      s += (r[dim * n] * x + r[dim * n + 1] * y) / rr;
     }
     PetscCall(VecRestoreArrayRead(R, &r));
     p = s / innerLength;
@@ -178,7 +183,7 @@ class ThickCylinder {
 
  public:
   Scene scene;
-  Model<2> model;
+  Model<dim> model;
   const TemplateMesh *mesh = nullptr;
   PetscErrorCode ierr = 0;
   Mat K = nullptr;
@@ -188,8 +193,8 @@ class ThickCylinder {
   std::vector<double> unitValue; // their value per unit δ (e_r components; 0 on symmetry edges)
   std::vector<char> fixed;       // per dof
   std::vector<int> innerNodes;
-  double innerLength = 0.0;      // of the discrete inner boundary (Σ over its faces of ∫ dS)
-  double area = 0.0;             // of the discrete domain
+  double innerLength = 0.0;      // of the discrete inner boundary (Σ over its faces of ∫ dS; 3D: area)
+  double area = 0.0;             // of the discrete domain (3D: volume)
 
  private:
   static std::string Options(const CylinderSetup &s)
@@ -197,14 +202,16 @@ class ThickCylinder {
     std::ostringstream o;
     o.precision(17);
     // The particle's radius is the circumscribing one (b): it only sets length scales here.
-    o << "-particles_layout list -particles_centers 0,0 -particles_radii " << s.b
+    o << "-dimension " << dim << " -particles_layout list -particles_centers " << (dim == 2 ? "0,0" : "0,0,0")
+      << " -particles_radii " << s.b
       << " -particles_material ductile -mat_ductile_model von_mises -mat_ductile_E " << s.E
       << " -mat_ductile_nu " << s.nu << " -mat_ductile_density 7.9e-9 -mat_ductile_yield_stress "
       << s.yield << " -mat_ductile_hardening_modulus " << s.hardening << " -mesh_h_surface " << s.h
       << " -mesh_h_interior " << s.h << " -mesh_order " << s.order
-      << " -kinematics small -solver_regularization 0"
-      << " -rigid_bodies far -rigid_far_segment -3," << 100 * s.b << ",3," << 100 * s.b
-      << " -rigid_far_normal 0,-1";
+      << " -kinematics small -solver_regularization 0 -rigid_bodies far";
+    const double far = 100 * s.b;
+    if (dim == 2) o << " -rigid_far_segment -3," << far << ",3," << far << " -rigid_far_normal 0,-1";
+    else o << " -rigid_far_rectangle -3," << far << ",-3,3," << far << ",-3,-3," << far << ",3 -rigid_far_normal 0,-1,0";
     return o.str();
   }
 
@@ -212,31 +219,40 @@ class ThickCylinder {
   {
     PetscFunctionBeginUser;
     std::string err;
-    mesh = &AnnulusMesher::get({setup.a, setup.b, setup.h, setup.order, true}, err);
+    if constexpr (dim == 2) {
+      mesh = &AnnulusMesher::get({setup.a, setup.b, setup.h, setup.order, true}, err);
+    } else {
+      prism_ = AnnulusPrismMesh(setup.a, setup.b, setup.h, setup.h, setup.order);
+      mesh = &prism_;
+    }
     PetscCheck(mesh->numCells() > 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "%s", err.c_str());
     scene.name = "thick_cylinder";
     PetscCall(scene.setFromOptions(PETSC_COMM_SELF));
     scene.particles[0].mesh = mesh;
     PetscCall(model.setup(PETSC_COMM_SELF, scene));
-    const Discretization<2> &disc = model.disc();
+    const Discretization<dim> &disc = model.disc();
     const std::vector<double> &X = disc.X();
     const int nn = disc.numNodes();
-    // Boundary sets by position: the mesher puts inner-circle nodes on r = a (to round-off) and
-    // symmetry-edge nodes at an exact zero coordinate.
+    // Boundary sets by position: the meshers put inner-circle nodes on r = a and symmetry-plane
+    // nodes at zero coordinates (to round-off: the prism's x = r cos(π/2)); in 3D the z faces are
+    // held in z (plane strain).
     std::map<PetscInt, double> bc;
     std::vector<char> inner(nn, 0);
+    const double eps = 1e-12 * setup.b;
     for (int n = 0; n < nn; ++n) {
-      const double x = X[2 * n], y = X[2 * n + 1], r = std::hypot(x, y);
-      if (y == 0.0) bc[2 * n + 1] = 0.0;
-      if (x == 0.0) bc[2 * n] = 0.0;
+      const double x = X[dim * n], y = X[dim * n + 1], r = std::hypot(x, y);
+      if (std::abs(y) <= eps) bc[dim * n + 1] = 0.0;
+      if (std::abs(x) <= eps) bc[dim * n] = 0.0;
+      if (dim == 3 && (std::abs(X[dim * n + 2]) <= eps || std::abs(X[dim * n + 2] - setup.h) <= eps))
+        bc[dim * n + 2] = 0.0;
       if (std::abs(r - setup.a) < 1e-9 * setup.a) {
         inner[n] = 1;
         innerNodes.push_back(n);
-        bc[2 * n] = x / r;
-        bc[2 * n + 1] = y / r;
+        bc[dim * n] = x / r;
+        bc[dim * n + 1] = y / r;
       }
     }
-    fixed.assign((size_t)2 * nn, 0);
+    fixed.assign((size_t)dim * nn, 0);
     for (const auto &[row, v] : bc) {
       rows.push_back(row);
       unitValue.push_back(v);
@@ -268,6 +284,9 @@ class ThickCylinder {
 
   KSP ksp_ = nullptr;
   Vec dU_ = nullptr, B_ = nullptr, X_ = nullptr;
+  TemplateMesh prism_;  // 3D: the mesh (2D: AnnulusMesher's cache holds it)
 };
+
+using ThickCylinder = ThickCylinderT<2>;
 
 }  // namespace compax::test
