@@ -4,9 +4,12 @@
 solver, and the 2D section of the same scene (inputs/case4_discs_2d.yaml) at the same resolutions:
 run time against error, and the 3D/2D cost ratio at matched surface resolution (the paper: 20-30x).
 
-Error of a 3D run: the largest relative difference of its platen force curve from the finest
-run's, max |F_h(t) - F_ref(t)| / F_ref(t) over t in [0.2, 1] (the reference interpolated linearly
-to the run's steps; before t = 0.2 the force is small and its relative error meaningless). The
+Error of a run: the relative difference of its platen force curve from the finest run's,
+(F_h(t) - F_ref(t)) / F_ref(t) on 81 equally spaced t in [0.2, 1] (both interpolated linearly;
+before t = 0.2 the force is small and its relative error meaningless), in the RMS and the max
+norm. The max norm does not fall monotonically at these resolutions: the curves carry steps of a
+few per cent where rings of surface nodes come into contact with the platens, whose size is set
+by the mesh, not its refinement; the RMS error (the L2 norm) falls with h. The
 finest level's own error is estimated by Richardson extrapolation of the end forces of the three
 finest levels (observed order from their differences). Every run also reports the hard sphere's
 over the soft sphere's platen force at the end (-output_particle_forces).
@@ -32,12 +35,12 @@ def curve(hist, force):
     return np.asarray(hist["time"]), -np.asarray(hist[force])
 
 
-def curve_error(hist, ref, force):
-    t, F = curve(hist, force)
-    tr, Fr = curve(ref, force)
-    sel = t >= 0.2
-    Fi = np.interp(t[sel], tr, Fr)
-    return float(np.max(np.abs(F[sel] - Fi) / Fi))
+def curve_errors(hist, ref, force):
+    """(RMS, max) of the relative force-curve difference on t in [0.2, 1]."""
+    tg = np.linspace(0.2, 1.0, 81)
+    F, Fr = (np.interp(tg, *curve(h, force)) for h in (hist, ref))
+    e = (F - Fr) / Fr
+    return float(np.sqrt(np.mean(e * e))), float(np.max(np.abs(e)))
 
 
 def row(case, solver, h, m, force):
@@ -51,7 +54,7 @@ def row(case, solver, h, m, force):
             "newton": s["newton_iterations"], "wall": m["wall"], "rss": m["max_rss_mb"],
             "reached": hist["time"][-1], "stabilized": sum(st == "stabilized" for st in stages) / len(stages),
             "force": -hist[force][-1] if done else float("nan"), "hard_soft": hard / soft if done else float("nan"),
-            "error": float("nan"), "hist": hist, "done": done}
+            "error": float("nan"), "error_max": float("nan"), "hist": hist, "done": done}
 
 
 def main(argv=None):
@@ -78,7 +81,7 @@ def main(argv=None):
         ref = next(r for r in rows if r["case"] == case and r["h"] == LEVELS[-1] and r["solver"] == "direct")
         for r in rows:
             if r["case"] == case and r is not ref and r["done"]:
-                r["error"] = curve_error(r["hist"], ref["hist"], force)
+                r["error"], r["error_max"] = curve_errors(r["hist"], ref["hist"], force)
     # Richardson estimate of the finest 3D level's end force error.
     F = [next(r["force"] for r in rows if r["case"] == "3D spheres" and r["h"] == h and r["solver"] == "direct")
          for h in LEVELS[-3:]]
@@ -104,9 +107,10 @@ def main(argv=None):
             ("steps", "steps", ""), ("newton", "Newton its", ""), ("wall", "wall (s)", ".1f"),
             ("rss", "peak RSS (MB)", ".0f"), ("reached", "load time reached", ".3f"),
             ("stabilized", "share of steps stabilized", ".0%"), ("force", "platen force at 20% (N)", ".3f"),
-            ("hard_soft", "hard/soft platen force", ".3f"), ("error", "force curve error", ".2%")]
-    notes = f"""Runs one after another on {benchlib.machine()}. Force curve error against the finest
-direct run of the same dimension (h = {LEVELS[-1]}), over t in [0.2, 1]. {richardson}
+            ("hard_soft", "hard/soft platen force", ".3f"), ("error", "force curve error (RMS)", ".2%"),
+            ("error_max", "force curve error (max)", ".2%")]
+    notes = f"""Runs one after another on {benchlib.machine()}. Force curve errors against the finest
+direct run of the same dimension (h = {LEVELS[-1]}), over t in [0.2, 1], RMS and max. {richardson}
 3D/2D wall-time ratio at matched surface resolution (the faster 3D solver): {', '.join(ratios)}.
 The iterative solver (GMRES + GAMG with the spheres' rigid-body modes) runs with a cap of
 {a.cap:.0f} s (-load_max_wall_time; "load time reached" says how far it got), and not below

@@ -18,8 +18,10 @@ particles_radius: 0.25
 # Lattice order: x fastest, then y, then z.
 particles_material: soft_ductile,hard_ductile,hard_ductile,soft_ductile,hard_ductile,soft_ductile,soft_ductile,hard_ductile
 
-# 10-node tetrahedra, h 0.08 on the surface (R/3) and 0.12 inside: 8 spheres of 4300 dofs each.
-mesh_h_surface: 0.08
+# 10-node tetrahedra, h 0.1 on the surface (R/2.5) and 0.12 inside: 8 spheres of 2900 dofs each
+# (the mesh on which the die with one material matches the unit cell to 0.4%,
+# tests/study/test_case4.py).
+mesh_h_surface: 0.1
 mesh_h_interior: 0.12
 mesh_order: 2
 

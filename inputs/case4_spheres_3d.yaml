@@ -12,9 +12,10 @@ particles_centers: -0.25,0,0,0.25,0,0
 particles_radii: 0.25
 particles_material: soft_ductile,hard_ductile
 
-# 10-node tetrahedra, h 0.04 on the surface (R/6) and 0.1 inside: the resolution at which the
-# platen force is within 5% of the converged one (bench/case4_spheres.py, docs/benchmarks.md).
-mesh_h_surface: 0.04
+# 10-node tetrahedra, h 0.056 on the surface (R/4.5) and 0.1 inside: 21k dofs, about 2 minutes,
+# the platen force curve within 1.75% (RMS) of the one at h 0.04 and the end force within 0.7%
+# (bench/case4_spheres.py, docs/benchmarks.md; h 0.1 gives 3.9% in 17 s).
+mesh_h_surface: 0.056
 mesh_h_interior: 0.1
 mesh_order: 2
 

@@ -116,9 +116,11 @@ def plot3d(points, cells, steps, index, field, out):
     ax.set_xlabel("x [mm]")
     ax.set_ylabel("y [mm]")
     ax.set_zlabel("z [mm]")
+    ax.zaxis.set_major_locator(matplotlib.ticker.MaxNLocator(4))  # a flat box has room for few
     label = field if np.ndim(raw) == 1 else f"|{field}|"
     unit = units(field)
-    fig.colorbar(plt.cm.ScalarMappable(norm=norm, cmap=cmap), ax=ax, shrink=0.7,
+    # pad: the colour bar clears the z axis's tick labels.
+    fig.colorbar(plt.cm.ScalarMappable(norm=norm, cmap=cmap), ax=ax, shrink=0.7, pad=0.12,
                  label=f"{label} [{unit}]" if unit else label)
     ax.set_title(f"{field}, step {index}, t = {t:g}")
     fig.savefig(out, dpi=150, bbox_inches="tight")

@@ -72,3 +72,21 @@ def test_hard_sphere_carries_the_higher_platen_pressure(run):
     print(f"hard/soft platen force from {ratio.min():.2f} to {ratio.max():.2f}, at the end {ratio[-1]:.2f} "
           f"({hard[-1]:.1f} and {soft[-1]:.1f} N)")
     assert np.all(ratio > 2.0) and np.all(ratio < 240.0 / 50.0)
+
+
+def test_with_friction_the_run_completes_in_equilibrium_and_dissipates(tmp_path):
+    """Coulomb friction in 3D (mu = 0.3 between the spheres and on both platens), on the coarsest
+    mesh: the run reaches the full travel, the platens' forces balance along every axis (the bound
+    above), and friction dissipates work (D_contact > 0: the spheres' bulging slides over the
+    platens)."""
+    compax_run.run(SCENE, tmp_path, "-mesh_h_surface", "0.1", "-mesh_h_interior", "0.12", "-contact_friction", "0.3",
+                   "-rigid_top_friction", "0.3", "-rigid_bottom_friction", "0.3")
+    h, s = compax_run.history(tmp_path), compax_run.summary(tmp_path)
+    assert s["status"] == "completed"
+    assert h["top_uz"][-1] == pytest.approx(-0.1, rel=1e-9)
+    tol = math.sqrt(s["dofs"]) * 1e-11 * E * 4 * R + 1e-7 * np.abs(np.asarray(h["top_fz"]))
+    for c in "xyz":
+        assert np.all(np.abs(np.asarray(h[f"top_f{c}"]) + np.asarray(h[f"bottom_f{c}"])) <= tol), c
+    assert h["D_contact"][-1] > 0.0
+    print(f"with friction: platen force {-h['top_fz'][-1]:.2f} N, D_contact {h['D_contact'][-1]:.4f} N mm, "
+          f"W_ext {h['W_ext'][-1]:.4f} N mm, {s['wall_time']:.0f} s")
