@@ -11,6 +11,9 @@
 // accepted steps only. Normal damping (Settings::damping c > 0, contact/ContactLaw.hh AddDamping)
 // uses the same mechanism: the penetration of each slave point and its master particle at the last
 // accepted state, x_n = 0 if it was not in contact then or touched another particle.
+//
+// Line faces (2D) are evaluated here with ContactPair.hh; triangle faces (3D) in
+// ParticleContactTriangles.cc with TriangleContactPair.hh, by the same rules.
 #pragma once
 
 #include <petscmat.h>

@@ -5,8 +5,8 @@
    difference of the platen force curve on t in [0.2, 1] falls as h falls, and the finest of the
    three is within the issue's 5%. The RMS (L2) norm, not the max: the curves carry steps of a few
    per cent where rings of surface nodes come into contact with the platens, whose size is set by
-   the mesh rather than by its refinement; in the max norm the three levels measured 11.0%, 5.1% and
-   6.2% (RMS 3.9%, 2.3%, 1.5%; end forces within 0.8%, 0.9% and 0.3%).
+   the mesh rather than by its refinement; in the max norm the three levels measured 10.7%, 5.1% and
+   5.7% (RMS 3.9%, 2.3%, 1.5%; end forces within 0.8%, 0.9% and 0.3%).
 2. The 2 x 2 x 2 simple-cubic die (inputs/case4_die_3d.yaml) with one material for all is the unit
    cell of inputs/case4_die_cell_3d.yaml: frictionless walls are mirror planes, so each sphere
    deforms as the cell's and the die stresses at density 0.8 are the cell's. Both on the same
