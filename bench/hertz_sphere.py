@@ -1,8 +1,7 @@
 #!/usr/bin/env python3
 """The 3D Hertz sphere (issue "Three dimensions"): run time against error at three resolutions, the
 direct against the iterative linear solver, and the 2D Hertz disc at the sphere's contact size for
-a first 3D/2D cost ratio (one particle against platens; the issue's ratio of two particles waits
-for 3D particle-particle contact).
+a one-particle 3D/2D cost ratio (the two-particle one, the paper's, is bench/case4_spheres.py's).
 
 Scene inputs/verification/hertz_sphere_3d.yaml (R = 0.25 mm, compressed pole to pole by 1% of D).
 Error of a run: the largest of |F / (1.03 F_Hertz(d)) - 1| (force, against the finite-size-

@@ -2,8 +2,8 @@
 # cubic die of side 2R, compacted by the punch from the simple-cubic packing density pi/6 = 0.524
 # (the paper's 3D packing, about 0.52) to relative density 0.8. Frictionless walls are mirror
 # planes, so for identical spheres this cell is the 2 x 2 x 2 simple-cubic die of the issue (each
-# sphere deforms alike; the punch travel of the cell is half that of the stack). Spheres of
-# different materials, and the 2 x 2 x 2 scene itself, need 3D particle-particle contact (not yet).
+# sphere deforms alike; the punch travel of the cell is half that of the stack):
+# tests/study/test_case4.py compares it with inputs/case4_die_3d.yaml run with one material.
 #
 # Die quantities in 3D: density = particle volume / box volume, sigma_x, sigma_y, sigma_z = wall
 # forces over the box faces (solver/DieMeasures.hh).
