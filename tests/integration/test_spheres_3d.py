@@ -58,20 +58,29 @@ def test_global_equilibrium_at_every_step(run):
 
 
 def test_hard_sphere_carries_the_higher_platen_pressure(run):
-    """Both spheres are flattened by the same platen travel, so their platen contact areas are alike
-    and the ratio of their platen forces (-output_particle_forces) is the ratio of their mean platen
-    pressures. Plastic contact pressure scales with the flow stress: the ratio must lie between 2
-    and 4.8, the initial flow-stress ratio 240/50 (hardening, 500 MPa per unit plastic strain, raises
-    the soft sphere's flow stress more in relative terms: at a plastic strain of 0.2 the ratio is
-    340/150 = 2.3). The per-particle forces add up to the platen's force (to the CSV's digits)."""
+    """Both spheres are flattened by the same platen travel, so the geometric flats are alike and the
+    ratio of their platen forces (-output_particle_forces) is that of their mean platen pressures.
+    Plastic contact pressure scales with the flow stress: the ratio must lie between 2 and 4.8, the
+    initial flow-stress ratio 240/50 (hardening, 500 MPa per unit plastic strain, raises the soft
+    sphere's flow stress more in relative terms: at a plastic strain of 0.2 the ratio is 340/150 =
+    2.3). The per-particle forces add up to the platen's force (to the CSV's digits).
+
+    The penetrating areas (`top_p<k>_contact_area`) are a poor measure of a flattened plastic patch:
+    its nodes sit at the platen within the halo, some just outside it, and the area from h = 0.1 to
+    0.04 was 0.022 to 0.069 mm² in all while the force changed by 0.8% (bench/case4_spheres.py).
+    Over those areas too the hard sphere's mean pressure is the higher at the end (measured 1.09 to
+    2.1 times the soft one's at the four resolutions of the bench)."""
     _, h, _ = run
     soft, hard, total = (-np.asarray(h[c]) for c in ("top_p0_fz", "top_p1_fz", "top_fz"))
     assert np.allclose(soft + hard, total, rtol=1e-8, atol=1e-9)
     later = total > 0.2 * total[-1]
     ratio = hard[later] / soft[later]
+    area_soft, area_hard = h["top_p0_contact_area"][-1], h["top_p1_contact_area"][-1]
     print(f"hard/soft platen force from {ratio.min():.2f} to {ratio.max():.2f}, at the end {ratio[-1]:.2f} "
-          f"({hard[-1]:.1f} and {soft[-1]:.1f} N)")
+          f"({hard[-1]:.1f} and {soft[-1]:.1f} N); mean pressure over the penetrating areas: hard "
+          f"{hard[-1] / area_hard:.0f} MPa, soft {soft[-1] / area_soft:.0f} MPa")
     assert np.all(ratio > 2.0) and np.all(ratio < 240.0 / 50.0)
+    assert hard[-1] / area_hard > soft[-1] / area_soft
 
 
 def test_with_friction_the_run_completes_in_equilibrium_and_dissipates(tmp_path):
