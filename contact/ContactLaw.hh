@@ -88,4 +88,28 @@ inline bool AddDamping(double a, double dx, double &p, double &dp)
   return false;
 }
 
+// The normal traction of a contact point in any scalar type T (dual numbers carry its tangent):
+// the law's pressure at penetration `pen` (its value out.pen), plus the damping a·(x − x_n) when
+// a = damp > 0 (AddDamping, clamp included). pv becomes the (damped) total's value, the limit
+// friction scales; out receives the law's pressure p, the energy w·φ and, with damping, the
+// damping work, the potential beyond w·φ and whether the clamp acted (ContactPair.hh's and
+// TriangleContactPair.hh's results).
+template <class T, class Out>
+T NormalTraction(const ContactLaw &law, const T &pen, double w, double damp, double penOld, double &pv, double dpv,
+                 Out &out)
+{
+  T pT = law.lawPressure(pen);
+  out.p = pv;
+  out.energy = w * law.energy(out.pen);
+  if (damp > 0.0) {
+    const double dx = out.pen - penOld, pl = pv;
+    double dpd = dpv;
+    out.clamped = AddDamping(damp, dx, pv, dpd);
+    pT = out.clamped ? T(0.0) : T(pT + damp * (pen - penOld));
+    out.dampingDissipation = w * (pv - pl) * dx;
+    out.dampingPotential = w * (law.dampedEnergy(out.pen, penOld, damp) - law.energy(out.pen));
+  }
+  return pT;
+}
+
 }  // namespace compax

@@ -275,18 +275,8 @@ void EvaluatePair(const double *const *xs, const double *const *xm, const double
     out.admissible = false;
     return;
   }
-  T pT = law.lawPressure(pen);
-  out.p = pv;
-  out.energy = prm.w * law.energy(out.pen);
-  if (prm.damp > 0.0) {
-    // out.p stays the law's pressure (output); pv and pT become the damped total.
-    const double dx = out.pen - prm.penOld, pl = pv;
-    double dpd = dpv;
-    out.clamped = AddDamping(prm.damp, dx, pv, dpd);
-    pT = out.clamped ? T(0.0) : T(pT + prm.damp * (pen - prm.penOld));
-    out.dampingDissipation = prm.w * (pv - pl) * dx;
-    out.dampingPotential = prm.w * (law.dampedEnergy(out.pen, prm.penOld, prm.damp) - law.energy(out.pen));
-  }
+  // out.p stays the law's pressure (output); pv and pT become the damped total.
+  const T pT = NormalTraction(law, pen, prm.w, prm.damp, prm.penOld, pv, dpv, out);
   T F[2] = {pT * nrm[0], pT * nrm[1]};  // traction on the slave
   // Tangent τ with n its right normal; slip = τ·(Δx_s − Δx_m(ξ)), the slave point's motion
   // relative to the master material point under it since the last accepted step.

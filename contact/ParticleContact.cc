@@ -206,27 +206,8 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
       for (int a = 0; a < nfn; ++a) idx[a] = fs[a], idx[nfn + a] = fm[a];
       for (int k = 0; k < 2 * (nfn - 1); ++k) idx[2 * nfn + k] = ie[k];  // -1: ignored by PETSc
       if (!probed) {
-        gpPressure_[gi] = pr.p;
-        res.active++;
-        if (law.significant(pr.pen)) res.signature = res.signature * 1000003u + (std::uint64_t)(gi * 7919u + best + 1);
-        res.energy += pr.energy;
-        res.frictionDissipation += pr.dissipation;
-        if (prm.mu > 0.0) {
-          // Stick/slip belongs to the active set, as for the rigid bodies: Newton's "active set
-          // unchanged" acceptance test must see a point switching between them.
-          if (pr.slipping) res.slipping++, res.signature = res.signature * 1000003u + 2;
-          else res.sticking++;
-        }
-        res.maxPenetrationRatio = std::max(res.maxPenetrationRatio, law.penetrationRatio(pr.pen, surf_->h[f]));
-        if (hasFriction_) tNew_[gi] = pr.tT, mNew_[gi] = pm;
-        if (damped) {
-          penNew_[gi] = pr.pen, mNew_[gi] = pm;
-          if (dampRate > 0.0) {
-            res.dampingDissipation += pr.dampingDissipation;
-            res.dampingPotential += pr.dampingPotential;
-            if (pr.clamped) res.dampingClamped++, res.signature = res.signature * 1000003u + 1;
-          }
-        }
+        recordPoint(gi, f, best, pm, law, prm.mu > 0.0, dampRate > 0.0, pr, res);
+        if (hasFriction_) tNew_[gi] = pr.tT;
         if (R)
           for (int a = 0; a < rows; ++a)
             for (int d = 0; d < 2; ++d) R[(size_t)idx[a] * dim + d] += pr.f(2 * a + d);

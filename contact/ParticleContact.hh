@@ -18,6 +18,7 @@
 
 #include <petscmat.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -150,6 +151,13 @@ class ParticleContact {
   double stepLimitTri(const double *x, const double *du, double tau);
   template <int nfn>
   double contactAreaTri(const double *x) const;
+  // An active (not probed) slave point's results, from either dimension's pair evaluation, into
+  // res and the trial histories: output pressure, active-set signature, energies, stick/slip
+  // (frictional: μ > 0 for the pair), penetration ratio, master particle, damping (rated: a damping
+  // rate this evaluation). The friction traction itself is stored by the caller.
+  template <class Pair>
+  void recordPoint(size_t gq, int f, int best, int pm, const ContactLaw &law, bool frictional, bool rated,
+                   const Pair &pr, Result &res);
   void buildBoxes(const double *x, double margin) const;
   double faceSize(int f) const { return surf_->h[f]; }
   ContactLaw pairLaw(int pa, int pb) const;
@@ -189,5 +197,33 @@ class ParticleContact {
   std::vector<double> gpPressure_;  // trial pressure per slave point (output)
   double searchTime_ = 0.0;
 };
+
+template <int dim>
+template <class Pair>
+void ParticleContact<dim>::recordPoint(size_t gq, int f, int best, int pm, const ContactLaw &law, bool frictional,
+                                       bool rated, const Pair &pr, Result &res)
+{
+  gpPressure_[gq] = pr.p;
+  res.active++;
+  if (law.significant(pr.pen)) res.signature = res.signature * 1000003u + (std::uint64_t)(gq * 7919u + best + 1);
+  res.energy += pr.energy;
+  res.frictionDissipation += pr.dissipation;
+  if (frictional) {
+    // Stick/slip belongs to the active set, as for the rigid bodies: Newton's "active set
+    // unchanged" acceptance test must see a point switching between them.
+    if (pr.slipping) res.slipping++, res.signature = res.signature * 1000003u + 2;
+    else res.sticking++;
+  }
+  res.maxPenetrationRatio = std::max(res.maxPenetrationRatio, law.penetrationRatio(pr.pen, surf_->h[f]));
+  if (hasFriction_) mNew_[gq] = pm;
+  if (set_.damping > 0.0) {
+    penNew_[gq] = pr.pen, mNew_[gq] = pm;
+    if (rated) {
+      res.dampingDissipation += pr.dampingDissipation;
+      res.dampingPotential += pr.dampingPotential;
+      if (pr.clamped) res.dampingClamped++, res.signature = res.signature * 1000003u + 1;
+    }
+  }
+}
 
 }  // namespace compax

@@ -137,28 +137,8 @@ PetscErrorCode ParticleContact<dim>::evaluateTri(const double *x, const double *
       }
       for (int a = 0; a < nfn; ++a) idx[a] = fs[a], idx[nfn + a] = fm[a];
       if (!probed) {
-        gpPressure_[gq] = pr.p;
-        res.active++;
-        if (law.significant(pr.pen)) res.signature = res.signature * 1000003u + (std::uint64_t)(gq * 7919u + best + 1);
-        res.energy += pr.energy;
-        res.frictionDissipation += pr.dissipation;
-        if (prm.mu > 0.0) {
-          if (pr.slipping) res.slipping++, res.signature = res.signature * 1000003u + 2;
-          else res.sticking++;
-        }
-        res.maxPenetrationRatio = std::max(res.maxPenetrationRatio, law.penetrationRatio(pr.pen, surf_->h[f]));
-        if (hasFriction_) {
-          for (int d = 0; d < 3; ++d) tNew_[3 * gq + d] = pr.tT[d];
-          mNew_[gq] = pm;
-        }
-        if (damped) {
-          penNew_[gq] = pr.pen, mNew_[gq] = pm;
-          if (dampRate > 0.0) {
-            res.dampingDissipation += pr.dampingDissipation;
-            res.dampingPotential += pr.dampingPotential;
-            if (pr.clamped) res.dampingClamped++, res.signature = res.signature * 1000003u + 1;
-          }
-        }
+        recordPoint(gq, f, best, pm, law, prm.mu > 0.0, dampRate > 0.0, pr, res);
+        for (int d = 0; d < 3 && hasFriction_; ++d) tNew_[3 * gq + d] = pr.tT[d];
         if (R)
           for (int a = 0; a < rows; ++a)
             for (int d = 0; d < 3; ++d) R[(size_t)idx[a] * 3 + d] += pr.f(3 * a + d);

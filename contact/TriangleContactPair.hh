@@ -203,17 +203,7 @@ void EvaluateTrianglePair(const double *const *xs, const double *const *xm, cons
     out.admissible = false;
     return;
   }
-  T pT = law.lawPressure(pen);
-  out.p = pv;
-  out.energy = prm.w * law.energy(out.pen);
-  if (prm.damp > 0.0) {
-    const double dx = out.pen - prm.penOld, pl = pv;
-    double dpd = dpv;
-    out.clamped = AddDamping(prm.damp, dx, pv, dpd);
-    pT = out.clamped ? T(0.0) : T(pT + prm.damp * (pen - prm.penOld));
-    out.dampingDissipation = prm.w * (pv - pl) * dx;
-    out.dampingPotential = prm.w * (law.dampedEnergy(out.pen, prm.penOld, prm.damp) - law.energy(out.pen));
-  }
+  const T pT = NormalTraction(law, pen, prm.w, prm.damp, prm.penOld, pv, dpv, out);
   T F[3];
   for (int d = 0; d < 3; ++d) F[d] = pT * nrm[d];  // traction on the slave
   // Slip since the last accepted step: the slave point's motion relative to the master material

@@ -32,3 +32,18 @@ def history(outdir):
 def summary(outdir):
     with open(pathlib.Path(outdir) / "summary.json") as f:
         return json.load(f)
+
+
+def platen_imbalance(h, top, bottom, tol, axes, lateral_free=True):
+    """Worst |F_top + F_bottom| / tol over the steps and axes (tol per step), asserting it is at most 1;
+    with lateral_free the top body's force along every axis but the last must be within tol too
+    (frictionless platens carry no lateral force)."""
+    import numpy as np
+    worst = 0.0
+    for c in axes:
+        ft, fb = np.asarray(h[f"{top}_f{c}"]), np.asarray(h[f"{bottom}_f{c}"])
+        worst = max(worst, float(np.max(np.abs(ft + fb) / tol)))
+        assert np.all(np.abs(ft + fb) <= tol), c
+        if lateral_free and c != axes[-1]:
+            assert np.all(np.abs(ft) <= tol), c
+    return worst

@@ -63,13 +63,7 @@ def test_global_equilibrium_at_every_step(run):
     1e-9 of a predictor residual below |F|)."""
     _, h, s, _ = run
     tol = math.sqrt(s["dofs"]) * 1e-11 * E * 2 * R + 1e-7 * np.abs(np.asarray(h["top_fz"]))
-    worst = 0.0
-    for c in "xyz":
-        top, bottom = np.asarray(h[f"top_f{c}"]), np.asarray(h[f"bottom_f{c}"])
-        worst = max(worst, np.max(np.abs(top + bottom) / tol))
-        assert np.all(np.abs(top + bottom) <= tol), c
-        if c != "z":
-            assert np.all(np.abs(top) <= tol), c
+    worst = compax_run.platen_imbalance(h, "top", "bottom", tol, "xyz")
     print(f"largest imbalance {worst:.2e} of the bound")
 
 

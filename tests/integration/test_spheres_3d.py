@@ -47,13 +47,7 @@ def test_global_equilibrium_at_every_step(run):
     pair's size."""
     _, h, s = run
     tol = math.sqrt(s["dofs"]) * 1e-11 * E * 4 * R + 1e-7 * np.abs(np.asarray(h["top_fz"]))
-    worst = 0.0
-    for c in "xyz":
-        top, bottom = np.asarray(h[f"top_f{c}"]), np.asarray(h[f"bottom_f{c}"])
-        worst = max(worst, np.max(np.abs(top + bottom) / tol))
-        assert np.all(np.abs(top + bottom) <= tol), c
-        if c != "z":
-            assert np.all(np.abs(top) <= tol), c
+    worst = compax_run.platen_imbalance(h, "top", "bottom", tol, "xyz")
     print(f"largest imbalance {worst:.2e} of the bound")
 
 
@@ -94,8 +88,7 @@ def test_with_friction_the_run_completes_in_equilibrium_and_dissipates(tmp_path)
     assert s["status"] == "completed"
     assert h["top_uz"][-1] == pytest.approx(-0.1, rel=1e-9)
     tol = math.sqrt(s["dofs"]) * 1e-11 * E * 4 * R + 1e-7 * np.abs(np.asarray(h["top_fz"]))
-    for c in "xyz":
-        assert np.all(np.abs(np.asarray(h[f"top_f{c}"]) + np.asarray(h[f"bottom_f{c}"])) <= tol), c
+    compax_run.platen_imbalance(h, "top", "bottom", tol, "xyz", lateral_free=False)
     assert h["D_contact"][-1] > 0.0
     print(f"with friction: platen force {-h['top_fz'][-1]:.2f} N, D_contact {h['D_contact'][-1]:.4f} N mm, "
           f"W_ext {h['W_ext'][-1]:.4f} N mm, {s['wall_time']:.0f} s")

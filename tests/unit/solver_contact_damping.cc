@@ -26,18 +26,6 @@ using namespace compax::test;
 
 namespace {
 
-PetscErrorCode Commit(Model<2> &model, const Eigen::VectorXd &u, double t)
-{
-  Vec U;
-  PetscFunctionBeginUser;
-  PetscCall(model.createVector(&U));
-  PetscCall(FromEigen(u, U));
-  model.setTrialTime(t);
-  PetscCall(model.commit(U));
-  PetscCall(VecDestroy(&U));
-  PetscFunctionReturn(0);
-}
-
 PetscErrorCode Objective(Model<2> &model, const Eigen::VectorXd &u, double &f)
 {
   Vec U;
@@ -47,19 +35,6 @@ PetscErrorCode Objective(Model<2> &model, const Eigen::VectorXd &u, double &f)
   PetscCall(model.objective(U, f));
   PetscCall(VecDestroy(&U));
   PetscFunctionReturn(0);
-}
-
-Eigen::VectorXd Apply(Mat A, const Eigen::VectorXd &v)
-{
-  Vec x, y;
-  Eigen::VectorXd r;
-  EXPECT_EQ(MatCreateVecs(A, &x, &y), 0);
-  EXPECT_EQ(FromEigen(v, x), 0);
-  EXPECT_EQ(MatMult(A, x, y), 0);
-  EXPECT_EQ(ToEigen(y, r), 0);
-  VecDestroy(&x);
-  VecDestroy(&y);
-  return r;
 }
 
 std::uint64_t Signature(const Model<2> &m) { return m.activeSignature(); }

@@ -109,31 +109,6 @@ Eigen::VectorXd Deformation(const Model<2> &model, const Eigen::Matrix2d &G, dou
   return u;
 }
 
-PetscErrorCode Commit(Model<2> &model, const Eigen::VectorXd &u, double t)
-{
-  Vec U;
-  PetscFunctionBeginUser;
-  PetscCall(model.createVector(&U));
-  PetscCall(FromEigen(u, U));
-  model.setTrialTime(t);
-  PetscCall(model.commit(U));
-  PetscCall(VecDestroy(&U));
-  PetscFunctionReturn(0);
-}
-
-Eigen::VectorXd Apply(Mat A, const Eigen::VectorXd &v)
-{
-  Vec x, y;
-  Eigen::VectorXd r;
-  EXPECT_EQ(MatCreateVecs(A, &x, &y), 0);
-  EXPECT_EQ(FromEigen(v, x), 0);
-  EXPECT_EQ(MatMult(A, x, y), 0);
-  EXPECT_EQ(ToEigen(y, r), 0);
-  VecDestroy(&x);
-  VecDestroy(&y);
-  return r;
-}
-
 class FrictionTangentFD : public ::testing::TestWithParam<Case> {
  protected:
   DiscSetup Setup(double h, bool friction) const

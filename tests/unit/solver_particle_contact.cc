@@ -50,31 +50,6 @@ std::vector<double> Coordinates(const Model<2> &model, const Eigen::VectorXd &u)
   return x;
 }
 
-Eigen::VectorXd Apply(Mat A, const Eigen::VectorXd &v)
-{
-  Vec x, y;
-  Eigen::VectorXd r;
-  EXPECT_EQ(MatCreateVecs(A, &x, &y), 0);
-  EXPECT_EQ(FromEigen(v, x), 0);
-  EXPECT_EQ(MatMult(A, x, y), 0);
-  EXPECT_EQ(ToEigen(y, r), 0);
-  VecDestroy(&x);
-  VecDestroy(&y);
-  return r;
-}
-
-PetscErrorCode Commit(Model<2> &model, const Eigen::VectorXd &u, double t)
-{
-  Vec U;
-  PetscFunctionBeginUser;
-  PetscCall(model.createVector(&U));
-  PetscCall(FromEigen(u, U));
-  model.setTrialTime(t);
-  PetscCall(model.commit(U));
-  PetscCall(VecDestroy(&U));
-  PetscFunctionReturn(0);
-}
-
 // ---------------------------------------------------------------------------------------------
 // (i) Tangent against finite differences.
 //

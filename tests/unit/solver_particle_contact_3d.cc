@@ -33,31 +33,6 @@ struct SphereScene {
   PetscErrorCode ierr = 0;
 };
 
-PetscErrorCode Commit(Model<3> &model, const Eigen::VectorXd &u, double t)
-{
-  Vec U;
-  PetscFunctionBeginUser;
-  PetscCall(model.createVector(&U));
-  PetscCall(FromEigen(u, U));
-  model.setTrialTime(t);
-  PetscCall(model.commit(U));
-  PetscCall(VecDestroy(&U));
-  PetscFunctionReturn(0);
-}
-
-Eigen::VectorXd Apply(Mat A, const Eigen::VectorXd &v)
-{
-  Vec x, y;
-  Eigen::VectorXd r;
-  EXPECT_EQ(MatCreateVecs(A, &x, &y), 0);
-  EXPECT_EQ(FromEigen(v, x), 0);
-  EXPECT_EQ(MatMult(A, x, y), 0);
-  EXPECT_EQ(ToEigen(y, r), 0);
-  VecDestroy(&x);
-  VecDestroy(&y);
-  return r;
-}
-
 // (i) Tangent against finite differences, the 3D counterpart of unit.solver_particle_contact's
 // two-disc test. Two spheres of radius 1 (particle 0 centred at (0,0,−1), particle 1 at (0,0,1))
 // touch at the origin; platens at z = ±2. The checked state, particle by particle:

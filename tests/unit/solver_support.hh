@@ -172,6 +172,34 @@ inline Eigen::VectorXd SmoothField(Model<2> &model)
   return u;
 }
 
+// Commits displacement u at load time t (the model's trial time is set to t first).
+template <int dim>
+PetscErrorCode Commit(Model<dim> &model, const Eigen::VectorXd &u, double t)
+{
+  Vec U;
+  PetscFunctionBeginUser;
+  PetscCall(model.createVector(&U));
+  PetscCall(FromEigen(u, U));
+  model.setTrialTime(t);
+  PetscCall(model.commit(U));
+  PetscCall(VecDestroy(&U));
+  PetscFunctionReturn(0);
+}
+
+// A v for a PETSc matrix A and an Eigen vector v.
+inline Eigen::VectorXd Apply(Mat A, const Eigen::VectorXd &v)
+{
+  Vec x, y;
+  Eigen::VectorXd r;
+  EXPECT_EQ(MatCreateVecs(A, &x, &y), 0);
+  EXPECT_EQ(FromEigen(v, x), 0);
+  EXPECT_EQ(MatMult(A, x, y), 0);
+  EXPECT_EQ(ToEigen(y, r), 0);
+  VecDestroy(&x);
+  VecDestroy(&y);
+  return r;
+}
+
 // Residual R(u) of the model at its trial time, as an Eigen vector.
 template <int dim>
 PetscErrorCode Residual(Model<dim> &model, const Eigen::VectorXd &u, Eigen::VectorXd &r)
