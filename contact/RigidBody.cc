@@ -1,6 +1,6 @@
 #include "contact/RigidBody.hh"
 
-#include "solver/Options.hh"
+#include "utils/Options.hh"
 
 #include <algorithm>
 #include <cmath>

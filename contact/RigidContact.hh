@@ -68,7 +68,7 @@ class RigidContact {
   // each particle's law (-contact_friction_penalty). damping: normal damping c (MPa·s/mm, >= 0;
   // 0: no damping storage or terms).
   // Stiffness probe: while on, evaluate adds to K (not to R or the result) the law's slope at
-  // points open by less than the halo (solver/StableTimeStep.hh: contacts about to form).
+  // points open by less than the halo (solver/stages/StableTimeStep.hh: contacts about to form).
   void setProbe(bool on) { probe_ = on; }
   void setup(const SurfaceMesh *surface, const std::vector<RigidBody<dim>> *bodies,
              std::vector<ContactLaw> laws, double frictionPenalty = kDefaultFrictionPenalty,

@@ -19,14 +19,14 @@ struct SurfaceMesh {
   // its second (-1 at an open end). They carry the smoothed master normals of the contact.
   std::vector<int> facePrev, faceNext;
 
-  // Brittle particles (solver/CohesiveZone.hh) also list both sides of every interior edge as
+  // Brittle particles (solver/fracture/CohesiveZone.hh) also list both sides of every interior edge as
   // faces, inactive until the link between them has failed and opened: contact sees a face only
   // when active (empty: all faces active, no brittle particles).
   std::vector<char> active;
   // Per node: the same key for the copies of one vertex of a split (brittle) particle mesh, so
   // faces meeting at a copied vertex count as neighbours (empty: each node is its own key).
   std::vector<int> nodeKey;
-  // Per face: the fragment it bounds (solver/CohesiveZone.cc, renewed whenever a link fails; empty:
+  // Per face: the fragment it bounds (solver/fracture/CohesiveZone.cc, renewed whenever a link fails; empty:
   // each particle is one body). Pieces of one broken particle meet as separate bodies.
   std::vector<int> faceBody;
 

@@ -31,7 +31,7 @@
 namespace compax {
 
 // Shape functions of a triangle face [v0 v1 v2] (P1) or [v0 v1 v2 n01 n12 n20] (P2), as
-// solver/ReferenceElement.hh's Triangle<3>/<6>, in any scalar type.
+// solver/fem/ReferenceElement.hh's Triangle<3>/<6>, in any scalar type.
 template <int nfn>
 struct TriangleShape {
   static_assert(nfn == 3 || nfn == 6, "P1 or P2 triangle faces");

@@ -5,7 +5,7 @@
 #
 # Mixture: all discs are brittle except -n_ductile of them, which are soft ductile
 # (-n_ductile_material). Which positions: the first n of a fixed pseudo-random order of the 25
-# (splitmix64 from -n_ductile_seed, solver/MixturePlacement.hh), so a larger n keeps the
+# (splitmix64 from -n_ductile_seed, solver/scene/MixturePlacement.hh), so a larger n keeps the
 # ductile discs of every smaller one. With seed 1, counting positions row by row from the
 # bottom left (0-24), the order begins 4, 13, 17, 5, 21, 19, 24, 1, 0, 9, 14, 10, ...
 # The study over n (0, 3, 6, 9, 12, 25): python/case_study.py case3.

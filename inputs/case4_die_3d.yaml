@@ -8,7 +8,7 @@
 # deforms as the unit cell of inputs/case4_die_cell_3d.yaml (tests/study/test_case4_die.py).
 #
 # Die quantities: density = particle volume / box volume; sigma_x, sigma_y, sigma_z = wall forces
-# over the box faces (solver/DieMeasures.hh).
+# over the box faces (solver/model/DieMeasures.hh).
 dimension: 3
 particles_layout: rect
 particles_nx: 2

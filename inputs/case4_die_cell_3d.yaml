@@ -6,7 +6,7 @@
 # tests/study/test_case4.py compares it with inputs/case4_die_3d.yaml run with one material.
 #
 # Die quantities in 3D: density = particle volume / box volume, sigma_x, sigma_y, sigma_z = wall
-# forces over the box faces (solver/DieMeasures.hh).
+# forces over the box faces (solver/model/DieMeasures.hh).
 dimension: 3
 particles_layout: list
 particles_centers: 0.25,0.25,0.25

@@ -1,5 +1,5 @@
 // Traction–separation law of the cohesive links between the elements of a brittle particle: the
-// point-level kernel of fracture (solver/CohesiveZone.hh owns the links and their history).
+// point-level kernel of fracture (solver/fracture/CohesiveZone.hh owns the links and their history).
 //
 // Choice: cohesive links on every interior edge of a brittle particle, rather than a crack band.
 // Why: the fragments the paper needs are bodies with free surfaces; a cohesive link that has

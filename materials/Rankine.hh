@@ -2,7 +2,7 @@
 // brittle particle does not yield) and fracture in the cohesive links between them, which open
 // when the normal traction on the facet reaches the tensile strength (a Rankine criterion on the
 // facets the mesh offers) and soften so that each unit of crack area dissipates the fracture
-// energy (materials/CohesiveLaw.hh; the links live in solver/CohesiveZone.hh).
+// energy (materials/CohesiveLaw.hh; the links live in solver/fracture/CohesiveZone.hh).
 #pragma once
 
 #include "materials/LinearElastic.hh"

@@ -3,7 +3,7 @@
 // it (the place where a cohesive law holds them together until the material cracks there).
 //
 // Why every edge: a crack may then run along any edge of the mesh, and fragments are whatever
-// connected pieces the failed links leave (solver/CohesiveZone.hh); no remeshing is needed during
+// connected pieces the failed links leave (solver/fracture/CohesiveZone.hh); no remeshing is needed during
 // the run. The price is about six copies of each vertex, paid only by brittle particles.
 #pragma once
 

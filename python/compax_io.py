@@ -2,7 +2,7 @@
 
 history.csv: one row per step, header `step,time,newton_its`, then per rigid body
 `<name>_ux,<name>_uy,<name>_fx,<name>_fy,<name>_contact_width`, then more columns.
-fields.xdmf + fields.h5: XDMF3 time series written by solver/XdmfWriter.cc.
+fields.xdmf + fields.h5: XDMF3 time series written by solver/output/XdmfWriter.cc.
 """
 import csv
 import pathlib

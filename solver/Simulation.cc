@@ -7,13 +7,13 @@
 #include <map>
 
 #include "contact/RigidBody.hh"
-#include "solver/DieMeasures.hh"
-#include "solver/EnergyGuard.hh"
-#include "solver/Model.hh"
-#include "solver/Options.hh"
-#include "solver/StageController.hh"
-#include "solver/Recorder.hh"
-#include "solver/Scene.hh"
+#include "solver/model/DieMeasures.hh"
+#include "solver/stages/EnergyGuard.hh"
+#include "solver/model/Model.hh"
+#include "utils/Options.hh"
+#include "solver/stages/StageController.hh"
+#include "solver/output/Recorder.hh"
+#include "solver/scene/Scene.hh"
 
 namespace compax {
 

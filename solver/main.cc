@@ -6,7 +6,7 @@
 #include <cstring>
 #include <string>
 
-#include "solver/Options.hh"
+#include "utils/Options.hh"
 #include "solver/Simulation.hh"
 
 static const char help[] =

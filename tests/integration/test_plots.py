@@ -15,7 +15,7 @@ import plot_history  # noqa: E402
 
 
 def write_series(outdir, points, topology, conn, steps):
-    """fields.xdmf + fields.h5 in the layout of solver/XdmfWriter.cc (see its header).
+    """fields.xdmf + fields.h5 in the layout of solver/output/XdmfWriter.cc (see its header).
     steps: list of (time, deformed points, point fields, cell fields), fields as {name: array}."""
     n, gdim = points.shape
 

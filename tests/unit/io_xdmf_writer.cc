@@ -1,6 +1,6 @@
 // XdmfWriter round trip: files written here are read back by meshio (tests/unit/io_xdmf_dump.py
 // prints what it gets as exact text) and compared bit for bit.
-#include "solver/XdmfWriter.hh"
+#include "solver/output/XdmfWriter.hh"
 
 #include <gtest/gtest.h>
 #include <petscsys.h>

@@ -1,4 +1,4 @@
-// The cell tangent's direct insertion (solver/CellScatter.hh, -assembly_cached_positions) must put
+// The cell tangent's direct insertion (solver/fem/CellScatter.hh, -assembly_cached_positions) must put
 // every cell entry where MatSetValuesBlocked would, notice when the matrix or its nonzero pattern
 // changes, and leave the assembled tangent identical to the last bit.
 //

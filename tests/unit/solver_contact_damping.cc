@@ -15,7 +15,7 @@
 //     bad -contact_damping is refused with one line naming the option.
 #include "PetscTestMain.hh"
 #include "meshing/RectangleMesher.hh"
-#include "solver/QuasiStaticSolver.hh"
+#include "solver/stages/QuasiStaticSolver.hh"
 #include "solver_support.hh"
 
 #include <cstdio>

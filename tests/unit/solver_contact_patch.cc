@@ -38,7 +38,7 @@
 // meshes): both measures 4e-9.
 #include "PetscTestMain.hh"
 #include "meshing/RectangleMesher.hh"
-#include "solver/QuasiStaticSolver.hh"
+#include "solver/stages/QuasiStaticSolver.hh"
 #include "solver_support.hh"
 
 #include <algorithm>

@@ -21,8 +21,8 @@
 #include "PetscTestMain.hh"
 #include "meshing/AnnulusMesher.hh"
 #include "solver_prism_mesh.hh"
-#include "solver/Model.hh"
-#include "solver/Scene.hh"
+#include "solver/model/Model.hh"
+#include "solver/scene/Scene.hh"
 
 namespace compax::test {
 

@@ -3,7 +3,7 @@
 // polygons, and the refusal of walls that do not bound a finite region. Requirement: issue
 // "Particle–particle contact", item 4 (die compaction quantities).
 #include "PetscTestMain.hh"
-#include "solver/DieMeasures.hh"
+#include "solver/model/DieMeasures.hh"
 
 #include <cmath>
 #include <sstream>

@@ -1,8 +1,8 @@
-// Energy guard of explicit stages (solver/EnergyGuard): a run whose energy_error passes
+// Energy guard of explicit stages (solver/stages/EnergyGuard): a run whose energy_error passes
 // -explicit_energy_tolerance in an explicit stage stops with a "failed: ..." diagnosis; the first
 // rows of a run from rest (error 1 by definition) and implicit stages do not trigger it.
 #include "PetscTestMain.hh"
-#include "solver/EnergyGuard.hh"
+#include "solver/stages/EnergyGuard.hh"
 
 #include <string>
 

@@ -1,4 +1,4 @@
-// Mode-I fracture of a strip and the exactness of the cohesive links' tangent (solver/CohesiveZone).
+// Mode-I fracture of a strip and the exactness of the cohesive links' tangent (solver/fracture/CohesiveZone).
 //
 // The strip: a brittle bar b = 1 mm high and a = 2h long (a structured mesh of h x h squares, each
 // split into two triangles), pulled apart along x by prescribed end displacements. Its only

@@ -7,7 +7,7 @@
 //      penalty's elastic slip. Driven by the real QuasiStaticSolver.
 #include "PetscTestMain.hh"
 #include "meshing/RectangleMesher.hh"
-#include "solver/QuasiStaticSolver.hh"
+#include "solver/stages/QuasiStaticSolver.hh"
 #include "solver_support.hh"
 
 #include <cstdio>

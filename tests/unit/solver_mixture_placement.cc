@@ -2,7 +2,7 @@
 // ductile is a fixed permutation, the same on every platform, and a larger n keeps the smaller
 // n's ductile particles; bad counts are refused with a message naming the option.
 #include "PetscTestMain.hh"
-#include "solver/MixturePlacement.hh"
+#include "solver/scene/MixturePlacement.hh"
 
 #include <algorithm>
 

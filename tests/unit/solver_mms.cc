@@ -7,7 +7,7 @@
 // away); the load vector and the L2 error are integrated here with the degree-5 triangle rule
 // through the isoparametric map, so curved P2 boundary cells are integrated on their true shape.
 #include "PetscTestMain.hh"
-#include "solver/ReferenceElement.hh"
+#include "solver/fem/ReferenceElement.hh"
 #include "solver_convergence.hh"
 #include "solver_support.hh"
 

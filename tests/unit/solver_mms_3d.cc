@@ -8,7 +8,7 @@
 // boundary cells are integrated on their true shape.
 #include "PetscTestMain.hh"
 #include "materials/LinearElastic.hh"
-#include "solver/ReferenceElement.hh"
+#include "solver/fem/ReferenceElement.hh"
 #include "solver_convergence.hh"
 #include "solver_sphere_support.hh"
 #include "solver_support.hh"

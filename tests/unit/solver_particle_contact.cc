@@ -12,7 +12,7 @@
 #include "contact/ContactPair.hh"
 #include "meshing/RectangleMesher.hh"
 #include "meshing/TemplateMesh.hh"
-#include "solver/QuasiStaticSolver.hh"
+#include "solver/stages/QuasiStaticSolver.hh"
 #include "solver_support.hh"
 
 #include <array>

@@ -7,7 +7,7 @@
 // point each at t = 0 and squeeze it by 3 % of R each by t = 1, in 10 equal load steps (halo law,
 // h = R/4, finite kinematics unless stated).
 #include "PetscTestMain.hh"
-#include "solver/QuasiStaticSolver.hh"
+#include "solver/stages/QuasiStaticSolver.hh"
 #include "solver_support.hh"
 
 #include <Eigen/Eigenvalues>

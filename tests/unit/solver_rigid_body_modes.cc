@@ -2,8 +2,8 @@
 // particle's rigid-body modes, orthonormal, and in the kernel of the small-strain elastic stiffness
 // of particles that touch nothing (regularisation off).
 #include "PetscTestMain.hh"
-#include "solver/Model.hh"
-#include "solver/Scene.hh"
+#include "solver/model/Model.hh"
+#include "solver/scene/Scene.hh"
 
 #include <cmath>
 #include <cstdio>

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "PetscTestMain.hh"
-#include "solver/CellKernels.hh"
-#include "solver/Discretization.hh"
-#include "solver/Scene.hh"
+#include "solver/fem/CellKernels.hh"
+#include "solver/fem/Discretization.hh"
+#include "solver/scene/Scene.hh"
 
 namespace compax::test {
 

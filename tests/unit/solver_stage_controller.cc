@@ -1,4 +1,4 @@
-// The hybrid controller's hook for energy-releasing events (solver/StageController.hh
+// The hybrid controller's hook for energy-releasing events (solver/stages/StageController.hh
 // requestExplicitStage, used by fracture): a requested switch runs one explicit stage after the
 // current implicit step and hands back to Newton, and the run still ends in the static solution.
 // In implicit mode a request is ignored. A stage entered again within -hybrid_recurrence_steps
@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "PetscTestMain.hh"
-#include "solver/StageController.hh"
+#include "solver/stages/StageController.hh"
 #include "solver_support.hh"
 
 using namespace compax;

@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "PetscTestMain.hh"
-#include "solver/Model.hh"
-#include "solver/Scene.hh"
+#include "solver/model/Model.hh"
+#include "solver/scene/Scene.hh"
 
 namespace compax::test {
 

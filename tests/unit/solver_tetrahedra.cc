@@ -3,7 +3,7 @@
 // computes from a gmsh sphere (volume, surface area, lumped node volumes, outward faces, P2 nodes
 // on the sphere).
 #include "PetscTestMain.hh"
-#include "solver/ReferenceElement.hh"
+#include "solver/fem/ReferenceElement.hh"
 #include "solver_sphere_support.hh"
 
 #include <cmath>

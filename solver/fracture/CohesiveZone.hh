@@ -1,0 +1,94 @@
+// The cohesive links of the brittle particles (materials/CohesiveLaw.hh for the law and why
+// links): their forces and exact tangent, their history, the crack faces they leave and the
+// fragments.
+//
+// Geometry of a link Gauss point: the two sides' points x_A(ξ), x_B(ξ) at the same parameter, the
+// frame of the mid-line x̄ = ½(x_A + x_B) (unit tangent τ, normal n out of side A), the opening
+// Δ = x_B − x_A split into δn = Δ·n and δs = Δ·τ. The traction t = tn n + ts τ pulls B back
+// (f_B = −t N w) and A forward, per unit reference length (w from side A's reference face). The
+// frame turns with the link, so a link carried through a large rotation stays a link; the exact
+// tangent (frame derivatives included) comes from forward automatic differentiation.
+//
+// When a link has failed (every Gauss point past δc) it only resists closing, with the elastic
+// stiffness. Once every point of it is open (δn >= 0: the contact law's pressure starts from zero
+// at touching, so the hand-over is continuous), its two faces join the contact surfaces and the
+// link is gone for good: the crack faces are free surfaces, touched like any other. Why at once:
+// faces that stay out of contact while open would let a third fragment slip between them, and
+// find itself past the halo barrier when they join (measured on the brittle impact with release
+// at an opening of one halo thickness: the explicit stage stopped there). Fragments are the connected pieces over the links that have not failed (union–find over
+// cells), recomputed whenever a link fails.
+#pragma once
+
+#include <petscmat.h>
+
+#include <functional>
+#include <vector>
+
+#include "materials/CohesiveLaw.hh"
+#include "solver/fem/Discretization.hh"
+
+namespace compax {
+
+template <int dim>
+class CohesiveZone {
+ public:
+  struct Result {
+    double stored = 0.0;       // recoverable energy of the links (N·mm/mm)
+    double potential = 0.0;    // incremental potential (stored + dissipation since commit)
+    double dissipation = 0.0;  // total dissipated by fracture at the trial state
+  };
+  // particleLaw: f_t and G_f per particle (K0 unused: set per link from stiffness·E/h);
+  // stiffness: α of K0 = α E/h, h the link's reference length.
+  PetscErrorCode setup(MPI_Comm comm, Discretization<dim> *disc, const std::vector<CohesiveLaw> &particleLaw,
+                       const std::vector<double> &particleE, double stiffness);
+  bool active() const { return !laws_.empty(); }
+  PetscErrorCode evaluate(const double *x, double *R, Mat K, Result &res);
+  // Stiffness probe (cf. ParticleContact::setProbe): while on, K gets every link's largest
+  // stiffness, K0 in all directions, whatever its state. Why: a failed or softened link opening
+  // has little or no stiffness at the probed state, but closing it meets K0 again within a few
+  // steps; an explicit increment stable only for the open link then diverges (measured on the
+  // brittle impact: the increment grew 5x after the disc shattered and the kinetic energy blew up).
+  void setProbe(bool on) { probe_ = on; }
+  // Accepts the last evaluation at coordinates x. Returns the number of links that failed in this
+  // step. Failed links that are open hand their faces to contact if admit(l), called with the
+  // faces already active, says the state stays admissible.
+  void commit(const double *x, int &newlyFailed, const std::function<bool(int)> &admit);
+
+  // Committed quantities.
+  double dissipation() const { return dissipationN_; }
+  double stored() const { return storedN_; }
+  int numFailed() const { return failedCount_; }
+  const std::vector<int> &cellFragment() const { return fragment_; }
+  int numFragments() const { return brittlePieces_; }  // pieces of brittle particles
+  int brokenParticles() const { return brokenParticles_; }
+  // Per cell: the largest damage of its links (0 intact .. 1 failed), committed.
+  void cellDamage(std::vector<double> &d) const;
+  // Pieces of brittle particles: particle and reference area (mm² per unit thickness), largest
+  // first.
+  void fragmentSizes(std::vector<std::pair<int, double>> &out) const;
+
+ private:
+  template <int nfn>
+  PetscErrorCode evaluateT(const double *x, double *R, Mat K, Result &res);
+  template <int nfn>
+  void openings(int l, const double *x, double *dn) const;
+  // Per cell: the root cell of its piece, the pieces joined over the links not cut.
+  std::vector<int> pieceRoots(const std::vector<char> &cut) const;
+  void findFragments();
+  void updateBodies();
+
+  Discretization<dim> *disc_ = nullptr;
+  std::vector<CohesiveLaw> laws_;        // per link
+  std::vector<double> kOld_, kNew_;      // per link Gauss point: largest normal opening
+  std::vector<double> shearOld_, shearNew_;  // per link Gauss point: slip energy released by damage
+  std::vector<char> failed_, released_;  // per link: failed; its faces joined contact
+  std::vector<double> w_;                // per link Gauss point: reference weight
+  std::vector<char> brittleCell_;
+  std::vector<int> fragment_;
+  std::vector<int> faceCell_;            // per surface face: a cell it bounds
+  bool probe_ = false;
+  double dissipationN_ = 0.0, storedN_ = 0.0, trialStored_ = 0.0;
+  int failedCount_ = 0, brittlePieces_ = 0, brokenParticles_ = 0;
+};
+
+}  // namespace compax

@@ -1,0 +1,339 @@
+#include "solver/output/Recorder.hh"
+
+#include <utility>
+
+#include <petsctime.h>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "solver/output/AtomicFileWriter.hh"
+
+namespace compax {
+
+namespace {
+double VonMises(const double *s)
+{
+  const double a = s[0] - s[1], b = s[1] - s[2], c = s[2] - s[0];
+  return std::sqrt(0.5 * (a * a + b * b + c * c) + 3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
+}
+std::string Num(double v)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.10g", v);
+  return buf;
+}
+// "newton  4" in implicit stages, "explicit E_kin 1.2e-05" in explicit ones.
+std::string StageText(const SolverStats &st)
+{
+  char b[64];
+  if (st.stage == "explicit") std::snprintf(b, sizeof(b), "explicit E_kin %.3g", st.kineticEnergy);
+  else std::snprintf(b, sizeof(b), "newton %2d", st.lastNewtonIts);
+  return b;
+}
+
+}  // namespace
+
+template <int dim>
+PetscErrorCode Recorder<dim>::setup(const Scene &scene, const Model<dim> *model)
+{
+  PetscFunctionBeginUser;
+  scene_ = &scene;
+  model_ = model;
+  dir_ = scene.output.dir;
+  PetscCall(MakeDirectories(dir_));
+  columns_ = {"step", "time", "newton_its"};
+  // Per body: displacement and force components, and the contact width (2D, per unit thickness)
+  // or area (3D).
+  const char *xyz[] = {"x", "y", "z"};
+  for (const auto &b : model->bodies()) {
+    for (int d = 0; d < dim; ++d) columns_.push_back(b.name() + "_u" + xyz[d]);
+    for (int d = 0; d < dim; ++d) columns_.push_back(b.name() + "_f" + xyz[d]);
+    columns_.push_back(b.name() + (dim == 2 ? "_contact_width" : "_contact_area"));
+  }
+  columns_.push_back("max_penetration_ratio");
+  for (const char *s : {"load_dt", "linear_its", "wall_time", "E_strain", "E_contact", "W_ext",
+                        "D_plastic", "yielded_points", "E_kin", "D_contact", "D_damping", "energy_error"})
+    columns_.push_back(s);
+  for (int d = 0; d < dim; ++d) columns_.push_back(std::string("momentum_") + xyz[d]);
+  columns_.push_back("stage");
+  if (scene.output.particle_forces)
+    for (const auto &b : model->bodies())
+      for (int k = 0; k < model->contact().numParticles(); ++k) {
+        const std::string pre = b.name() + "_p" + std::to_string(k);
+        for (int d = 0; d < dim; ++d) columns_.push_back(pre + "_f" + xyz[d]);
+        columns_.push_back(pre + (dim == 2 ? "_contact_width" : "_contact_area"));
+      }
+  for (const auto &b : model->bodies()) {
+    columns_.push_back(b.name() + "_penetration");
+    columns_.push_back(b.name() + "_peak_pressure");
+  }
+  // Particle-particle contact, where particles can meet.
+  hasParticleContact_ = model->particleContact().active();
+  // In contact with other particles: a length in 2D, an area in 3D (ParticleContact::contactWidth).
+  if (hasParticleContact_) columns_.push_back(dim == 2 ? "particle_contact_width" : "particle_contact_area");
+  // Brittle particles: energy dissipated by fracture, pieces of brittle particles, broken particles.
+  hasFracture_ = model->fracture().active();
+  if (hasFracture_)
+    for (const char *c : {"D_fracture", "n_fragments", "n_broken_particles", "failed_links"}) columns_.push_back(c);
+  hasDie_ = !scene.die.walls.empty();
+  if (hasDie_) {
+    PetscCall(die_.setup(PETSC_COMM_WORLD, scene.die.walls, model->bodies(), model->committedTime()));
+    for (const std::string &c : DieMeasures<dim>::columns()) columns_.push_back(c);
+  }
+  csv_.clear();
+  for (size_t i = 0; i < columns_.size(); ++i) csv_ += (i ? "," : "") + columns_[i];
+  csv_ += "\n";
+  PetscCall(PetscTime(&start_));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
+{
+  PetscLogDouble t0, t1;
+  PetscFunctionBeginUser;
+  PetscCall(PetscTime(&t0));
+  const Model<dim> &m = *model_;
+  const double t = m.committedTime();
+  std::vector<double> x;
+  PetscCall(m.currentCoordinates(U, x));
+  std::vector<double> width, nodal(m.disc().numNodes(), 0.0), peak, particleWidth;
+  m.contact().widths(x.data(), t, width, scene_->output.particle_forces ? &particleWidth : nullptr);
+  m.contact().nodalPressure(x.data(), t, nodal, &peak);
+  const auto &cr = m.contactResult();
+  int yielded = 0;
+  for (unsigned char y : m.points().yielded) yielded += y;
+  std::vector<std::string> row = {std::to_string(st.steps), Num(t), std::to_string(st.lastNewtonIts)};
+  for (size_t b = 0; b < m.bodies().size(); ++b) {
+    const auto u = m.bodies()[b].displacement(t);
+    for (int d = 0; d < dim; ++d) row.push_back(Num(u(d)));
+    for (int d = 0; d < dim; ++d) row.push_back(Num(m.bodyForce()[b](d)));
+    row.push_back(Num(width[b]));
+  }
+  row.push_back(Num(m.maxPenetrationRatio()));
+  row.push_back(Num(st.lastDt));
+  row.push_back(std::to_string(st.lastLinearIts));
+  row.push_back(Num(t0 - start_));
+  row.push_back(Num(m.strainEnergy()));
+  row.push_back(Num(m.contactEnergy()));
+  row.push_back(Num(m.externalWork()));
+  row.push_back(Num(m.plasticDissipation()));
+  row.push_back(std::to_string(yielded));
+  {
+    // Energy balance: E_kin(0) + W_ext = E_kin + E_strain + E_contact + D_plastic + D_contact +
+    // D_damping + D_fracture, its defect relative to the larger of the two sides (so it is bounded
+    // and defined at the start). E_strain includes the elastic energy of the cohesive links.
+    const double Ek = st.kineticEnergy, Dp = m.plasticDissipation(), Dc = m.contactDissipation();
+    const double Dd = st.dampingDissipation + m.stabilizationDissipation(), W = st.initialKinetic + m.externalWork();
+    const double stored = Ek + m.strainEnergy() + m.contactEnergy() + Dp + Dc + Dd + m.fractureDissipation();
+    const double scale = std::max({std::abs(W), stored, 1e-300});
+    row.push_back(Num(Ek));
+    row.push_back(Num(Dc));
+    row.push_back(Num(Dd));
+    energyError_ = std::abs(W - stored) / scale;
+    row.push_back(Num(energyError_));
+    for (int d = 0; d < dim; ++d) row.push_back(Num(st.stage == "explicit" ? st.momentum[d] : 0.0));
+    row.push_back(st.stage);  // the one text column
+  }
+  for (size_t i = 0; i < particleWidth.size(); ++i) {
+    for (int d = 0; d < dim; ++d) row.push_back(Num(m.particleForce()[i](d)));
+    row.push_back(Num(particleWidth[i]));
+  }
+  for (size_t b = 0; b < m.bodies().size(); ++b) {
+    row.push_back(Num(cr.bodyPenetration[b]));
+    row.push_back(Num(peak[b]));
+  }
+  if (hasParticleContact_)
+    row.push_back(Num(m.particleContact().contactWidth(x.data())));
+  if (hasFracture_) {
+    row.push_back(Num(m.fractureDissipation()));
+    row.push_back(std::to_string(m.fracture().numFragments()));
+    row.push_back(std::to_string(m.fracture().brokenParticles()));
+    row.push_back(std::to_string(m.fracture().numFailed()));
+  }
+  if (hasDie_) {
+    PetscCall(die_.compute(m, U, dieValues_));
+    const auto &v = dieValues_;
+    for (double x : {v.relativeDensity, v.sigma[0], v.sigma[1], v.sigma[2], v.p, v.q, v.qPaper})
+      row.push_back(Num(x));
+  }
+  for (size_t i = 0; i < row.size(); ++i) csv_ += (i ? "," : "") + row[i];
+  csv_ += "\n";
+  // The whole file is rewritten (temporary + rename: a crash never leaves a torn file), so writing
+  // it at every row costs the square of the row count: 7.7k rows of an explicit run wrote 15 GB.
+  // It is written at most once a second of wall time, at the last step and at the end (finish), so
+  // a crash loses at most that second of rows and never what was written.
+  historyPending_ = true;
+  if (last || t0 - lastHistoryWrite_ >= 1.0) PetscCall(flushHistory(t0));
+
+  fieldsWrittenLast_ = false;
+  if (++stepsSinceFields_ >= scene_->output.fields_every || last) {
+    PetscCall(writeFields(U));
+    stepsSinceFields_ = 0;
+    fieldsWrittenLast_ = true;
+  }
+  PetscCall(PetscTime(&t1));
+  outputTime_ += t1 - t0;
+  const double frac = t / scene_->load.t_end, elapsed = t1 - start_;
+  const double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : 0.0;
+  char density[48] = "";
+  if (hasDie_) std::snprintf(density, sizeof(density), "  density %.4f", dieValues_.relativeDensity);
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD,
+                        "step %4d  t %.5g (%5.1f%%)  dt %.3g  %s  elapsed %.1fs  ETA %.1fs%s\n",
+                        st.steps, t, 100.0 * frac, st.lastDt, StageText(st).c_str(), elapsed, eta, density));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode Recorder<dim>::flushHistory(double now)
+{
+  PetscFunctionBeginUser;
+  if (!historyPending_) PetscFunctionReturn(0);
+  PetscCall(WriteFileAtomically(dir_ + "/history.csv", csv_));
+  historyPending_ = false;
+  lastHistoryWrite_ = now;
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode Recorder<dim>::writeFields(Vec U)
+{
+  const Model<dim> &m = *model_;
+  const Discretization<dim> &d = m.disc();
+  const int nn = d.numNodes(), nc = d.numCells(), nqp = d.quadraturePoints(), nen = d.nodesPerCell();
+  const PointStorage &ps = m.points();
+  PetscFunctionBeginUser;
+  if (!fieldsOpen_) {
+    std::vector<std::int64_t> conn(d.cellNodes().begin(), d.cellNodes().end());
+    // XDMF (and VTK, meshio) order a 10-node tetrahedron's last two edge nodes (1,3), (2,3); gmsh
+    // and compax order them (2,3), (1,3).
+    if (dim == 3 && nen == 10)
+      for (int c = 0; c < nc; ++c) std::swap(conn[(size_t)c * 10 + 8], conn[(size_t)c * 10 + 9]);
+    PetscCall(xdmf_.open(dir_, dim, d.X(), d.xdmfTopology(), nen, conn));
+    fieldsOpen_ = true;
+  }
+  std::vector<double> x;
+  PetscCall(m.currentCoordinates(U, x));
+  // Cell means of the Gauss-point values, then volume-weighted nodal averages of the cell means.
+  OutputField cStress{"stress_cell", 9, std::vector<double>((size_t)nc * 9, 0.0)};
+  OutputField cVm{"von_mises_cell", 1, std::vector<double>(nc, 0.0)};
+  OutputField cEps{"equivalent_plastic_strain_cell", 1, std::vector<double>(nc, 0.0)};
+  OutputField cPart{"particle_id", 1, std::vector<double>(nc)};
+  OutputField cMat{"material_id", 1, std::vector<double>(nc)};
+  std::vector<double> vol(nc, 0.0);
+  const double *W = d.wdetJ().data();
+  static const int map9[9] = {0, 3, 5, 3, 1, 4, 5, 4, 2};
+  for (int c = 0; c < nc; ++c) {
+    const Material<dim> &mat = m.cellMaterial(c);
+    const int hs = ps.histSize[c];
+    for (int q = 0; q < nqp; ++q) {
+      const size_t cq = (size_t)c * nqp + q;
+      const double w = W[cq];
+      const double *s = &ps.stress[cq * 6];
+      for (int k = 0; k < 9; ++k) cStress.data[(size_t)c * 9 + k] += w * s[map9[k]];
+      cVm.data[c] += w * VonMises(s);
+      if (hs) cEps.data[c] += w * mat.equivalentPlasticStrain(&ps.histOld[ps.histOffset[c] + (size_t)q * hs]);
+      vol[c] += w;
+    }
+    for (int k = 0; k < 9; ++k) cStress.data[(size_t)c * 9 + k] /= vol[c];
+    cVm.data[c] /= vol[c];
+    cEps.data[c] /= vol[c];
+    const int p = d.cellParticle()[c];
+    cPart.data[c] = p;
+    cMat.data[c] = m.materialIndex(p);
+  }
+  OutputField nStress{"stress", 9, std::vector<double>((size_t)nn * 9, 0.0)};
+  OutputField nVm{"von_mises", 1, std::vector<double>(nn, 0.0)};
+  OutputField nEps{"equivalent_plastic_strain", 1, std::vector<double>(nn, 0.0)};
+  std::vector<double> nw(nn, 0.0);
+  for (int c = 0; c < nc; ++c)
+    for (int a = 0; a < nen; ++a) {
+      const int n = d.cellNodes()[(size_t)c * nen + a];
+      nw[n] += vol[c];
+      for (int k = 0; k < 9; ++k) nStress.data[(size_t)n * 9 + k] += vol[c] * cStress.data[(size_t)c * 9 + k];
+      nVm.data[n] += vol[c] * cVm.data[c];
+      nEps.data[n] += vol[c] * cEps.data[c];
+    }
+  for (int n = 0; n < nn; ++n) {
+    for (int k = 0; k < 9; ++k) nStress.data[(size_t)n * 9 + k] /= nw[n];
+    nVm.data[n] /= nw[n];
+    nEps.data[n] /= nw[n];
+  }
+  OutputField disp{"displacement", 3, std::vector<double>((size_t)nn * 3, 0.0)};
+  OutputField pres{"contact_pressure", 1, std::vector<double>(nn, 0.0)};
+  for (int n = 0; n < nn; ++n) {
+    for (int i = 0; i < dim; ++i) disp.data[(size_t)n * 3 + i] = x[(size_t)n * dim + i] - d.X()[(size_t)n * dim + i];
+  }
+  m.contact().nodalPressure(x.data(), m.committedTime(), pres.data);
+  if (hasParticleContact_) m.particleContact().nodalPressure(pres.data);
+  std::vector<OutputField> cells = {cPart, cMat, cVm, cStress, cEps};
+  if (hasFracture_) {
+    // Damage: the largest of the cell's links (0 intact, 1 failed); fragment: the connected piece.
+    OutputField cDamage{"damage_cell", 1, {}}, cFrag{"fragment_id", 1, {}};
+    m.fracture().cellDamage(cDamage.data);
+    cFrag.data.assign(m.fracture().cellFragment().begin(), m.fracture().cellFragment().end());
+    cells.push_back(cDamage);
+    cells.push_back(cFrag);
+  }
+  PetscCall(xdmf_.writeStep(m.committedTime(), x, {disp, nVm, nStress, pres, nEps}, cells));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode Recorder<dim>::finish(const SolverStats &st, Vec U,
+                                     const std::map<std::string, double> &timeSplit, double wallTime)
+{
+  PetscLogDouble now;
+  PetscFunctionBeginUser;
+  PetscCall(PetscTime(&now));
+  PetscCall(flushHistory(now));
+  if (st.steps > 0 && !fieldsWrittenLast_) PetscCall(writeFields(U));
+  if (fieldsOpen_) PetscCall(xdmf_.close());
+  const Model<dim> &m = *model_;
+  std::ostringstream j;
+  j << "{\n  \"scene\": \"" << scene_->name << "\",\n";
+  j << "  \"status\": \"" << (st.stopReason.rfind("completed", 0) == 0 ? "completed" : "stopped") << "\",\n";
+  std::string reason = st.stopReason;
+  for (char &c : reason)
+    if (c == '"') c = '\'';
+  j << "  \"stop_reason\": \"" << reason << "\",\n";
+  j << "  \"wall_time\": " << Num(wallTime) << ",\n";
+  j << "  \"steps\": " << st.steps << ",\n  \"newton_iterations\": " << st.newtonIts << ",\n";
+  j << "  \"linear_iterations\": " << st.linearIts << ",\n  \"cutbacks\": " << st.cutbacks << ",\n";
+  j << "  \"dofs\": " << m.disc().numDofs() << ",\n  \"nodes\": " << m.disc().numNodes() << ",\n";
+  j << "  \"cells\": " << m.disc().numCells() << ",\n  \"particles\": " << m.disc().numParticles() << ",\n";
+  j << "  \"element_order\": " << m.disc().order() << ",\n";
+  j << "  \"explicit_steps\": " << st.explicitSteps << ",\n  \"stage_switches\": " << st.stageSwitches << ",\n";
+  j << "  \"explicit_rejections\": " << st.explicitRejections << ",\n";
+  j << "  \"added_mass_percent\": " << Num(st.addedMassPercent) << ",\n";
+  j << "  \"explicit_time\": " << Num(st.explicitTime) << ",\n";
+  j << "  \"final_time\": " << Num(m.committedTime()) << ",\n";
+  if (hasFracture_) {
+    // Final fragment size distribution: every piece of a brittle particle, largest first.
+    std::vector<std::pair<int, double>> sizes;
+    m.fracture().fragmentSizes(sizes);
+    j << "  \"n_fragments\": " << m.fracture().numFragments() << ",\n";
+    j << "  \"n_broken_particles\": " << m.fracture().brokenParticles() << ",\n";
+    j << "  \"D_fracture\": " << Num(m.fractureDissipation()) << ",\n";
+    j << "  \"fragments\": [";
+    for (size_t i = 0; i < sizes.size(); ++i)
+      j << (i ? ", " : "") << "{\"particle\": " << sizes[i].first << ", \"area\": " << Num(sizes[i].second) << "}";
+    j << "],\n";
+  }
+  j << "  \"time_split\": {";
+  bool first = true;
+  for (const auto &[k, v] : timeSplit) {
+    j << (first ? "" : ",") << "\n    \"" << k << "\": " << Num(v);
+    first = false;
+  }
+  j << "\n  }\n}\n";
+  PetscCall(WriteFileAtomically(dir_ + "/summary.json", j.str()));
+  PetscFunctionReturn(0);
+}
+
+template class Recorder<2>;
+template class Recorder<3>;
+
+}  // namespace compax

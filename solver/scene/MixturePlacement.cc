@@ -1,0 +1,58 @@
+#include "solver/scene/MixturePlacement.hh"
+
+#include <numeric>
+#include <string>
+#include <utility>
+
+#include "utils/Options.hh"
+
+namespace compax {
+
+namespace {
+// splitmix64 (Steele, Lea & Flood 2014): a fixed, portable sequence from any seed.
+std::uint64_t SplitMix64(std::uint64_t &state)
+{
+  std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+}  // namespace
+
+std::vector<int> MixtureOrder(int n, std::uint64_t seed)
+{
+  std::vector<int> order(n > 0 ? n : 0);
+  std::iota(order.begin(), order.end(), 0);
+  std::uint64_t state = seed;
+  // The modulo's bias is below n/2^64: immaterial for lattices of any size.
+  for (int i = n - 1; i > 0; --i) std::swap(order[i], order[SplitMix64(state) % (std::uint64_t)(i + 1)]);
+  return order;
+}
+
+PetscErrorCode ApplyMixture(MPI_Comm comm, std::vector<ParticleDesc> &particles)
+{
+  PetscInt count = -1, seed = 1;
+  char material[256] = "soft_ductile";
+  PetscBool set = PETSC_FALSE;
+  PetscFunctionBeginUser;
+  PetscOptionsBegin(comm, nullptr, "Mixture on the particle lattice", "scene");
+  PetscCall(PetscOptionsInt("-n_ductile",
+                            "Number of particles that take -n_ductile_material, chosen in a fixed "
+                            "pseudo-random order of the positions (-1: the scene's materials)",
+                            nullptr, count, &count, &set));
+  PetscCall(PetscOptionsString("-n_ductile_material", "Material of the -n_ductile particles", nullptr,
+                               material, material, sizeof(material), nullptr));
+  PetscCall(PetscOptionsInt("-n_ductile_seed",
+                            "Seed of the order in which positions become ductile (splitmix64)", nullptr,
+                            seed, &seed, nullptr));
+  PetscOptionsEnd();
+  if (!set) PetscFunctionReturn(0);
+  PetscCheck(count >= 0 && count <= (PetscInt)particles.size(), comm, PETSC_ERR_USER_INPUT,
+             "-n_ductile = %d must be between 0 and the number of particles (%d)", (int)count,
+             (int)particles.size());
+  const std::vector<int> order = MixtureOrder((int)particles.size(), (std::uint64_t)seed);
+  for (PetscInt k = 0; k < count; ++k) particles[order[k]].material = material;
+  PetscFunctionReturn(0);
+}
+
+}  // namespace compax

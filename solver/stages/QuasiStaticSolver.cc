@@ -1,0 +1,498 @@
+#include "solver/stages/QuasiStaticSolver.hh"
+
+#include <petsctime.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+namespace compax {
+
+template <int dim>
+QuasiStaticSolver<dim>::~QuasiStaticSolver()
+{
+  if (snes_) SNESDestroy(&snes_);
+  if (K_) MatDestroy(&K_);
+  if (U_) VecDestroy(&U_);
+  if (dUprev_) VecDestroy(&dUprev_);
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::FormFunction(SNES snes, Vec U, Vec R, void *ctx)
+{
+  auto *self = static_cast<QuasiStaticSolver<dim> *>(ctx);
+  PetscFunctionBeginUser;
+  PetscCall(self->model_->residual(U, R));
+  if (!self->model_->admissible()) PetscCall(SNESSetFunctionDomainError(snes));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::FormJacobian(SNES snes, Vec U, Mat J, Mat P, void *ctx)
+{
+  auto *self = static_cast<QuasiStaticSolver<dim> *>(ctx);
+  PetscFunctionBeginUser;
+  PetscCall(self->model_->jacobian(U, P));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::FormObjective(SNES snes, Vec U, PetscReal *f, void *ctx)
+{
+  auto *self = static_cast<QuasiStaticSolver<dim> *>(ctx);
+  double v;
+  PetscFunctionBeginUser;
+  PetscCall(self->model_->objective(U, v));
+  *f = v;
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::PreCheck(SNESLineSearch ls, Vec X, Vec Y, PetscBool *changed,
+                                                void *ctx)
+{
+  auto *self = static_cast<QuasiStaticSolver<dim> *>(ctx);
+  double alpha = 1.0;
+  PetscFunctionBeginUser;
+  // PETSc steps X − λY: the displacement update is −Y. Close at most 90% of any remaining halo.
+  PetscCall(VecScale(Y, -1.0));
+  PetscCall(self->model_->stepLimit(X, Y, 0.9, alpha));
+  PetscCall(VecScale(Y, -1.0));
+  *changed = PETSC_FALSE;
+  if (alpha < 1.0) {
+    PetscCall(VecScale(Y, alpha));
+    *changed = PETSC_TRUE;
+  }
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::Converged(SNES snes, PetscInt it, PetscReal xnorm,
+                                                 PetscReal snorm, PetscReal fnorm,
+                                                 SNESConvergedReason *reason, void *ctx)
+{
+  auto *self = static_cast<QuasiStaticSolver<dim> *>(ctx);
+  PetscReal atol, rtol, stol;
+  PetscInt maxit, maxf;
+  PetscFunctionBeginUser;
+  PetscCall(SNESGetTolerances(snes, &atol, &rtol, &stol, &maxit, &maxf));
+  *reason = SNES_CONVERGED_ITERATING;
+  const std::uint64_t sig = self->model_->activeSignature();
+  if (it == 0) self->fnorm0_ = fnorm;
+  if (PetscIsInfOrNanReal(fnorm)) {
+    *reason = SNES_DIVERGED_FNORM_NAN;
+  } else if (fnorm <= atol) {
+    // Balanced to the absolute tolerance: converged whatever the active set did in the last
+    // iteration. Asking for an unchanged set here too made Newton reject balanced iterates whose
+    // last correction had moved a contact point in or out, and the next correction, undoing it,
+    // could not get back below atol: steps failed with |R| at 1.03-1.07 atol whatever atol was
+    // (measured on the case-1 mixture with atol 1e-6 and 1e-5).
+    *reason = SNES_CONVERGED_FNORM_ABS;
+  } else if (fnorm <= rtol * self->fnorm0_) {
+    // A relative decrease can be reached while contacts are still entering or leaving: accept it
+    // only with the active set unchanged since the previous iterate (at it == 0 there is none).
+    if (it == 0 || sig == self->lastSignature_) *reason = SNES_CONVERGED_FNORM_RELATIVE;
+  }
+  self->lastSignature_ = sig;
+  PetscFunctionReturn(0);
+}
+
+// MUMPS defaults of the formulation, where the options do not set them: AMD ordering (ICNTL(7) = 0)
+// and no scaling (ICNTL(8) = 0). Measured on case1_mesh_fine (29k dofs, 40 steps, one run each):
+// symbolic factorization 15 ms against 75 ms with the automatic choice (METIS), numeric 34 ms
+// against 43 ms, the same steps and iterations; at 82k dofs (case1_mesh_very_fine) symbolic 46 against
+// 234 ms, numeric 134 against 161 ms. The pattern changes as contacts form, so the symbolic phase
+// recurs (970 times in the 901 steps of the fine run), and the penalty tangent of a direct
+// factorization with partial pivoting has needed no scaling in any scene of the suite.
+static PetscErrorCode SetMumpsDefaults(PC pc)
+{
+  MatSolverType type;
+  const char *prefix;
+  PetscBool factor;
+  PetscFunctionBeginUser;
+  PetscCall(PetscObjectTypeCompareAny((PetscObject)pc, &factor, PCLU, PCCHOLESKY, ""));
+  if (!factor) PetscFunctionReturn(0);
+  PetscCall(PCFactorGetMatSolverType(pc, &type));
+  if (!type || std::string(type) != MATSOLVERMUMPS) PetscFunctionReturn(0);
+  PetscCall(PCGetOptionsPrefix(pc, &prefix));
+  for (const char *icntl : {"7", "8"}) {
+    const std::string name = std::string("-") + (prefix ? prefix : "") + "mat_mumps_icntl_" + icntl;
+    PetscBool set;
+    PetscCall(PetscOptionsHasName(nullptr, nullptr, name.c_str(), &set));
+    if (set) continue;
+    PetscCall(PetscOptionsSetValue(nullptr, name.c_str(), "0"));
+    // Marked used at once: a run without a factorization (explicit only) must not report the
+    // formulation's own defaults as options the user gave and nothing read.
+    PetscCall(PetscOptionsHasName(nullptr, nullptr, name.c_str(), &set));
+  }
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::setup(Model<dim> *model, const LoadSettings &load,
+                                             double forceScale)
+{
+  KSP ksp;
+  PC pc;
+  SNESLineSearch ls;
+  PetscFunctionBeginUser;
+  model_ = model;
+  load_ = load;
+  // The linear solver of the Newton steps. Direct factorizations fill in badly in 3D (measured on a
+  // P2 sphere of 176k dofs: 29 s per Cholesky factorization, against 4.5 s per CG + GAMG solve
+  // without any near-null space); in 2D they are fast at every size the suite runs.
+  const char *linear[] = {"auto", "direct", "iterative"};
+  PetscInt mode = 0, minDofs = 30000;
+  MPI_Comm ocomm = PetscObjectComm((PetscObject)model_->disc().dm());
+  PetscOptionsBegin(ocomm, "", "Linear solver", "solver");
+  PetscCall(PetscOptionsEList("-solver_linear",
+                              "Linear solver of the Newton steps: auto (iterative for 3D scenes of at least "
+                              "-solver_iterative_min_dofs dofs with a symmetric tangent, else direct), direct "
+                              "(MUMPS Cholesky or LU) or "
+                              "iterative (CG, or GMRES for unsymmetric tangents, with algebraic multigrid and "
+                              "each particle's rigid-body modes as near-null space)",
+                              nullptr, linear, 3, linear[mode], &mode, nullptr));
+  PetscCall(PetscOptionsInt("-solver_iterative_min_dofs",
+                            "-solver_linear auto: smallest 3D scene (dofs) solved iteratively", nullptr, minDofs,
+                            &minDofs, nullptr));
+  PetscOptionsEnd();
+  PetscCheck(minDofs >= 0, ocomm, PETSC_ERR_USER_INPUT, "-solver_iterative_min_dofs = %d must be non-negative",
+             (int)minDofs);
+  // auto: only symmetric tangents go to CG + GAMG. The unsymmetric ones (particle-particle contact,
+  // friction) need GMRES, and on them it lost: on the two spheres of case 4 at 33846 dofs, 2.4 s per
+  // Newton iteration (1.65 s of it GAMG set-up) against 1.0 s per MUMPS LU, and at 5838 dofs its
+  // inexact solves broke Newton's convergence so often that 68 of 87 steps needed stabilisation
+  // (bench/case4_spheres.py).
+  iterative_ = mode == 2 || (mode == 0 && dim == 3 && model_->disc().numDofs() >= minDofs && model_->symmetricTangent());
+  model_->setNearNullSpace(iterative_);
+  PetscCall(model_->createMatrix(&K_));
+  PetscCall(model_->createVector(&U_));
+  PetscCall(model_->createVector(&dUprev_));
+  Vec R;
+  PetscCall(model_->createVector(&R));
+  MPI_Comm comm = PetscObjectComm((PetscObject)U_);
+  PetscCall(SNESCreate(comm, &snes_));
+  PetscCall(SNESSetFunction(snes_, R, FormFunction, this));
+  PetscCall(VecDestroy(&R));
+  PetscCall(SNESSetJacobian(snes_, K_, K_, FormJacobian, this));
+  if (load_.energy_linesearch) PetscCall(SNESSetObjective(snes_, FormObjective, this));
+  PetscCall(SNESSetType(snes_, SNESNEWTONLS));
+  // Defaults owned by the formulation (any -snes_/-ksp_/-pc_ option overrides them):
+  // absolute force tolerance ~1e-11 of the force scale E·L, relative 1e-9, direct solver, and at
+  // most 8 iterations: a step not converged by then is stuck at a kink of the non-smooth residual
+  // (a contact or plastic point switching right next to the iterate, where the line search can only
+  // take vanishing steps), and cutting the step back is far cheaper than iterating on (measured on
+  // plastic_disc_hard: a 23-iteration stall, gone with the cut-back). Steps that converge need 3-6
+  // iterations; the rare 9th and 10th (plastic_disc_soft at h 0.01: one step of 515) cost more
+  // than the cut-back that replaces them.
+  PetscCall(SNESSetTolerances(snes_, 1e-11 * forceScale, 1e-9, 0.0, 8, 100000));
+  PetscCall(SNESGetKSP(snes_, &ksp));
+  PetscCall(KSPGetPC(ksp, &pc));
+  if (iterative_) {
+    // A relative linear tolerance of 1e-10 keeps Newton's convergence that of exact steps down to
+    // its own relative tolerance 1e-9.
+    PetscCall(KSPSetType(ksp, model_->symmetricTangent() ? KSPCG : KSPGMRES));
+    PetscCall(KSPSetTolerances(ksp, 1e-10, PETSC_DEFAULT, PETSC_DEFAULT, 2000));
+    PetscCall(PCSetType(pc, PCGAMG));
+  } else {
+    PetscCall(KSPSetType(ksp, KSPPREONLY));
+    // MUMPS: measured on the Hertz disc (bench/solvers.py), its factorizations are 1.1-1.7x faster
+    // than CHOLMOD's and 1.5-2x faster than UMFPACK's at 30k-63k dofs on this machine.
+    PetscCall(PCSetType(pc, model_->symmetricTangent() ? PCCHOLESKY : PCLU));
+    PetscCall(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+  }
+  PetscCall(SNESGetLineSearch(snes_, &ls));
+  PetscCall(SNESLineSearchSetType(ls, SNESLINESEARCHBT));
+  PetscCall(SNESLineSearchSetPreCheck(ls, PreCheck, this));
+  PetscCall(SNESSetConvergenceTest(snes_, Converged, this, nullptr));
+  PetscCall(SNESSetFromOptions(snes_));
+  PetscCall(SetMumpsDefaults(pc));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::trySolve(double t, double dt, double dtPrev, bool &ok,
+                                                double &shrink, std::string &why)
+{
+  SNESConvergedReason reason;
+  PetscInt its, lits;
+  PetscFunctionBeginUser;
+  ok = false;
+  shrink = 0.0;
+  singular_ = false;
+  // Contacts that may form in this step must have room in the tangent's sparsity.
+  bool changed;
+  PetscCall(model_->updateContactPattern(model_->committed(), changed));
+  if (changed) {
+    PetscCall(MatDestroy(&K_));
+    PetscCall(model_->createMatrix(&K_));
+    PetscCall(SNESSetJacobian(snes_, K_, K_, FormJacobian, this));
+  }
+  model_->setTrialTime(t + dt);
+  // Predictor: extrapolate the last accepted increment (the bodies move at a steady rate, so the
+  // particles in contact move with them). Fall back to the last state if that is not admissible.
+  PetscCall(VecCopy(model_->committed(), U_));
+  if (dtPrev > 0.0) PetscCall(VecAXPY(U_, dt / dtPrev, dUprev_));
+  Vec R;
+  PetscCall(SNESGetFunction(snes_, &R, nullptr, nullptr));
+  PetscCall(model_->residual(U_, R));
+  if (!model_->admissible() && dtPrev > 0.0) {
+    PetscCall(VecCopy(model_->committed(), U_));
+    PetscCall(model_->residual(U_, R));
+  }
+  if (!model_->admissible()) {
+    why = "the rigid-body motion of the step pushes a point past its halo";
+    PetscFunctionReturn(0);
+  }
+  // Contact entry control: a point entering contact in the predictor penetrates by about the
+  // bodies' travel in the step, far beyond its equilibrium penetration, and Newton then spends
+  // many iterations undoing the spurious contact force (and, in plastic particles, the plastic
+  // flow it provokes). If the predicted penetration ratio jumps well above the committed one,
+  // shorten the step in proportion before solving.
+  {
+    const double rc = committedRatio_, rp = model_->maxPenetrationRatio();
+    const double limit = std::max(load_.entry_factor * rc, load_.entry_floor);
+    if (load_.entry_factor > 0.0 && rp > limit && dt > load_.dt_min) {
+      shrink = std::max(0.1, 0.9 * (limit - rc) / (rp - rc));
+      PetscFunctionReturn(0);
+    }
+  }
+  PetscLogDouble t0, t1;
+  const double eval0 = model_->assemblyTime + model_->contactTime;
+  PetscCall(PetscTime(&t0));
+  // R already holds the residual of the predictor (computed above for its admissibility and the
+  // entry control): SNES starts from it instead of evaluating it a second time.
+  PetscCall(SNESSetInitialFunction(snes_, R));
+  PetscCall(SNESSolve(snes_, nullptr, U_));
+  PetscCall(PetscTime(&t1));
+  // What SNESSolve spent outside our residual/tangent evaluations is the linear solver's.
+  stats_.solveTime += (t1 - t0) - (model_->assemblyTime + model_->contactTime - eval0);
+  PetscCall(SNESGetConvergedReason(snes_, &reason));
+  PetscCall(SNESGetIterationNumber(snes_, &its));
+  PetscCall(SNESGetLinearSolveIterations(snes_, &lits));
+  stats_.lastNewtonIts = (int)its;
+  stats_.lastLinearIts = (int)lits;
+  stats_.newtonIts += (int)its;
+  stats_.linearIts += (int)lits;
+  ok = reason > 0;
+  if (!ok) {
+    // The diagnosis: how far Newton got, and how its last correction compares with the motion the
+    // step prescribes. A correction far beyond it, which the line search cannot use, means the
+    // tangent is nearly singular: the quasi-static path is lost (measured on case1/case2 hard-soft
+    // mixtures: corrections of 3e-4..2e-2 mm against 1e-6 mm of prescribed motion).
+    PetscReal fnorm, dnorm, mnorm = 0.0, atol, rtol, stol;
+    PetscInt maxit, maxf;
+    Vec dU;
+    PetscCall(SNESGetFunctionNorm(snes_, &fnorm));
+    PetscCall(SNESGetSolutionUpdate(snes_, &dU));
+    PetscCall(VecNorm(dU, NORM_INFINITY, &dnorm));
+    if (dtPrev > 0.0) PetscCall(VecNorm(dUprev_, NORM_INFINITY, &mnorm));
+    mnorm *= dtPrev > 0.0 ? dt / dtPrev : 0.0;
+    PetscCall(SNESGetTolerances(snes_, &atol, &rtol, &stol, &maxit, &maxf));
+    std::ostringstream s;
+    s.precision(3);
+    s << SNESConvergedReasons[reason] << ": |R| " << fnorm << " N/mm after " << its
+      << " iterations (tolerance " << std::max(atol, rtol * fnorm0_) << "), last Newton correction "
+      << dnorm << " mm";
+    singular_ = mnorm > 0.0 && dnorm > 100.0 * mnorm;
+    if (singular_)
+      s << ", " << dnorm / mnorm << " times the step's motion: the tangent is nearly singular and "
+        << "the quasi-static path is lost (an instability or particle rearrangement)";
+    why = s.str();
+  }
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::solveAtCommittedTime(int itFactor, bool &ok, double &norm,
+                                                            SNESConvergedReason &reason)
+{
+  Vec R;
+  PetscReal atol, rtol, stol, fn;
+  PetscInt maxit, maxf, its;
+  PetscFunctionBeginUser;
+  model_->setTrialTime(model_->committedTime());
+  PetscCall(VecCopy(model_->committed(), U_));
+  PetscCall(SNESGetFunction(snes_, &R, nullptr, nullptr));
+  PetscCall(model_->residual(U_, R));
+  PetscCall(VecNorm(R, NORM_2, &fn));
+  norm = fn;
+  ok = true;
+  reason = SNES_CONVERGED_FNORM_ABS;
+  PetscCall(SNESGetTolerances(snes_, &atol, &rtol, &stol, &maxit, &maxf));
+  if (norm <= atol) PetscFunctionReturn(0);
+  PetscCall(SNESSetTolerances(snes_, atol, rtol, stol, itFactor * maxit, maxf));
+  PetscCall(SNESSetInitialFunction(snes_, R));
+  PetscCall(SNESSolve(snes_, nullptr, U_));
+  PetscCall(SNESSetTolerances(snes_, atol, rtol, stol, maxit, maxf));
+  PetscCall(SNESGetConvergedReason(snes_, &reason));
+  PetscCall(SNESGetIterationNumber(snes_, &its));
+  stats_.lastNewtonIts = (int)its;
+  stats_.newtonIts += (int)its;
+  ok = reason > 0;
+  if (ok) {
+    PetscCall(model_->commit(U_));
+    committedRatio_ = model_->maxPenetrationRatio();
+  }
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::equilibrate()
+{
+  bool ok;
+  double norm;
+  SNESConvergedReason reason;
+  PetscFunctionBeginUser;
+  // A scene may start out of balance (a particle placed inside a halo, pressed by it). That is
+  // not a load increment: shortening the step cannot make it easier, so it is resolved once, at the
+  // start time, with a larger iteration budget, before the load steps begin.
+  PetscCall(solveAtCommittedTime(10, ok, norm, reason));
+  PetscCheck(ok, PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED,
+             "the initial state is out of balance (residual %g N/mm, e.g. a particle starting inside a "
+             "halo) and Newton could not equilibrate it (%s)",
+             norm, SNESConvergedReasons[reason]);
+  PetscCall(PetscInfo(snes_, "initial state equilibrated from residual %g\n", norm));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::resume(bool &ok)
+{
+  double norm;
+  SNESConvergedReason reason;
+  PetscFunctionBeginUser;
+  PetscCall(solveAtCommittedTime(2, ok, norm, reason));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+void QuasiStaticSolver<dim>::enterStabilizedStage()
+{
+  stats_.stageSwitches++;
+  stats_.stage = "stabilized";
+  model_->setStabilized(true);
+  stabMin_ = plainSince_ >= 0 && plainSince_ < kStabMinSteps ? 4 * stabMin_ : kStabMinSteps;
+  stabSteps_ = 0;
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::run(const AcceptedFn &accepted)
+{
+  PetscFunctionBeginUser;
+  const double tEnd = load_.t_end;
+  double t = model_->committedTime(), dt = load_.dt, dtPrev = 0.0;
+  PetscCall(VecZeroEntries(dUprev_));
+  PetscCall(equilibrate());
+  int fails = 0;          // consecutive failed attempts of the current step
+  double dtGood = dt;     // the step before the failures began (restart size after an explicit stage)
+  while (t < tEnd * (1.0 - 1e-12)) {
+    PetscCheck(stats_.steps - stats_.explicitSteps < load_.max_steps, PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED,
+               "stopped after -load_max_steps = %d accepted steps at t = %g", load_.max_steps, t);
+    dt = std::min(dt, tEnd - t);
+    bool ok;
+    double shrink;
+    std::string why;
+    PetscCall(trySolve(t, dt, dtPrev, ok, shrink, why));
+    if (shrink > 0.0) {
+      stats_.entryReductions++;
+      dt = std::max(dt * shrink, load_.dt_min);
+      continue;
+    }
+    if (!ok) {
+      stats_.cutbacks++;
+      if (fails++ == 0) dtGood = dt;
+      const double next = dt * load_.cutback;
+      // A nearly singular tangent on a second attempt: the path is lost, cutting on cannot help.
+      const bool lostPath = fails > lostCutbacks_ || next < load_.dt_min || (singular_ && fails >= 2);
+      if (lost_ && lostPath && stabStages_ && !model_->stabilized()) {
+        // First remedy: the same step again with the dashpots on (the cheap one: a stabilised
+        // step costs what a Newton step costs, an explicit stage thousands of steps).
+        PetscCall(PetscPrintf(PetscObjectComm((PetscObject)U_),
+                              "compax: t = %.6g: load step failed %d times (%s): the static path is lost, "
+                              "switching to the stabilized stage\n", t, fails, why.c_str()));
+        enterStabilizedStage();
+        dt = dtGood;
+        fails = 0;
+        continue;
+      }
+      if (lost_ && lostPath) {
+        std::ostringstream s;
+        s << "load step at t = " << t << " failed " << fails << " times (" << why << ")";
+        if (model_->stabilized()) s << " with the dashpots on";
+        model_->setStabilized(false);
+        stats_.stage = "implicit";
+        std::string stop;
+        PetscCall(lost_(s.str(), dtGood, stop));
+        if (!stop.empty()) {
+          stats_.stopReason = StopReason(stop);
+          PetscFunctionReturn(0);
+        }
+        t = model_->committedTime();
+        dtPrev = 0.0;
+        PetscCall(VecZeroEntries(dUprev_));
+        committedRatio_ = model_->maxPenetrationRatio();
+        dt = dtGood;
+        fails = 0;
+        continue;
+      }
+      if (next < load_.dt_min) {
+        std::ostringstream s;
+        s << "load step at t = " << t << " failed (" << why << ") and the step " << next
+          << " would fall below -load_dt_min = " << load_.dt_min;
+        stats_.stopReason = s.str();
+        SETERRQ(PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED, "%s", stats_.stopReason.c_str());
+      }
+      dt = next;
+      continue;
+    }
+    fails = 0;
+    PetscCall(VecWAXPY(dUprev_, -1.0, model_->committed(), U_));
+    PetscCall(model_->commit(U_));
+    committedRatio_ = model_->maxPenetrationRatio();
+    t += dt;
+    dtPrev = dt;
+    stats_.steps++;
+    stats_.lastDt = dt;
+    std::string stop;
+    PetscCall(accepted(stats_, stop));
+    if (!stop.empty()) {
+      stats_.stopReason = StopReason(stop);
+      PetscFunctionReturn(0);
+    }
+    if (plainSince_ >= 0 && !model_->stabilized()) plainSince_++;
+    if (stabStages_ && model_->stabilized() && ++stabSteps_ >= stabMin_) {
+      const double fsum = model_->bodyForceSum();
+      if (model_->stabilizationForce() <= stabReturnTol_ * fsum) {
+        plainSince_ = 0;
+        model_->setStabilized(false);
+        stats_.stage = "implicit";
+        stats_.stageSwitches++;
+        PetscCall(PetscPrintf(PetscObjectComm((PetscObject)U_),
+                              "compax: t = %.6g: dashpot forces %.3g of the rigid-body forces, back to Newton\n",
+                              t, model_->stabilizationForce() / std::max(fsum, 1e-300)));
+      }
+    }
+    if (model_->committedTime() != t) {
+      // The callback ran an explicit stage (a requested switch): go on from where it left the model.
+      t = model_->committedTime();
+      dtPrev = 0.0;
+      PetscCall(VecZeroEntries(dUprev_));
+      committedRatio_ = model_->maxPenetrationRatio();
+      continue;
+    }
+    // Grow fast after trivial steps, moderately after easy ones; shrink after hard ones, so the
+    // iteration count stays near the easy target instead of drifting up to failures.
+    const int its = stats_.lastNewtonIts;
+    if (its <= load_.easy_its / 2) dt = std::min(dt * load_.grow * load_.grow, load_.dt_max);
+    else if (its <= load_.easy_its) dt = std::min(dt * load_.grow, load_.dt_max);
+    else if (its > load_.easy_its + 1) dt = std::max(dt / load_.grow, load_.dt_min);
+  }
+  stats_.stopReason = "completed";
+  PetscFunctionReturn(0);
+}
+
+template class QuasiStaticSolver<2>;
+template class QuasiStaticSolver<3>;
+
+}  // namespace compax
