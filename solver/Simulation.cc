@@ -8,7 +8,6 @@
 
 #include "contact/RigidBody.hh"
 #include "solver/model/DieMeasures.hh"
-#include "solver/stages/EnergyGuard.hh"
 #include "solver/model/Model.hh"
 #include "utils/Options.hh"
 #include "solver/stages/StageController.hh"
@@ -54,19 +53,6 @@ PetscErrorCode CheckInitialPlacement(MPI_Comm comm, const Scene &scene)
   PetscFunctionReturn(0);
 }
 
-// Before meshing: the die walls must bound a finite region (the names were checked with the scene).
-template <int dim>
-PetscErrorCode CheckDie(MPI_Comm comm, const Scene &scene)
-{
-  PetscFunctionBeginUser;
-  if (scene.die.walls.empty()) PetscFunctionReturn(0);
-  std::vector<RigidBody<dim>> bodies(scene.rigidBodies.size());
-  for (size_t b = 0; b < bodies.size(); ++b) PetscCall(bodies[b].setFromOptions(comm, scene.rigidBodies[b]));
-  DieMeasures<dim> die;
-  PetscCall(die.setup(comm, scene.die.walls, bodies, 0.0));
-  PetscFunctionReturn(0);
-}
-
 // Per-dof initial velocity from each particle's -particles_velocity (explicit stages start there).
 template <int dim>
 PetscErrorCode InitialVelocity(const Model<dim> &model, const Scene &scene, Vec &V)
@@ -82,21 +68,26 @@ PetscErrorCode InitialVelocity(const Model<dim> &model, const Scene &scene, Vec 
   PetscFunctionReturn(0);
 }
 
+// Before meshing: the die walls must bound a finite region (the names were checked with the scene).
 template <int dim>
-PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
+PetscErrorCode CheckDie(MPI_Comm comm, const Scene &scene)
 {
-  Model<dim> model;
-  StageController<dim> solver;
-  Recorder<dim> recorder;
-  EnergyGuard guard;
-  PetscBool help = PETSC_FALSE;
   PetscFunctionBeginUser;
-  PetscCall(CheckInitialPlacement<dim>(comm, scene));
-  PetscCall(CheckDie<dim>(comm, scene));
-  PetscCall(model.setup(comm, scene));
-  double tEnd = 0.0, E = 0.0, L = 0.0;
+  if (scene.die.walls.empty()) PetscFunctionReturn(0);
+  std::vector<RigidBody<dim>> bodies(scene.rigidBodies.size());
+  for (size_t b = 0; b < bodies.size(); ++b) PetscCall(bodies[b].setFromOptions(comm, scene.rigidBodies[b]));
+  DieMeasures<dim> die;
+  PetscCall(die.setup(comm, scene.die.walls, bodies, 0.0));
+  PetscFunctionReturn(0);
+}
+
+// The load times left automatic (0) from the rigid-body histories.
+template <int dim>
+PetscErrorCode CompleteLoad(MPI_Comm comm, const Model<dim> &model, LoadSettings &ld)
+{
+  double tEnd = 0.0;
+  PetscFunctionBeginUser;
   for (const auto &b : model.bodies()) tEnd = std::max(tEnd, b.endTime());
-  LoadSettings &ld = scene.load;
   if (ld.t_end <= 0.0) ld.t_end = tEnd;
   PetscCheck(ld.t_end > 0.0, comm, PETSC_ERR_USER_INPUT,
              "-load_t_end must be positive (rigid-body histories end at t = 0)");
@@ -106,13 +97,47 @@ PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
   if (ld.dt_max <= 0.0) ld.dt_max = ld.t_end / 10;
   if (ld.dt_min <= 0.0) ld.dt_min = 1e-6 * ld.t_end;
   ld.dt = std::min(ld.dt, ld.dt_max);
+  PetscFunctionReturn(0);
+}
+
+// The time split of summary.json (seconds).
+template <int dim>
+std::map<std::string, double> TimeSplit(const Model<dim> &model, const SolverStats &st, const Recorder<dim> &rec,
+                                        double wall)
+{
+  std::map<std::string, double> split = {{"meshing", model.disc().meshingTime()},
+                                         {"assembly", model.assemblyTime},
+                                         {"contact", model.contactTime - model.contactSearchTime},
+                                         {"contact_search", model.contactSearchTime},
+                                         {"linear_solve", st.solveTime},
+                                         {"output", rec.outputTime()}};
+  double other = wall;
+  for (const auto &kv : split) other -= kv.second;
+  split["other"] = other;
+  return split;
+}
+
+template <int dim>
+PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
+{
+  Model<dim> model;
+  StageController<dim> solver;
+  Recorder<dim> recorder;
+  PetscBool help = PETSC_FALSE;
+  PetscFunctionBeginUser;
+  PetscCall(CheckInitialPlacement<dim>(comm, scene));
+  PetscCall(CheckDie<dim>(comm, scene));
+  PetscCall(model.setup(comm, scene));
+  LoadSettings &ld = scene.load;
+  PetscCall(CompleteLoad(comm, model, ld));
+  double E = 0.0, L = 0.0;
   for (int c = 0; c < model.disc().numCells(); ++c) E = std::max(E, model.cellMaterial(c).youngsModulus());
   for (const auto &p : scene.particles) L = std::max(L, 2 * p.radius);
   PetscCall(solver.setFromOptions(comm));
-  PetscCall(guard.setFromOptions(comm));
   Vec V0;
   PetscCall(InitialVelocity(model, scene, V0));
-  PetscErrorCode verr = solver.setup(&model, ld, E * L, V0);
+  const StopSettings stop{scene.die.stop_relative_density, scene.die.walls, start};
+  PetscErrorCode verr = solver.setup(&model, ld, stop, E * L, V0);
   PetscCall(VecDestroy(&V0));
   PetscCall(verr);
   // Everything has now read its options: whatever is left is misspelt or unknown.
@@ -120,62 +145,24 @@ PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
   PetscCall(PetscOptionsHasName(nullptr, nullptr, "-help", &help));
   if (help) PetscFunctionReturn(0);
 
-  PetscCall(recorder.setup(scene, &model));
+  PetscCall(recorder.setup(scene, &model, solver.measures().hasDie()));
   PetscCall(PetscPrintf(comm, "compax: scene %s: %d particles, %d cells, %d dofs (P%d), output %s\n",
                         scene.name.c_str(), model.disc().numParticles(), model.disc().numCells(),
                         model.disc().numDofs(), model.disc().order(), scene.output.dir.c_str()));
-  const double target = scene.die.stop_relative_density;
-  auto accepted = [&](const SolverStats &st, std::string &stop) -> PetscErrorCode {
-    PetscFunctionBeginUser;
-    PetscCall(recorder.step(st, solver.solution(), model.committedTime() >= ld.t_end * (1 - 1e-12)));
-    guard.check(recorder.energyError(), st.stage == "explicit", model.committedTime(), stop);
-    if (!stop.empty()) PetscFunctionReturn(0);
-    // A fracture event releases energy the static path cannot follow: hand over to the explicit
-    // stage (the hybrid controller's hook; ignored in other modes and during explicit stages).
-    if (model.lastFailedLinks() > 0 && st.stage == "implicit")
-      solver.requestExplicitStage(std::to_string(model.lastFailedLinks()) + " cohesive links failed at t = " +
-                                  FormatReals({model.committedTime()}));
-    if (target > 0.0 && recorder.die()->relativeDensity >= target) {
-      char why[128];
-      std::snprintf(why, sizeof(why), "relative density %.6g reached -stop_relative_density %s",
-                    recorder.die()->relativeDensity, FormatReals({target}).c_str());
-      stop = why;
-    }
-    // User limits: a clean stop at the end of this step, everything written (status "stopped").
-    PetscLogDouble now;
-    PetscCall(PetscTime(&now));
-    if (stop.empty() && ld.max_wall_time > 0.0 && now - start > ld.max_wall_time)
-      stop = "stopped: wall time " + FormatReals({now - start}) + " s passed -load_max_wall_time " +
-             FormatReals({ld.max_wall_time}) + " at t = " + FormatReals({model.committedTime()});
-    if (stop.empty() && st.stage == "implicit" && st.steps - st.explicitSteps >= ld.max_steps)
-      stop = "stopped: -load_max_steps " + std::to_string(ld.max_steps) + " accepted steps at t = " +
-             FormatReals({model.committedTime()});
-    PetscFunctionReturn(0);
-  };
   // A failed run still writes its summary and the fields of its last accepted step.
-  PetscErrorCode ierr = solver.run(accepted);
+  PetscErrorCode ierr = solver.run(recorder);
   PetscLogDouble end;
   PetscCall(PetscTime(&end));
   SolverStats st = solver.stats();
-  if (ierr && st.stopReason.empty()) st.stopReason = "error";
+  if (ierr && !st.stop.set()) st.stop = {StopReason::Kind::Error, ""};
   const double wall = end - start;
-  std::map<std::string, double> split = {{"meshing", model.disc().meshingTime()},
-                                         {"assembly", model.assemblyTime},
-                                         {"contact", model.contactTime - model.contactSearchTime},
-                                         {"contact_search", model.contactSearchTime},
-                                         {"linear_solve", st.solveTime},
-                                         {"output", recorder.outputTime()}};
-  double other = wall;
-  for (const auto &kv : split) other -= kv.second;
-  split["other"] = other;
-  PetscCall(recorder.finish(st, model.committed(), split, wall));
+  PetscCall(recorder.finish(st, model.committed(), TimeSplit(model, st, recorder, wall), wall));
   PetscCall(ierr);
   // A guard's stop: everything is written, and the run fails with the guard's diagnosis.
-  PetscCheck(st.stopReason.rfind("failed: ", 0) != 0, comm, PETSC_ERR_NOT_CONVERGED, "%s",
-             st.stopReason.substr(8).c_str());
+  PetscCheck(st.stop.kind != StopReason::Kind::Failed, comm, PETSC_ERR_NOT_CONVERGED, "%s", st.stop.text.c_str());
   PetscCall(PetscPrintf(comm, "compax: done in %.2f s: %d steps (%d explicit, %d stage switches), %d Newton iterations\n",
                         wall, st.steps, st.explicitSteps, st.stageSwitches, st.newtonIts));
-  if (st.stopReason.rfind("stopped: ", 0) == 0) PetscCall(PetscPrintf(comm, "compax: %s\n", st.stopReason.c_str()));
+  if (st.stop.kind == StopReason::Kind::Stopped) PetscCall(PetscPrintf(comm, "compax: %s\n", st.stop.str().c_str()));
   PetscCall(ReportUnusedOptions(comm));
   PetscFunctionReturn(0);
 }

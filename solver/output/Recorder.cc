@@ -28,7 +28,7 @@ std::string Num(double v)
 std::string StageText(const SolverStats &st)
 {
   char b[64];
-  if (st.stage == "explicit") std::snprintf(b, sizeof(b), "explicit E_kin %.3g", st.kineticEnergy);
+  if (st.stage == Stage::Explicit) std::snprintf(b, sizeof(b), "explicit E_kin %.3g", st.kineticEnergy);
   else std::snprintf(b, sizeof(b), "newton %2d", st.lastNewtonIts);
   return b;
 }
@@ -36,7 +36,7 @@ std::string StageText(const SolverStats &st)
 }  // namespace
 
 template <int dim>
-PetscErrorCode Recorder<dim>::setup(const Scene &scene, const Model<dim> *model)
+PetscErrorCode Recorder<dim>::setup(const Scene &scene, const Model<dim> *model, bool hasDie)
 {
   PetscFunctionBeginUser;
   scene_ = &scene;
@@ -77,11 +77,9 @@ PetscErrorCode Recorder<dim>::setup(const Scene &scene, const Model<dim> *model)
   hasFracture_ = model->fracture().active();
   if (hasFracture_)
     for (const char *c : {"D_fracture", "n_fragments", "n_broken_particles", "failed_links"}) columns_.push_back(c);
-  hasDie_ = !scene.die.walls.empty();
-  if (hasDie_) {
-    PetscCall(die_.setup(PETSC_COMM_WORLD, scene.die.walls, model->bodies(), model->committedTime()));
+  hasDie_ = hasDie;
+  if (hasDie_)
     for (const std::string &c : DieMeasures<dim>::columns()) columns_.push_back(c);
-  }
   csv_.clear();
   for (size_t i = 0; i < columns_.size(); ++i) csv_ += (i ? "," : "") + columns_[i];
   csv_ += "\n";
@@ -90,12 +88,13 @@ PetscErrorCode Recorder<dim>::setup(const Scene &scene, const Model<dim> *model)
 }
 
 template <int dim>
-PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
+PetscErrorCode Recorder<dim>::record(const SolverStats &st, const typename StateMeasures<dim>::Values &v, bool last)
 {
   PetscLogDouble t0, t1;
   PetscFunctionBeginUser;
   PetscCall(PetscTime(&t0));
   const Model<dim> &m = *model_;
+  Vec U = m.committed();
   const double t = m.committedTime();
   std::vector<double> x;
   PetscCall(m.currentCoordinates(U, x));
@@ -121,22 +120,12 @@ PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
   row.push_back(Num(m.externalWork()));
   row.push_back(Num(m.plasticDissipation()));
   row.push_back(std::to_string(yielded));
-  {
-    // Energy balance: E_kin(0) + W_ext = E_kin + E_strain + E_contact + D_plastic + D_contact +
-    // D_damping + D_fracture, its defect relative to the larger of the two sides (so it is bounded
-    // and defined at the start). E_strain includes the elastic energy of the cohesive links.
-    const double Ek = st.kineticEnergy, Dp = m.plasticDissipation(), Dc = m.contactDissipation();
-    const double Dd = st.dampingDissipation + m.stabilizationDissipation(), W = st.initialKinetic + m.externalWork();
-    const double stored = Ek + m.strainEnergy() + m.contactEnergy() + Dp + Dc + Dd + m.fractureDissipation();
-    const double scale = std::max({std::abs(W), stored, 1e-300});
-    row.push_back(Num(Ek));
-    row.push_back(Num(Dc));
-    row.push_back(Num(Dd));
-    energyError_ = std::abs(W - stored) / scale;
-    row.push_back(Num(energyError_));
-    for (int d = 0; d < dim; ++d) row.push_back(Num(st.stage == "explicit" ? st.momentum[d] : 0.0));
-    row.push_back(st.stage);  // the one text column
-  }
+  row.push_back(Num(v.energy.kinetic));
+  row.push_back(Num(v.energy.contactDissipation));
+  row.push_back(Num(v.energy.damping));
+  row.push_back(Num(v.energy.error));
+  for (int d = 0; d < dim; ++d) row.push_back(Num(st.stage == Stage::Explicit ? st.momentum[d] : 0.0));
+  row.push_back(StageName(st.stage));  // the one text column
   for (size_t i = 0; i < particleWidth.size(); ++i) {
     for (int d = 0; d < dim; ++d) row.push_back(Num(m.particleForce()[i](d)));
     row.push_back(Num(particleWidth[i]));
@@ -154,10 +143,9 @@ PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
     row.push_back(std::to_string(m.fracture().numFailed()));
   }
   if (hasDie_) {
-    PetscCall(die_.compute(m, U, dieValues_));
-    const auto &v = dieValues_;
-    for (double x : {v.relativeDensity, v.sigma[0], v.sigma[1], v.sigma[2], v.p, v.q, v.qPaper})
-      row.push_back(Num(x));
+    const auto &d = v.die;
+    for (double x : {d.relativeDensity, d.sigma[0], d.sigma[1], d.sigma[2], d.p, d.q, d.qPaper}) row.push_back(Num(x));
+    lastDensity_ = d.relativeDensity;
   }
   for (size_t i = 0; i < row.size(); ++i) csv_ += (i ? "," : "") + row[i];
   csv_ += "\n";
@@ -179,7 +167,7 @@ PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
   const double frac = t / scene_->load.t_end, elapsed = t1 - start_;
   const double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : 0.0;
   char density[48] = "";
-  if (hasDie_) std::snprintf(density, sizeof(density), "  density %.4f", dieValues_.relativeDensity);
+  if (hasDie_) std::snprintf(density, sizeof(density), "  density %.4f", lastDensity_);
   PetscCall(PetscPrintf(PETSC_COMM_WORLD,
                         "step %4d  t %.5g (%5.1f%%)  dt %.3g  %s  elapsed %.1fs  ETA %.1fs%s\n",
                         st.steps, t, 100.0 * frac, st.lastDt, StageText(st).c_str(), elapsed, eta, density));
@@ -294,8 +282,8 @@ PetscErrorCode Recorder<dim>::finish(const SolverStats &st, Vec U,
   const Model<dim> &m = *model_;
   std::ostringstream j;
   j << "{\n  \"scene\": \"" << scene_->name << "\",\n";
-  j << "  \"status\": \"" << (st.stopReason.rfind("completed", 0) == 0 ? "completed" : "stopped") << "\",\n";
-  std::string reason = st.stopReason;
+  j << "  \"status\": \"" << (st.stop.kind == StopReason::Kind::Completed ? "completed" : "stopped") << "\",\n";
+  std::string reason = st.stop.str();
   for (char &c : reason)
     if (c == '"') c = '\'';
   j << "  \"stop_reason\": \"" << reason << "\",\n";

@@ -1,5 +1,7 @@
-// Everything a run writes: one history.csv row and a progress line per accepted step, fields
-// (XDMF/HDF5) every N steps and at the end, summary.json at the end (or at a stop).
+// Everything a run writes: one history.csv row and a progress line per recorded state, fields
+// (XDMF/HDF5) every N rows and at the end, summary.json at the end (or at a stop). It only writes:
+// what it reports (the energy balance, the die quantities) is computed below it
+// (solver/model/StateMeasures.hh) and handed to it by the stage controller.
 #pragma once
 
 #include <petscsys.h>
@@ -8,29 +10,25 @@
 #include <string>
 #include <vector>
 
-#include "solver/model/DieMeasures.hh"
 #include "solver/model/Model.hh"
-#include "solver/stages/QuasiStaticSolver.hh"
 #include "solver/output/XdmfWriter.hh"
+#include "solver/stages/StepObserver.hh"
 
 namespace compax {
 
 template <int dim>
-class Recorder {
+class Recorder : public StepObserver<dim> {
  public:
-  PetscErrorCode setup(const Scene &scene, const Model<dim> *model);
-  // After an accepted step (U: its displacement).
-  PetscErrorCode step(const SolverStats &st, Vec U, bool last);
+  // hasDie: the scene has a die (-die_walls): its columns are written.
+  PetscErrorCode setup(const Scene &scene, const Model<dim> *model, bool hasDie);
+  // A recorded state: the model's committed one.
+  PetscErrorCode record(const SolverStats &st, const typename StateMeasures<dim>::Values &v, bool last) override;
   // Summary of the run; timings in seconds.
   PetscErrorCode finish(const SolverStats &st, Vec U, const std::map<std::string, double> &timeSplit,
                         double wallTime);
   double outputTime() const { return outputTime_; }
   // Column names of history.csv in order (documented in the README).
   const std::vector<std::string> &columns() const { return columns_; }
-  // Die quantities of the last recorded step; null when the scene defines no die (-die_walls).
-  const typename DieMeasures<dim>::Values *die() const { return hasDie_ ? &dieValues_ : nullptr; }
-  // energy_error of the last recorded step (history.csv).
-  double energyError() const { return energyError_; }
 
  private:
   PetscErrorCode writeFields(Vec U);
@@ -42,13 +40,12 @@ class Recorder {
   std::vector<std::string> columns_;
   std::string csv_;
   XdmfWriter xdmf_;
-  DieMeasures<dim> die_;
-  typename DieMeasures<dim>::Values dieValues_;
   bool hasDie_ = false;
   bool fieldsOpen_ = false, fieldsWrittenLast_ = false, hasParticleContact_ = false;
   bool hasFracture_ = false;  // brittle particles: fracture columns, fields and summary
   int stepsSinceFields_ = 0;
-  double outputTime_ = 0.0, start_ = 0.0, lastHistoryWrite_ = 0.0, energyError_ = 0.0;
+  double outputTime_ = 0.0, start_ = 0.0, lastHistoryWrite_ = 0.0;
+  double lastDensity_ = 0.0;  // relative density of the last row (the progress line)
   bool historyPending_ = false;
 };
 

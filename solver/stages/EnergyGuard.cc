@@ -23,17 +23,17 @@ PetscErrorCode EnergyGuard::setFromOptions(MPI_Comm comm)
   PetscFunctionReturn(0);
 }
 
-void EnergyGuard::check(double energyError, bool explicitStage, double t, std::string &stop)
+void EnergyGuard::check(double energyError, bool explicitStage, double t, StopReason &stop)
 {
-  if (tol_ <= 0.0 || !stop.empty()) return;
+  if (tol_ <= 0.0 || stop.set()) return;
   if (!armed_) {
     armed_ = energyError <= 0.5 * tol_;
     return;
   }
   if (!explicitStage || energyError <= tol_) return;
-  stop = "failed: energy balance lost at t = " + FormatReals({t}) + ": energy_error " +
-         FormatReals({energyError}) + " exceeds -explicit_energy_tolerance " + FormatReals({tol_}) +
-         ": work unaccounted for (the balance's terms are in history.csv)";
+  stop = {StopReason::Kind::Failed, "energy balance lost at t = " + FormatReals({t}) + ": energy_error " +
+                                      FormatReals({energyError}) + " exceeds -explicit_energy_tolerance " +
+                                      FormatReals({tol_}) + ": work unaccounted for (the balance's terms are in history.csv)"};
 }
 
 }  // namespace compax

@@ -200,7 +200,6 @@ PetscErrorCode ExplicitSolver<dim>::begin(Vec V0, double massScalingDt)
   PetscCall(VecRestoreArrayRead(V_, &v));
   budget_ = kinetic_ + model_->strainEnergy() + model_->contactEnergy() - model_->externalWork();
   stats_->kineticEnergy = kinetic_;
-  stats_->stage = "explicit";
   PetscFunctionReturn(0);
 }
 
@@ -214,10 +213,12 @@ PetscErrorCode ExplicitSolver<dim>::end()
 }
 
 template <int dim>
-PetscErrorCode ExplicitSolver<dim>::step(double tEnd)
+PetscErrorCode ExplicitSolver<dim>::step(double tEnd, StepResult &result)
 {
   PetscLogDouble t0, t1;
+  char why[320];
   PetscFunctionBeginUser;
+  result = StepResult();
   PetscCall(PetscTime(&t0));
   const double t = model_->committedTime();
   // Re-estimate regularly, and at once when the contact state changed or a halo closed further:
@@ -242,9 +243,13 @@ PetscErrorCode ExplicitSolver<dim>::step(double tEnd)
   PetscScalar *u, *v;
   const PetscScalar *a, *vo, *un;
   for (int attempt = 0;; ++attempt) {
-    PetscCheck(attempt < 30, PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED,
-               "explicit step at t = %g: every increment down to %g pushes a point past its halo "
-               "barrier (velocities too high for the contact law)", t, dt);
+    if (attempt >= 30) {
+      PetscCall(PetscSNPrintf(why, sizeof(why),
+                              "explicit step at t = %g: every increment down to %g pushes a point past its halo "
+                              "barrier (velocities too high for the contact law)", t, dt));
+      result.reason = why;
+      PetscFunctionReturn(0);
+    }
     h = dtPrev_ > 0.0 ? 0.5 * (dtPrev_ + dt) : 0.5 * dt;
     PetscCall(VecGetArrayRead(A_, &a));
     PetscCall(VecGetArrayRead(Usave_, &vo));
@@ -306,11 +311,14 @@ PetscErrorCode ExplicitSolver<dim>::step(double tEnd)
   // Divergence: a stable run cannot hold more kinetic energy than it started with plus the work
   // done on it since; an unstable one grows exponentially past that within a few steps.
   const double avail = budget_ + model_->externalWork();
-  PetscCheck(std::isfinite(kinetic_) && kinetic_ <= 2.0 * std::max(avail, 0.0) + tiny_, PETSC_COMM_SELF,
-             PETSC_ERR_NOT_CONVERGED,
-             "explicit stage diverged at t = %g: kinetic energy %g N.mm/mm exceeds twice the energy put "
-             "in (%g): the increment %g s is above the stable limit (-explicit_dt, -explicit_dt_safety)",
-             t + dt, kinetic_, std::max(avail, 0.0), dt);
+  if (!(std::isfinite(kinetic_) && kinetic_ <= 2.0 * std::max(avail, 0.0) + tiny_)) {
+    PetscCall(PetscSNPrintf(why, sizeof(why),
+                            "explicit stage diverged at t = %g: kinetic energy %g N.mm/mm exceeds twice the energy "
+                            "put in (%g): the increment %g s is above the stable limit (-explicit_dt, "
+                            "-explicit_dt_safety)", t + dt, kinetic_, std::max(avail, 0.0), dt));
+    result.reason = why;
+    PetscFunctionReturn(0);
+  }
   stats_->steps++;
   stats_->explicitSteps++;
   stats_->lastDt = dt;
@@ -319,6 +327,7 @@ PetscErrorCode ExplicitSolver<dim>::step(double tEnd)
   stats_->kineticEnergy = kinetic_;
   PetscCall(PetscTime(&t1));
   stats_->explicitTime += t1 - t0;
+  result.converged = true;
   PetscFunctionReturn(0);
 }
 

@@ -25,7 +25,7 @@
 #include <vector>
 
 #include "solver/model/Model.hh"
-#include "solver/stages/QuasiStaticSolver.hh"
+#include "solver/stages/SolverStats.hh"
 #include "solver/stages/StableTimeStep.hh"
 
 namespace compax {
@@ -64,9 +64,9 @@ class ExplicitSolver {
     hold_ = on;
     holdDamping_ = on ? extraDamping : 0.0;
   }
-  // One accepted step, committed; tEnd caps the increment. Fails with a diagnosis when the state
-  // diverges (energy out of bounds, NaN) or a barrier cannot be respected.
-  PetscErrorCode step(double tEnd);
+  // One step, committed; tEnd caps the increment. Not converged, with a diagnosis, when the state
+  // diverges (energy out of bounds, NaN) or no increment respects a barrier.
+  PetscErrorCode step(double tEnd, StepResult &result);
   PetscErrorCode end();  // leaves the stage: restores the static solver's settings in the model
 
   double kineticEnergy() const { return kinetic_; }

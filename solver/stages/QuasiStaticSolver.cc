@@ -130,7 +130,7 @@ static PetscErrorCode SetMumpsDefaults(PC pc)
 
 template <int dim>
 PetscErrorCode QuasiStaticSolver<dim>::setup(Model<dim> *model, const LoadSettings &load,
-                                             double forceScale)
+                                             double forceScale, SolverStats *stats)
 {
   KSP ksp;
   PC pc;
@@ -138,6 +138,7 @@ PetscErrorCode QuasiStaticSolver<dim>::setup(Model<dim> *model, const LoadSettin
   PetscFunctionBeginUser;
   model_ = model;
   load_ = load;
+  stats_ = stats;
   // The linear solver of the Newton steps. Direct factorizations fill in badly in 3D (measured on a
   // P2 sphere of 176k dofs: 29 s per Cholesky factorization, against 4.5 s per CG + GAMG solve
   // without any near-null space); in 2D they are fast at every size the suite runs.
@@ -211,9 +212,9 @@ PetscErrorCode QuasiStaticSolver<dim>::setup(Model<dim> *model, const LoadSettin
 }
 
 template <int dim>
-PetscErrorCode QuasiStaticSolver<dim>::trySolve(double t, double dt, double dtPrev, bool &ok,
-                                                double &shrink, std::string &why)
+PetscErrorCode QuasiStaticSolver<dim>::trySolve(double t, double dt, bool &ok, double &shrink, std::string &why)
 {
+  const double dtPrev = dtPrev_;
   SNESConvergedReason reason;
   PetscInt its, lits;
   PetscFunctionBeginUser;
@@ -266,14 +267,14 @@ PetscErrorCode QuasiStaticSolver<dim>::trySolve(double t, double dt, double dtPr
   PetscCall(SNESSolve(snes_, nullptr, U_));
   PetscCall(PetscTime(&t1));
   // What SNESSolve spent outside our residual/tangent evaluations is the linear solver's.
-  stats_.solveTime += (t1 - t0) - (model_->assemblyTime + model_->contactTime - eval0);
+  stats_->solveTime += (t1 - t0) - (model_->assemblyTime + model_->contactTime - eval0);
   PetscCall(SNESGetConvergedReason(snes_, &reason));
   PetscCall(SNESGetIterationNumber(snes_, &its));
   PetscCall(SNESGetLinearSolveIterations(snes_, &lits));
-  stats_.lastNewtonIts = (int)its;
-  stats_.lastLinearIts = (int)lits;
-  stats_.newtonIts += (int)its;
-  stats_.linearIts += (int)lits;
+  stats_->lastNewtonIts = (int)its;
+  stats_->lastLinearIts = (int)lits;
+  stats_->newtonIts += (int)its;
+  stats_->linearIts += (int)lits;
   ok = reason > 0;
   if (!ok) {
     // The diagnosis: how far Newton got, and how its last correction compares with the motion the
@@ -327,8 +328,8 @@ PetscErrorCode QuasiStaticSolver<dim>::solveAtCommittedTime(int itFactor, bool &
   PetscCall(SNESSetTolerances(snes_, atol, rtol, stol, maxit, maxf));
   PetscCall(SNESGetConvergedReason(snes_, &reason));
   PetscCall(SNESGetIterationNumber(snes_, &its));
-  stats_.lastNewtonIts = (int)its;
-  stats_.newtonIts += (int)its;
+  stats_->lastNewtonIts = (int)its;
+  stats_->newtonIts += (int)its;
   ok = reason > 0;
   if (ok) {
     PetscCall(model_->commit(U_));
@@ -344,9 +345,7 @@ PetscErrorCode QuasiStaticSolver<dim>::equilibrate()
   double norm;
   SNESConvergedReason reason;
   PetscFunctionBeginUser;
-  // A scene may start out of balance (a particle placed inside a halo, pressed by it). That is
-  // not a load increment: shortening the step cannot make it easier, so it is resolved once, at the
-  // start time, with a larger iteration budget, before the load steps begin.
+  // Shortening a load step cannot make an initial imbalance easier: it gets ten times the budget.
   PetscCall(solveAtCommittedTime(10, ok, norm, reason));
   PetscCheck(ok, PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED,
              "the initial state is out of balance (residual %g N/mm, e.g. a particle starting inside a "
@@ -367,128 +366,38 @@ PetscErrorCode QuasiStaticSolver<dim>::resume(bool &ok)
 }
 
 template <int dim>
-void QuasiStaticSolver<dim>::enterStabilizedStage()
+PetscErrorCode QuasiStaticSolver<dim>::begin()
 {
-  stats_.stageSwitches++;
-  stats_.stage = "stabilized";
-  model_->setStabilized(true);
-  stabMin_ = plainSince_ >= 0 && plainSince_ < kStabMinSteps ? 4 * stabMin_ : kStabMinSteps;
-  stabSteps_ = 0;
+  PetscFunctionBeginUser;
+  dtPrev_ = 0.0;
+  PetscCall(VecZeroEntries(dUprev_));
+  PetscFunctionReturn(0);
 }
 
 template <int dim>
-PetscErrorCode QuasiStaticSolver<dim>::run(const AcceptedFn &accepted)
+PetscErrorCode QuasiStaticSolver<dim>::restartPredictor()
 {
   PetscFunctionBeginUser;
-  const double tEnd = load_.t_end;
-  double t = model_->committedTime(), dt = load_.dt, dtPrev = 0.0;
+  dtPrev_ = 0.0;
   PetscCall(VecZeroEntries(dUprev_));
-  PetscCall(equilibrate());
-  int fails = 0;          // consecutive failed attempts of the current step
-  double dtGood = dt;     // the step before the failures began (restart size after an explicit stage)
-  while (t < tEnd * (1.0 - 1e-12)) {
-    PetscCheck(stats_.steps - stats_.explicitSteps < load_.max_steps, PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED,
-               "stopped after -load_max_steps = %d accepted steps at t = %g", load_.max_steps, t);
-    dt = std::min(dt, tEnd - t);
-    bool ok;
-    double shrink;
-    std::string why;
-    PetscCall(trySolve(t, dt, dtPrev, ok, shrink, why));
-    if (shrink > 0.0) {
-      stats_.entryReductions++;
-      dt = std::max(dt * shrink, load_.dt_min);
-      continue;
-    }
-    if (!ok) {
-      stats_.cutbacks++;
-      if (fails++ == 0) dtGood = dt;
-      const double next = dt * load_.cutback;
-      // A nearly singular tangent on a second attempt: the path is lost, cutting on cannot help.
-      const bool lostPath = fails > lostCutbacks_ || next < load_.dt_min || (singular_ && fails >= 2);
-      if (lost_ && lostPath && stabStages_ && !model_->stabilized()) {
-        // First remedy: the same step again with the dashpots on (the cheap one: a stabilised
-        // step costs what a Newton step costs, an explicit stage thousands of steps).
-        PetscCall(PetscPrintf(PetscObjectComm((PetscObject)U_),
-                              "compax: t = %.6g: load step failed %d times (%s): the static path is lost, "
-                              "switching to the stabilized stage\n", t, fails, why.c_str()));
-        enterStabilizedStage();
-        dt = dtGood;
-        fails = 0;
-        continue;
-      }
-      if (lost_ && lostPath) {
-        std::ostringstream s;
-        s << "load step at t = " << t << " failed " << fails << " times (" << why << ")";
-        if (model_->stabilized()) s << " with the dashpots on";
-        model_->setStabilized(false);
-        stats_.stage = "implicit";
-        std::string stop;
-        PetscCall(lost_(s.str(), dtGood, stop));
-        if (!stop.empty()) {
-          stats_.stopReason = StopReason(stop);
-          PetscFunctionReturn(0);
-        }
-        t = model_->committedTime();
-        dtPrev = 0.0;
-        PetscCall(VecZeroEntries(dUprev_));
-        committedRatio_ = model_->maxPenetrationRatio();
-        dt = dtGood;
-        fails = 0;
-        continue;
-      }
-      if (next < load_.dt_min) {
-        std::ostringstream s;
-        s << "load step at t = " << t << " failed (" << why << ") and the step " << next
-          << " would fall below -load_dt_min = " << load_.dt_min;
-        stats_.stopReason = s.str();
-        SETERRQ(PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED, "%s", stats_.stopReason.c_str());
-      }
-      dt = next;
-      continue;
-    }
-    fails = 0;
-    PetscCall(VecWAXPY(dUprev_, -1.0, model_->committed(), U_));
-    PetscCall(model_->commit(U_));
-    committedRatio_ = model_->maxPenetrationRatio();
-    t += dt;
-    dtPrev = dt;
-    stats_.steps++;
-    stats_.lastDt = dt;
-    std::string stop;
-    PetscCall(accepted(stats_, stop));
-    if (!stop.empty()) {
-      stats_.stopReason = StopReason(stop);
-      PetscFunctionReturn(0);
-    }
-    if (plainSince_ >= 0 && !model_->stabilized()) plainSince_++;
-    if (stabStages_ && model_->stabilized() && ++stabSteps_ >= stabMin_) {
-      const double fsum = model_->bodyForceSum();
-      if (model_->stabilizationForce() <= stabReturnTol_ * fsum) {
-        plainSince_ = 0;
-        model_->setStabilized(false);
-        stats_.stage = "implicit";
-        stats_.stageSwitches++;
-        PetscCall(PetscPrintf(PetscObjectComm((PetscObject)U_),
-                              "compax: t = %.6g: dashpot forces %.3g of the rigid-body forces, back to Newton\n",
-                              t, model_->stabilizationForce() / std::max(fsum, 1e-300)));
-      }
-    }
-    if (model_->committedTime() != t) {
-      // The callback ran an explicit stage (a requested switch): go on from where it left the model.
-      t = model_->committedTime();
-      dtPrev = 0.0;
-      PetscCall(VecZeroEntries(dUprev_));
-      committedRatio_ = model_->maxPenetrationRatio();
-      continue;
-    }
-    // Grow fast after trivial steps, moderately after easy ones; shrink after hard ones, so the
-    // iteration count stays near the easy target instead of drifting up to failures.
-    const int its = stats_.lastNewtonIts;
-    if (its <= load_.easy_its / 2) dt = std::min(dt * load_.grow * load_.grow, load_.dt_max);
-    else if (its <= load_.easy_its) dt = std::min(dt * load_.grow, load_.dt_max);
-    else if (its > load_.easy_its + 1) dt = std::max(dt / load_.grow, load_.dt_min);
-  }
-  stats_.stopReason = "completed";
+  committedRatio_ = model_->maxPenetrationRatio();
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::step(double t, double dt, StepResult &result)
+{
+  PetscFunctionBeginUser;
+  result = StepResult();
+  bool ok;
+  PetscCall(trySolve(t, dt, ok, result.shrink, result.reason));
+  result.singular = singular_;
+  if (!ok) PetscFunctionReturn(0);
+  PetscCall(VecWAXPY(dUprev_, -1.0, model_->committed(), U_));
+  PetscCall(model_->commit(U_));
+  committedRatio_ = model_->maxPenetrationRatio();
+  dtPrev_ = dt;
+  result.converged = true;
   PetscFunctionReturn(0);
 }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <sstream>
 
 #include "utils/Options.hh"
 
@@ -86,17 +88,19 @@ PetscErrorCode StageController<dim>::setFromOptions(MPI_Comm comm)
   PetscCheck(hy_.advanceSteps >= 1, comm, PETSC_ERR_USER_INPUT, "-hybrid_advance_steps = %d must be at least 1",
              hy_.advanceSteps);
   PetscCall(ExplicitSolver<dim>::ReadSettings(comm, exSet_));
+  PetscCall(guard_.setFromOptions(comm));
   PetscFunctionReturn(0);
 }
 
 template <int dim>
-PetscErrorCode StageController<dim>::setup(Model<dim> *model, const LoadSettings &load, double forceScale,
-                                           Vec V0)
+PetscErrorCode StageController<dim>::setup(Model<dim> *model, const LoadSettings &load, const StopSettings &stop,
+                                           double forceScale, Vec V0)
 {
   PetscFunctionBeginUser;
   model_ = model;
   load_ = load;
-  PetscCall(qs_.setup(model, load, forceScale));
+  stopSet_ = stop;
+  PetscCall(qs_.setup(model, load, forceScale, &stats_));
   // Stabilised stages, unless -solver_stabilization already keeps the dashpots on throughout. In a
   // scene with brittle particles only when -hybrid_stabilization is given: by default the energy a
   // crack releases belongs to the explicit stage (its fragments fly and hit), which the dashpots
@@ -107,15 +111,192 @@ PetscErrorCode StageController<dim>::setup(Model<dim> *model, const LoadSettings
       (!model->fracture().active() || hy_.stabilizationGiven)) {
     model->setStabilization(hy_.stabilization);
     model->setStabilized(false);
-    qs_.enableStabilizedStages(hy_.residualTol);
+    stabStages_ = true;
   }
   // Hybrid stages are there to find the next static state: damped unless asked otherwise (local
   // damping 0.3 removes about half the kinetic energy of a free oscillation per cycle).
-  PetscCall(ex_.setup(model, exSet_, mode_ == SolverMode::Hybrid ? 0.3 : 0.0, &qs_.stats()));
+  PetscCall(ex_.setup(model, exSet_, mode_ == SolverMode::Hybrid ? 0.3 : 0.0, &stats_));
   if (V0) {
     PetscCall(VecDuplicate(V0, &V0_));
     PetscCall(VecCopy(V0, V0_));
   }
+  PetscCall(measures_.setup(PetscObjectComm((PetscObject)model->committed()), stop.dieWalls, *model));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode StageController<dim>::run(StepObserver<dim> &observer)
+{
+  PetscFunctionBeginUser;
+  observer_ = &observer;
+  if (mode_ == SolverMode::Explicit) PetscCall(runExplicit());
+  else PetscCall(runStatic());
+  PetscFunctionReturn(0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The static stages: load steps of Newton, plain (Implicit) or with the dashpots (Stabilized).
+
+template <int dim>
+PetscErrorCode StageController<dim>::runStatic()
+{
+  const double tEnd = load_.t_end;
+  PetscFunctionBeginUser;
+  ls_ = LoadStep();
+  ls_.t = model_->committedTime();
+  ls_.dt = ls_.dtGood = load_.dt;
+  PetscCall(qs_.begin());
+  PetscCall(qs_.equilibrate());
+  while (ls_.t < tEnd * (1.0 - 1e-12)) {
+    PetscCheck(stats_.steps - stats_.explicitSteps < load_.max_steps, PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED,
+               "stopped after -load_max_steps = %d accepted steps at t = %g", load_.max_steps, ls_.t);
+    ls_.dt = std::min(ls_.dt, tEnd - ls_.t);
+    StepResult r;
+    PetscCall(qs_.step(ls_.t, ls_.dt, r));
+    if (r.shrink > 0.0) {
+      stats_.entryReductions++;
+      ls_.dt = std::max(ls_.dt * r.shrink, load_.dt_min);
+      continue;
+    }
+    if (r.converged) PetscCall(acceptedStep());
+    else PetscCall(failedStep(r));
+    if (stats_.stop.set()) PetscFunctionReturn(0);
+  }
+  stats_.stop = {StopReason::Kind::Completed, ""};
+  PetscFunctionReturn(0);
+}
+
+// A step Newton could not take: cut it, or (hybrid) change stage where the path is lost.
+template <int dim>
+PetscErrorCode StageController<dim>::failedStep(const StepResult &r)
+{
+  MPI_Comm comm = PetscObjectComm((PetscObject)model_->committed());
+  PetscFunctionBeginUser;
+  stats_.cutbacks++;
+  if (ls_.fails++ == 0) ls_.dtGood = ls_.dt;
+  const double next = ls_.dt * load_.cutback;
+  // A nearly singular tangent on a second attempt: the path is lost, cutting on cannot help.
+  const bool lost = mode_ == SolverMode::Hybrid &&
+                    (ls_.fails > hy_.maxCutbacks || next < load_.dt_min || (r.singular && ls_.fails >= 2));
+  if (lost && stabStages_ && !model_->stabilized()) {
+    // First remedy: the same step again with the dashpots on (the cheap one: a stabilised step
+    // costs what a Newton step costs, an explicit stage thousands of steps).
+    PetscCall(PetscPrintf(comm,
+                          "compax: t = %.6g: load step failed %d times (%s): the static path is lost, "
+                          "switching to the stabilized stage\n", ls_.t, ls_.fails, r.reason.c_str()));
+    enterStabilizedStage();
+    ls_.dt = ls_.dtGood;
+    ls_.fails = 0;
+    PetscFunctionReturn(0);
+  }
+  if (lost) {
+    std::ostringstream s;
+    s << "load step at t = " << ls_.t << " failed " << ls_.fails << " times (" << r.reason << ")";
+    if (model_->stabilized()) s << " with the dashpots on";
+    model_->setStabilized(false);
+    stats_.stage = Stage::Implicit;
+    PetscCall(explicitStage(s.str(), ls_.dtGood));
+    if (stats_.stop.set()) PetscFunctionReturn(0);
+    ls_.t = model_->committedTime();
+    PetscCall(qs_.restartPredictor());
+    ls_.dt = ls_.dtGood;
+    ls_.fails = 0;
+    PetscFunctionReturn(0);
+  }
+  if (next < load_.dt_min) {
+    std::ostringstream s;
+    s << "load step at t = " << ls_.t << " failed (" << r.reason << ") and the step " << next
+      << " would fall below -load_dt_min = " << load_.dt_min;
+    stats_.stop = {StopReason::Kind::Error, s.str()};
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED, "%s", s.str().c_str());
+  }
+  ls_.dt = next;
+  PetscFunctionReturn(0);
+}
+
+// A step Newton took (committed): record it, apply the stop rules, then the stage transitions
+// that follow an accepted step: a requested explicit stage, the end of a stabilized stage.
+template <int dim>
+PetscErrorCode StageController<dim>::acceptedStep()
+{
+  PetscFunctionBeginUser;
+  ls_.fails = 0;
+  ls_.t += ls_.dt;
+  stats_.steps++;
+  stats_.lastDt = ls_.dt;
+  PetscCall(record());
+  if (stats_.stop.set()) PetscFunctionReturn(0);
+  if (stats_.stage == Stage::Implicit) implicitSteps_++;
+  if (!pending_.empty() && stats_.stage == Stage::Implicit) {
+    const std::string why = "requested: " + pending_;
+    pending_.clear();
+    PetscCall(explicitStage(why, stats_.lastDt));
+    if (stats_.stop.set()) PetscFunctionReturn(0);
+  }
+  if (plainSince_ >= 0 && !model_->stabilized()) plainSince_++;
+  if (stabStages_ && model_->stabilized() && ++stabSteps_ >= stabMin_) PetscCall(leaveStabilizedStage());
+  if (model_->committedTime() != ls_.t) {
+    // An explicit stage ran: go on from where it left the model.
+    ls_.t = model_->committedTime();
+    PetscCall(qs_.restartPredictor());
+    PetscFunctionReturn(0);
+  }
+  growStep();
+  PetscFunctionReturn(0);
+}
+
+// Grow fast after trivial steps, moderately after easy ones; shrink after hard ones, so the
+// iteration count stays near the easy target instead of drifting up to failures.
+template <int dim>
+void StageController<dim>::growStep()
+{
+  const int its = stats_.lastNewtonIts;
+  double &dt = ls_.dt;
+  if (its <= load_.easy_its / 2) dt = std::min(dt * load_.grow * load_.grow, load_.dt_max);
+  else if (its <= load_.easy_its) dt = std::min(dt * load_.grow, load_.dt_max);
+  else if (its > load_.easy_its + 1) dt = std::max(dt / load_.grow, load_.dt_min);
+}
+
+// The next load steps are taken with the dashpots on (a lost path, or an explicit stage handing
+// back a state Newton cannot balance without them).
+template <int dim>
+void StageController<dim>::enterStabilizedStage()
+{
+  stats_.stageSwitches++;
+  stats_.stage = Stage::Stabilized;
+  model_->setStabilized(true);
+  stabMin_ = plainSince_ >= 0 && plainSince_ < kStabMinSteps ? 4 * stabMin_ : kStabMinSteps;
+  stabSteps_ = 0;
+}
+
+// A stabilized stage ends at the first step (past its minimum length) that balances without the
+// dashpots' help.
+template <int dim>
+PetscErrorCode StageController<dim>::leaveStabilizedStage()
+{
+  PetscFunctionBeginUser;
+  const double fsum = model_->bodyForceSum();
+  if (model_->stabilizationForce() > hy_.residualTol * fsum) PetscFunctionReturn(0);
+  plainSince_ = 0;
+  model_->setStabilized(false);
+  stats_.stage = Stage::Implicit;
+  stats_.stageSwitches++;
+  PetscCall(PetscPrintf(PetscObjectComm((PetscObject)model_->committed()),
+                        "compax: t = %.6g: dashpot forces %.3g of the rigid-body forces, back to Newton\n", ls_.t,
+                        model_->stabilizationForce() / std::max(fsum, 1e-300)));
+  PetscFunctionReturn(0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The explicit stages.
+
+template <int dim>
+PetscErrorCode StageController<dim>::explicitStep(double tEnd)
+{
+  StepResult r;
+  PetscFunctionBeginUser;
+  PetscCall(ex_.step(tEnd, r));
+  PetscCheck(r.converged, PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED, "%s", r.reason.c_str());
   PetscFunctionReturn(0);
 }
 
@@ -130,22 +311,22 @@ PetscErrorCode StageController<dim>::settled(bool &yes)
   PetscFunctionReturn(0);
 }
 
+// One hybrid explicit stage: advance the load across `span`, settle, hand back to Newton (or to a
+// stabilized stage, or advance further).
 template <int dim>
-PetscErrorCode StageController<dim>::explicitStage(const std::string &why, double span,
-                                                   const AcceptedFn &accepted, std::string &stop)
+PetscErrorCode StageController<dim>::explicitStage(const std::string &why, double span)
 {
-  SolverStats &st = qs_.stats();
   MPI_Comm comm = PetscObjectComm((PetscObject)model_->committed());
   PetscFunctionBeginUser;
-  st.stageSwitches++;
+  stats_.stageSwitches++;
   const bool requested = why.rfind("requested", 0) == 0;
   PetscCall(PetscPrintf(comm, "compax: t = %.6g: %s%s, switching to the explicit stage\n",
                         model_->committedTime(), why.c_str(), requested ? "" : ": the static path is lost"));
   const double tEnd = load_.t_end;
   int total = 0;
-  auto record = [&](bool force) -> PetscErrorCode {
+  auto recordEvery = [&](bool force) -> PetscErrorCode {
     PetscFunctionBeginUser;
-    if (force || total % exSet_.outputEvery == 0) PetscCall(accepted(st, stop));
+    if (force || total % exSet_.outputEvery == 0) PetscCall(record());
     PetscFunctionReturn(0);
   };
   // The increment of the stage: the first span (the step Newton could not take) in about
@@ -162,16 +343,17 @@ PetscErrorCode StageController<dim>::explicitStage(const std::string &why, doubl
   for (;;) {
     const double t0 = model_->committedTime(), tTarget = std::min(t0 + span, tEnd);
     PetscCall(ex_.begin(nullptr, dtStage));
+    stats_.stage = Stage::Explicit;
     while (model_->committedTime() < tTarget * (1.0 - 1e-12)) {
-      PetscCall(ex_.step(tTarget));
+      PetscCall(explicitStep(tTarget));
       ++total;
-      PetscCall(record(false));
-      if (!stop.empty()) PetscFunctionReturn(0);
+      PetscCall(recordEvery(false));
+      if (stats_.stop.set()) PetscFunctionReturn(0);
     }
     // Settle at the load reached (dynamic relaxation, damped), then hand back to Newton.
     ex_.holdLoad(true, hy_.settleDamping);
     for (int n = 1;; ++n) {
-      PetscCall(ex_.step(tEnd));
+      PetscCall(explicitStep(tEnd));
       ++total;
       PetscCheck(n <= hy_.maxSteps, PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED,
                  "explicit stage at t = %g did not settle within -hybrid_max_explicit_steps = %d steps "
@@ -183,13 +365,13 @@ PetscErrorCode StageController<dim>::explicitStage(const std::string &why, doubl
       // fed by the non-conservative forces of the smoothed contact normals) gets a Newton attempt
       // every -hybrid_retry_every steps: a balanced state may be near even so.
       if (yes || n % hy_.retryEvery == 0) break;
-      PetscCall(record(false));
-      if (!stop.empty()) break;
+      PetscCall(recordEvery(false));
+      if (stats_.stop.set()) break;
     }
     ex_.holdLoad(false);
-    if (stop.empty()) PetscCall(record(true));
+    if (!stats_.stop.set()) PetscCall(recordEvery(true));
     PetscCall(ex_.end());
-    if (!stop.empty() || model_->committedTime() >= tEnd * (1.0 - 1e-12)) break;
+    if (stats_.stop.set() || model_->committedTime() >= tEnd * (1.0 - 1e-12)) break;
     bool ok;
     lastSpan_ = span;
     PetscCall(qs_.resume(ok));
@@ -205,9 +387,9 @@ PetscErrorCode StageController<dim>::explicitStage(const std::string &why, doubl
     // explicitly at the failed step's increment instead crawled: on case1_mesh_fine, 33000 steps
     // (415 s) carried the load 0.011 of its span past t = 0.154 without a hand-back. The load has
     // advanced by at least one span, so a stabilised step that fails again comes back here later.
-    if (hy_.stabilizedHandback && qs_.stabilizedStagesEnabled()) {
+    if (hy_.stabilizedHandback && stabStages_) {
       handbackAt_ = implicitSteps_;
-      qs_.enterStabilizedStage();
+      enterStabilizedStage();
       PetscCall(PetscPrintf(comm, "compax: t = %.6g: after %d explicit steps, back to the stabilized stage\n",
                             model_->committedTime(), total));
       PetscFunctionReturn(0);
@@ -217,63 +399,75 @@ PetscErrorCode StageController<dim>::explicitStage(const std::string &why, doubl
                         model_->committedTime()));
     span *= 2.0;
   }
-  st.stage = "implicit";
+  stats_.stage = Stage::Implicit;
   PetscFunctionReturn(0);
 }
 
+// -solver_mode explicit: one explicit stage from the initial velocities to the end of the load.
 template <int dim>
-PetscErrorCode StageController<dim>::explicitRun(const AcceptedFn &accepted)
+PetscErrorCode StageController<dim>::runExplicit()
 {
-  SolverStats &st = qs_.stats();
-  std::string stop;
+  const double tEnd = load_.t_end;
   PetscFunctionBeginUser;
   PetscCall(ex_.begin(V0_));
-  st.initialKinetic = ex_.kineticEnergy();
-  const double tEnd = load_.t_end;
+  stats_.stage = Stage::Explicit;
+  stats_.initialKinetic = ex_.kineticEnergy();
   while (model_->committedTime() < tEnd * (1.0 - 1e-12)) {
-    PetscCall(ex_.step(tEnd));
+    PetscCall(explicitStep(tEnd));
     const bool last = model_->committedTime() >= tEnd * (1.0 - 1e-12);
-    if (st.explicitSteps % exSet_.outputEvery == 0 || last) {
-      PetscCall(accepted(st, stop));
-      if (!stop.empty()) {
-        st.stopReason = StopReason(stop);
-        PetscFunctionReturn(0);
-      }
+    if (stats_.explicitSteps % exSet_.outputEvery == 0 || last) {
+      PetscCall(record());
+      if (stats_.stop.set()) PetscFunctionReturn(0);
     }
   }
-  st.stopReason = "completed";
+  stats_.stop = {StopReason::Kind::Completed, ""};
+  PetscFunctionReturn(0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Recording and the stop rules.
+
+template <int dim>
+PetscErrorCode StageController<dim>::record()
+{
+  PetscFunctionBeginUser;
+  const StageEnergies energies{stats_.kineticEnergy, stats_.initialKinetic, stats_.dampingDissipation};
+  PetscCall(measures_.compute(*model_, energies, values_));
+  PetscCall(observer_->record(stats_, values_, model_->committedTime() >= load_.t_end * (1 - 1e-12)));
+  PetscCall(applyStopRules());
   PetscFunctionReturn(0);
 }
 
 template <int dim>
-PetscErrorCode StageController<dim>::run(const AcceptedFn &accepted)
+PetscErrorCode StageController<dim>::applyStopRules()
 {
+  StopReason &stop = stats_.stop;
+  const double t = model_->committedTime();
   PetscFunctionBeginUser;
-  if (mode_ == SolverMode::Explicit) {
-    PetscCall(explicitRun(accepted));
-    PetscFunctionReturn(0);
+  guard_.check(values_.energy.error, stats_.stage == Stage::Explicit, t, stop);
+  if (stop.set()) PetscFunctionReturn(0);
+  // A fracture event releases energy the static path cannot follow: hand over to the explicit
+  // stage (ignored in other modes and during explicit stages).
+  if (model_->lastFailedLinks() > 0 && stats_.stage == Stage::Implicit)
+    requestExplicitStage(std::to_string(model_->lastFailedLinks()) + " cohesive links failed at t = " +
+                         FormatReals({t}));
+  const double target = stopSet_.targetDensity;
+  if (target > 0.0 && values_.die.relativeDensity >= target) {
+    char why[128];
+    std::snprintf(why, sizeof(why), "relative density %.6g reached -stop_relative_density %s",
+                  values_.die.relativeDensity, FormatReals({target}).c_str());
+    stop = {StopReason::Kind::Completed, why};
   }
-  if (mode_ == SolverMode::Implicit) {
-    PetscCall(qs_.run(accepted));
-    PetscFunctionReturn(0);
-  }
-  qs_.setLostPathHandler(
-    [this, &accepted](const std::string &why, double dt, std::string &stop) {
-      return explicitStage(why, dt, accepted, stop);
-    },
-    hy_.maxCutbacks);
-  // After each implicit step: a requested switch runs its explicit stage over the next step.
-  auto acceptedThenSwitch = [this, &accepted](const SolverStats &st, std::string &stop) -> PetscErrorCode {
-    PetscFunctionBeginUser;
-    PetscCall(accepted(st, stop));
-    if (st.stage == "implicit") implicitSteps_++;
-    if (!stop.empty() || pending_.empty() || st.stage != "implicit") PetscFunctionReturn(0);
-    const std::string why = "requested: " + pending_;
-    pending_.clear();
-    PetscCall(explicitStage(why, st.lastDt, accepted, stop));
-    PetscFunctionReturn(0);
-  };
-  PetscCall(qs_.run(acceptedThenSwitch));
+  // User limits: a clean stop at the end of this step, everything written (status "stopped").
+  PetscLogDouble now;
+  PetscCall(PetscTime(&now));
+  if (!stop.set() && load_.max_wall_time > 0.0 && now - stopSet_.start > load_.max_wall_time)
+    stop = {StopReason::Kind::Stopped, "wall time " + FormatReals({now - stopSet_.start}) +
+                                         " s passed -load_max_wall_time " + FormatReals({load_.max_wall_time}) +
+                                         " at t = " + FormatReals({t})};
+  if (!stop.set() && stats_.stage == Stage::Implicit && stats_.steps - stats_.explicitSteps >= load_.max_steps)
+    stop = {StopReason::Kind::Stopped,
+            "-load_max_steps " + std::to_string(load_.max_steps) + " accepted steps at t = " + FormatReals({t})};
   PetscFunctionReturn(0);
 }
 

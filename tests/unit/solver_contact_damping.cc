@@ -15,7 +15,6 @@
 //     bad -contact_damping is refused with one line naming the option.
 #include "PetscTestMain.hh"
 #include "meshing/RectangleMesher.hh"
-#include "solver/stages/QuasiStaticSolver.hh"
 #include "solver_support.hh"
 
 #include <cstdio>
@@ -309,7 +308,7 @@ TEST(ContactDampingSolved, PlatenForceIsLawPlusCTimesIntegralOfRate)
   Model<2> &model = dm.model;
   ContactLaw law;
   law.k = kE, law.t = 0.1 * s.h;
-  QuasiStaticSolver<2> solver;
+  ImplicitRun<2> solver;
   LoadSettings ld = dm.scene.load;
   ld.t_end = 1.0, ld.dt = 0.01, ld.dt_min = 1e-6, ld.dt_max = 0.05;
   ASSERT_EQ(solver.setup(&model, ld, kE * 2 * s.radius), 0);
@@ -322,7 +321,7 @@ TEST(ContactDampingSolved, PlatenForceIsLawPlusCTimesIntegralOfRate)
     return model.bodies()[b].gap(GaussPoint(model, u, f, q), t, g) && g < 0.0 ? -g : 0.0;
   };
   PetscErrorCapture capture;
-  const PetscErrorCode ierr = solver.run([&](const SolverStats &, std::string &) -> PetscErrorCode {
+  const PetscErrorCode ierr = solver.run([&](const SolverStats &) -> PetscErrorCode {
     PetscFunctionBeginUser;
     Eigen::VectorXd u;
     PetscCall(ToEigen(model.committed(), u));

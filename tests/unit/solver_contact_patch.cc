@@ -38,7 +38,6 @@
 // meshes): both measures 4e-9.
 #include "PetscTestMain.hh"
 #include "meshing/RectangleMesher.hh"
-#include "solver/stages/QuasiStaticSolver.hh"
 #include "solver_support.hh"
 
 #include <algorithm>
@@ -109,13 +108,13 @@ TEST_P(ContactPatch, PressureUniformAcrossNonMatchingInterface)
   ASSERT_EQ(model.setup(PETSC_COMM_SELF, scene), 0);
   ASSERT_TRUE(model.particleContact().active());
 
-  QuasiStaticSolver<2> solver;
+  ImplicitRun<2> solver;
   LoadSettings ld = scene.load;
   ld.t_end = 1.0, ld.dt = 0.1, ld.dt_min = 1e-8, ld.dt_max = 0.5;
   ASSERT_EQ(solver.setup(&model, ld, kE * kA), 0);
   PetscErrorCapture capture;
   const PetscErrorCode ierr =
-      solver.run([&](const SolverStats &, std::string &) -> PetscErrorCode { return 0; });
+      solver.run([&](const SolverStats &) -> PetscErrorCode { return 0; });
   ASSERT_EQ(ierr, 0) << capture.message();
   ASSERT_NEAR(model.committedTime(), 1.0, 1e-12);
 

@@ -27,14 +27,14 @@ TEST(EnergyGuard, ArmsOnlyOnceTheBalanceHasClosed)
   EnergyGuard g;
   ASSERT_EQ(Make(nullptr, g), 0);
   EXPECT_DOUBLE_EQ(g.tolerance(), 0.1);
-  std::string stop;
+  StopReason stop;
   for (double e : {1.0, 0.7, 0.2, 0.051}) g.check(e, true, 0.0, stop);
-  EXPECT_TRUE(stop.empty());
+  EXPECT_FALSE(stop.set());
   EXPECT_FALSE(g.armed());
   g.check(0.05, true, 0.0, stop);
   EXPECT_TRUE(g.armed());
   g.check(0.1, true, 0.1, stop);  // at the tolerance: still within it
-  EXPECT_TRUE(stop.empty());
+  EXPECT_FALSE(stop.set());
 }
 
 // Requirement: once armed, an explicit row above the tolerance stops the run with the diagnosis;
@@ -43,17 +43,18 @@ TEST(EnergyGuard, StopsAnExplicitStageAboveTheTolerance)
 {
   EnergyGuard g;
   ASSERT_EQ(Make("0.2", g), 0);
-  std::string stop;
+  StopReason stop;
   g.check(0.01, false, 0.0, stop);
   g.check(0.5, false, 0.3, stop);
-  EXPECT_TRUE(stop.empty());
+  EXPECT_FALSE(stop.set());
   g.check(0.25, true, 0.55, stop);
-  EXPECT_EQ(stop, "failed: energy balance lost at t = 0.55: energy_error 0.25 exceeds -explicit_energy_tolerance "
+  EXPECT_EQ(stop.kind, StopReason::Kind::Failed);
+  EXPECT_EQ(stop.str(), "failed: energy balance lost at t = 0.55: energy_error 0.25 exceeds -explicit_energy_tolerance "
                   "0.2: work unaccounted for (the balance's terms are in history.csv)");
   // A stop already set (a density reached in the same row) is kept.
-  std::string other = "relative density reached";
+  StopReason other{StopReason::Kind::Completed, "relative density reached"};
   g.check(0.9, true, 0.6, other);
-  EXPECT_EQ(other, "relative density reached");
+  EXPECT_EQ(other.str(), "completed: relative density reached");
 }
 
 // Requirement: -explicit_energy_tolerance 0 switches the check off.
@@ -61,9 +62,9 @@ TEST(EnergyGuard, ZeroIsOff)
 {
   EnergyGuard g;
   ASSERT_EQ(Make("0", g), 0);
-  std::string stop;
+  StopReason stop;
   for (double e : {0.0, 0.9, 0.99}) g.check(e, true, 1.0, stop);
-  EXPECT_TRUE(stop.empty());
+  EXPECT_FALSE(stop.set());
 }
 
 // Requirement: a tolerance outside [0, 1) is refused with the option named.

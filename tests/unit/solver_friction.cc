@@ -7,7 +7,6 @@
 //      penalty's elastic slip. Driven by the real QuasiStaticSolver.
 #include "PetscTestMain.hh"
 #include "meshing/RectangleMesher.hh"
-#include "solver/stages/QuasiStaticSolver.hh"
 #include "solver_support.hh"
 
 #include <cstdio>
@@ -346,14 +345,14 @@ TEST(FrictionBlock, SlidesAtMuNAndSticksBelow)
   };
   const double epsT = kE / (0.1 * kBlockH);  // k/t: default penalty, halo and friction penalty
 
-  QuasiStaticSolver<2> solver;
+  ImplicitRun<2> solver;
   LoadSettings ld = scene.load;
   ld.t_end = 2.0, ld.dt = 2e-3, ld.dt_min = 1e-8, ld.dt_max = 0.02;
   ASSERT_EQ(solver.setup(&model, ld, kE * 2 * scene.particles[0].radius), 0);
   std::vector<BlockStep> steps;
   std::vector<double> ux1;  // bottom Gauss point x-displacements at the end of the pressing
   PetscErrorCapture capture;
-  const PetscErrorCode ierr = solver.run([&](const SolverStats &, std::string &) -> PetscErrorCode {
+  const PetscErrorCode ierr = solver.run([&](const SolverStats &) -> PetscErrorCode {
     const PetscScalar *u;
     PetscFunctionBeginUser;
     BlockStep s;

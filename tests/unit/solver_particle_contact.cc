@@ -12,7 +12,6 @@
 #include "contact/ContactPair.hh"
 #include "meshing/RectangleMesher.hh"
 #include "meshing/TemplateMesh.hh"
-#include "solver/stages/QuasiStaticSolver.hh"
 #include "solver_support.hh"
 
 #include <array>
@@ -513,7 +512,7 @@ TEST_P(LargeSliding, DISABLED_NormalForceContinuousAndPenetrationBelowHalo)
   ASSERT_EQ(sm.ierr, 0);
   Model<2> &model = sm.model;
   ASSERT_EQ(model.commit(model.committed()), 0);  // starts the platens' friction history
-  QuasiStaticSolver<2> solver;
+  ImplicitRun<2> solver;
   LoadSettings ld = sm.scene.load;
   ld.t_end = 3.0, ld.dt = 1e-3, ld.dt_min = 1e-8, ld.dt_max = 0.01;
   ld.regularization = sm.scene.load.regularization;
@@ -525,7 +524,7 @@ TEST_P(LargeSliding, DISABLED_NormalForceContinuousAndPenetrationBelowHalo)
   std::vector<Step> steps;
   std::vector<double> x;
   PetscErrorCapture capture;
-  const PetscErrorCode ierr = solver.run([&](const SolverStats &, std::string &) -> PetscErrorCode {
+  const PetscErrorCode ierr = solver.run([&](const SolverStats &) -> PetscErrorCode {
     PetscFunctionBeginUser;
     PetscCall(CommittedCoordinates(model, x));
     Step s;
@@ -698,7 +697,7 @@ SelfContactRun RunU(int order, bool self)
     }
     return true;
   };
-  QuasiStaticSolver<2> solver;
+  ImplicitRun<2> solver;
   LoadSettings ld = sm.scene.load;
   ld.t_end = 1.0, ld.dt = 1e-3, ld.dt_min = 1e-8, ld.dt_max = 0.02;
   ld.regularization = sm.scene.load.regularization;
@@ -708,7 +707,7 @@ SelfContactRun RunU(int order, bool self)
   }
   std::vector<double> x;
   PetscErrorCapture capture;
-  const PetscErrorCode ierr = solver.run([&](const SolverStats &, std::string &) -> PetscErrorCode {
+  const PetscErrorCode ierr = solver.run([&](const SolverStats &) -> PetscErrorCode {
     PetscFunctionBeginUser;
     PetscCall(CommittedCoordinates(model, x));
     // Depth of each slot-face point past the opposite slot face, measured horizontally against

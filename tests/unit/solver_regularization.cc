@@ -7,7 +7,6 @@
 // point each at t = 0 and squeeze it by 3 % of R each by t = 1, in 10 equal load steps (halo law,
 // h = R/4, finite kinematics unless stated).
 #include "PetscTestMain.hh"
-#include "solver/stages/QuasiStaticSolver.hh"
 #include "solver_support.hh"
 
 #include <Eigen/Eigenvalues>
@@ -48,7 +47,7 @@ Run Solve(DiscModel &dm)
 {
   Run r;
   Model<2> &model = dm.model;
-  QuasiStaticSolver<2> solver;
+  ImplicitRun<2> solver;
   Vec prev;
   LoadSettings ld = dm.scene.load;
   ld.dt_min = 1e-6;
@@ -57,7 +56,7 @@ Run Solve(DiscModel &dm)
   r.ierr = solver.setup(&model, ld, kE * 2 * dm.setup.radius);
   if (r.ierr) return r;
   PetscErrorCapture capture;  // a failed run reports its error here instead of a traceback
-  r.ierr = solver.run([&](const SolverStats &st, std::string &) -> PetscErrorCode {
+  r.ierr = solver.run([&](const SolverStats &st) -> PetscErrorCode {
     Eigen::VectorXd un, up;
     PetscFunctionBeginUser;
     PetscCall(ToEigen(model.committed(), un));

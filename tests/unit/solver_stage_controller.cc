@@ -4,6 +4,7 @@
 // In implicit mode a request is ignored. A stage entered again within -hybrid_recurrence_steps
 // implicit steps of a hand-back carries the load -hybrid_span_growth times as far as the last.
 #include <algorithm>
+#include <functional>
 #include <vector>
 
 #include "PetscTestMain.hh"
@@ -34,19 +35,24 @@ HookRun RunDisc(const char *mode, bool request, const std::vector<int> &again = 
   DiscModel dm(s);
   HookRun r;
   if ((r.ierr = dm.ierr)) return r;
+  // The controller in the given mode; `request` events come from the test, as fracture's would.
+  struct Observer : StepObserver<2> {
+    std::function<PetscErrorCode(const SolverStats &)> fn;
+    PetscErrorCode record(const SolverStats &st, const StateMeasures<2>::Values &, bool) override { return fn(st); }
+  } observer;
   StageController<2> sc;
   LoadSettings ld = dm.scene.load;
   ld.t_end = 1.0, ld.dt = 0.01, ld.dt_min = 1e-6, ld.dt_max = 0.05;
   if ((r.ierr = sc.setFromOptions(PETSC_COMM_SELF))) return r;
-  if ((r.ierr = sc.setup(&dm.model, ld, kE * 2 * s.radius, nullptr))) return r;
+  if ((r.ierr = sc.setup(&dm.model, ld, StopSettings(), kE * 2 * s.radius, nullptr))) return r;
   int implicitRows = 0;
   double lastImplicit = 0.0, lastImplicitDt = 0.0;
   bool inStage = false;
-  r.ierr = sc.run([&](const SolverStats &st, std::string &) -> PetscErrorCode {
+  observer.fn = [&](const SolverStats &st) -> PetscErrorCode {
     PetscFunctionBeginUser;
     r.rows++;
-    r.explicitRows += st.stage == "explicit";
-    if (st.stage == "explicit") {
+    r.explicitRows += st.stage == Stage::Explicit;
+    if (st.stage == Stage::Explicit) {
       if (!inStage) r.spans.push_back(0.0), r.dts.push_back(lastImplicitDt);
       r.spans.back() = dm.model.committedTime() - lastImplicit;
       inStage = true;
@@ -58,7 +64,8 @@ HookRun RunDisc(const char *mode, bool request, const std::vector<int> &again = 
     if (request && (implicitRows == 3 || std::find(again.begin(), again.end(), implicitRows) != again.end()))
       sc.requestExplicitStage("test event");
     PetscFunctionReturn(0);
-  });
+  };
+  r.ierr = sc.run(observer);
   r.switches = sc.stats().stageSwitches;
   r.explicitSteps = sc.stats().explicitSteps;
   r.finalTime = dm.model.committedTime();

@@ -17,6 +17,7 @@
 #include "PetscTestMain.hh"
 #include "solver/model/Model.hh"
 #include "solver/scene/Scene.hh"
+#include "solver/stages/StageController.hh"
 
 namespace compax::test {
 
@@ -229,5 +230,35 @@ PetscErrorCode Tangent(Model<dim> &model, const Eigen::VectorXd &u, Mat *K)
   PetscCall(VecDestroy(&U));
   PetscFunctionReturn(0);
 }
+
+// The static load path of a model as a run takes it with -solver_mode implicit (the stage
+// controller's implicit stage), calling `fn` after every accepted step.
+template <int dim>
+class ImplicitRun : public StepObserver<dim> {
+ public:
+  using StepFn = std::function<PetscErrorCode(const SolverStats &)>;
+  PetscErrorCode setup(Model<dim> *model, const LoadSettings &load, double forceScale)
+  {
+    PetscFunctionBeginUser;
+    PetscCall(controller.setFromOptions(PETSC_COMM_SELF));
+    controller.setMode(SolverMode::Implicit);
+    PetscCall(controller.setup(model, load, StopSettings(), forceScale, nullptr));
+    PetscFunctionReturn(0);
+  }
+  PetscErrorCode run(StepFn fn = nullptr)
+  {
+    fn_ = std::move(fn);
+    return controller.run(*this);
+  }
+  PetscErrorCode record(const SolverStats &st, const typename StateMeasures<dim>::Values &, bool) override
+  {
+    return fn_ ? fn_(st) : 0;
+  }
+  const SolverStats &stats() const { return controller.stats(); }
+  StageController<dim> controller;
+
+ private:
+  StepFn fn_;
+};
 
 }  // namespace compax::test

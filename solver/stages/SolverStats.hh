@@ -1,0 +1,70 @@
+// What the stages report: the stage a run is in, why it ended, and its counters.
+#pragma once
+
+#include <string>
+
+namespace compax {
+
+// The states of the stage machine (solver/stages/StageController.hh).
+enum class Stage { Implicit, Stabilized, Explicit };
+
+// history.csv's `stage` column.
+inline const char *StageName(Stage s)
+{
+  switch (s) {
+    case Stage::Implicit: return "implicit";
+    case Stage::Stabilized: return "stabilized";
+    case Stage::Explicit: return "explicit";
+  }
+  return "unknown";
+}
+
+// Why a run ended. Completed: at the end of the load or at a target (text: which target, or
+// empty); Stopped: at a user's limit (wall time, step count); Failed: a guard ended it (the energy
+// balance); Error: a solver error (text: its diagnosis, or empty when the error carried it).
+struct StopReason {
+  enum class Kind { None, Completed, Stopped, Failed, Error };
+  Kind kind = Kind::None;
+  std::string text;
+
+  bool set() const { return kind != Kind::None; }
+  // The summary's stop_reason: "completed[: why]", "stopped: why", "failed: why", or the error.
+  std::string str() const
+  {
+    switch (kind) {
+      case Kind::None: return "";
+      case Kind::Completed: return text.empty() ? "completed" : "completed: " + text;
+      case Kind::Stopped: return "stopped: " + text;
+      case Kind::Failed: return "failed: " + text;
+      case Kind::Error: return text.empty() ? "error" : text;
+    }
+    return "";
+  }
+};
+
+// The outcome of one step of a stage (QuasiStaticSolver::step, ExplicitSolver::step).
+struct StepResult {
+  bool converged = false;  // accepted and committed (implicit: balanced at t + dt)
+  double shrink = 0.0;     // implicit, > 0: not solved, the predictor enters contact too deep: shorten the step by this factor
+  bool singular = false;   // implicit: Newton failed with a correction far beyond the step's motion (nearly singular tangent)
+  std::string reason;      // the diagnosis of a step that failed
+};
+
+struct SolverStats {
+  int steps = 0, newtonIts = 0, linearIts = 0, cutbacks = 0;
+  int entryReductions = 0;  // steps shortened before solving because a contact entered too deep
+  int lastNewtonIts = 0, lastLinearIts = 0;
+  double lastDt = 0.0;
+  double solveTime = 0.0;  // seconds in linear solves (factorisation + triangular solves)
+  StopReason stop;
+  Stage stage = Stage::Implicit;
+  int explicitSteps = 0, stageSwitches = 0, explicitRejections = 0;
+  double kineticEnergy = 0.0;        // ½ vᵀMv of the last recorded state (0 in implicit stages)
+  double initialKinetic = 0.0;       // ½ vᵀMv of the initial velocities (explicit runs)
+  double momentum[3] = {0.0, 0.0, 0.0};  // Σ m v of the particles (explicit stages; t·mm/s per mm)
+  double dampingDissipation = 0.0;   // energy removed by explicit-stage damping so far (N·mm/mm)
+  double addedMassPercent = 0.0;     // mass scaling: added mass over the physical mass, in %
+  double explicitTime = 0.0;         // seconds in explicit stages
+};
+
+}  // namespace compax
