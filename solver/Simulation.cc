@@ -106,9 +106,9 @@ std::map<std::string, double> TimeSplit(const Model<dim> &model, const SolverSta
                                         double wall)
 {
   std::map<std::string, double> split = {{"meshing", model.disc().meshingTime()},
-                                         {"assembly", model.assemblyTime},
-                                         {"contact", model.contactTime - model.contactSearchTime},
-                                         {"contact_search", model.contactSearchTime},
+                                         {"assembly", model.timings().assembly},
+                                         {"contact", model.timings().contact - model.timings().contactSearch},
+                                         {"contact_search", model.timings().contactSearch},
                                          {"linear_solve", st.solveTime},
                                          {"output", rec.outputTime()}};
   double other = wall;
@@ -131,7 +131,7 @@ PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
   LoadSettings &ld = scene.load;
   PetscCall(CompleteLoad(comm, model, ld));
   double E = 0.0, L = 0.0;
-  for (int c = 0; c < model.disc().numCells(); ++c) E = std::max(E, model.cellMaterial(c).youngsModulus());
+  for (int c = 0; c < model.disc().numCells(); ++c) E = std::max(E, model.cells().material(c).youngsModulus());
   for (const auto &p : scene.particles) L = std::max(L, 2 * p.radius);
   PetscCall(solver.setFromOptions(comm));
   Vec V0;

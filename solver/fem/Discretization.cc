@@ -454,6 +454,16 @@ void Discretization<dim>::triangleFaceGeometry(int faceQuadrature)
   }
 }
 
+template <int dim>
+PetscErrorCode Discretization<dim>::createVector(Vec *U) const
+{
+  PetscFunctionBeginUser;
+  PetscCall(DMCreateGlobalVector(dm_, U));
+  PetscCall(VecSetBlockSize(*U, dim));
+  PetscCall(VecZeroEntries(*U));
+  PetscFunctionReturn(0);
+}
+
 template class Discretization<2>;
 template class Discretization<3>;
 

@@ -30,6 +30,8 @@ class Discretization {
   PetscErrorCode create(MPI_Comm comm, const Scene &scene, const std::vector<char> &split = {});
 
   DM dm() const { return dm_; }
+  // A zeroed displacement vector (dim dofs per node, block size dim).
+  PetscErrorCode createVector(Vec *U) const;
   int order() const { return order_; }
   int nodesPerCell() const { return nen_; }
   int quadraturePoints() const { return nqp_; }

@@ -38,12 +38,14 @@ void LinkOpening(const S (*xv)[2], const double *N, const double *dN, S &dn, S &
 }  // namespace
 
 template <int dim>
-PetscErrorCode CohesiveZone<dim>::setup(MPI_Comm comm, Discretization<dim> *disc,
+PetscErrorCode CohesiveZone<dim>::setup(MPI_Comm comm, const Discretization<dim> *disc,
                                         const std::vector<CohesiveLaw> &particleLaw,
-                                        const std::vector<double> &particleE, double stiffness)
+                                        const std::vector<double> &particleE, double stiffness,
+                                        SurfaceListener *surface)
 {
   PetscFunctionBeginUser;
   disc_ = disc;
+  surface_ = surface;
   const SurfaceMesh &s = disc->surface();
   const int nl = disc->numLinks(), nqp = s.nqp;
   laws_.resize(nl);
@@ -226,7 +228,7 @@ void CohesiveZone<dim>::openings(int l, const double *x, double *dnq) const
 }
 
 template <int dim>
-void CohesiveZone<dim>::commit(const double *x, int &newlyFailed, const std::function<bool(int)> &admit)
+void CohesiveZone<dim>::commit(const double *x, int &newlyFailed)
 {
   const int nl = disc_->numLinks(), nqp = disc_->surface().nqp;
   newlyFailed = 0;
@@ -248,19 +250,19 @@ void CohesiveZone<dim>::commit(const double *x, int &newlyFailed, const std::fun
   // links are tried together first, and one by one only if that fails: each try is a contact
   // evaluation of the whole model (measured on case 3, 25 brittle discs: tens of releases a step).
   auto release = [&](int l, bool on) {
-    disc_->setFaceActive(disc_->linkFaces()[2 * l], on);
-    disc_->setFaceActive(disc_->linkFaces()[2 * l + 1], on);
+    surface_->setFaceActive(disc_->linkFaces()[2 * l], on);
+    surface_->setFaceActive(disc_->linkFaces()[2 * l + 1], on);
     released_[l] = on;
   };
   if (!ready.empty()) {
     for (int l : ready) release(l, true);
     updateBodies();
-    if (admit && !admit(ready[0])) {
+    if (!surface_->releaseAdmissible()) {
       for (int l : ready) release(l, false);
       for (int l : ready) {
         release(l, true);
         updateBodies();
-        if (!admit(l)) release(l, false);
+        if (!surface_->releaseAdmissible()) release(l, false);
       }
       updateBodies();
     }
@@ -337,7 +339,7 @@ void CohesiveZone<dim>::updateBodies()
   const std::vector<int> roots = pieceRoots(released_);
   std::vector<int> body(faceCell_.size());
   for (size_t f = 0; f < body.size(); ++f) body[f] = roots[faceCell_[f]];
-  disc_->setFaceBodies(std::move(body));
+  surface_->setFaceBodies(std::move(body));
 }
 
 template <int dim>

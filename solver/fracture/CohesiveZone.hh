@@ -21,11 +21,11 @@
 
 #include <petscmat.h>
 
-#include <functional>
 #include <vector>
 
 #include "materials/CohesiveLaw.hh"
 #include "solver/fem/Discretization.hh"
+#include "solver/fracture/SurfaceListener.hh"
 
 namespace compax {
 
@@ -39,8 +39,10 @@ class CohesiveZone {
   };
   // particleLaw: f_t and G_f per particle (K0 unused: set per link from stiffness·E/h);
   // stiffness: α of K0 = α E/h, h the link's reference length.
-  PetscErrorCode setup(MPI_Comm comm, Discretization<dim> *disc, const std::vector<CohesiveLaw> &particleLaw,
-                       const std::vector<double> &particleE, double stiffness);
+  // surface: told of every change of the surface mesh (the face bodies at once, crack faces as
+  // links are released).
+  PetscErrorCode setup(MPI_Comm comm, const Discretization<dim> *disc, const std::vector<CohesiveLaw> &particleLaw,
+                       const std::vector<double> &particleE, double stiffness, SurfaceListener *surface);
   bool active() const { return !laws_.empty(); }
   PetscErrorCode evaluate(const double *x, double *R, Mat K, Result &res);
   // Stiffness probe (cf. ParticleContact::setProbe): while on, K gets every link's largest
@@ -50,9 +52,9 @@ class CohesiveZone {
   // brittle impact: the increment grew 5x after the disc shattered and the kinetic energy blew up).
   void setProbe(bool on) { probe_ = on; }
   // Accepts the last evaluation at coordinates x. Returns the number of links that failed in this
-  // step. Failed links that are open hand their faces to contact if admit(l), called with the
-  // faces already active, says the state stays admissible.
-  void commit(const double *x, int &newlyFailed, const std::function<bool(int)> &admit);
+  // step. Failed links that are open hand their faces to contact if the surface listener, told of
+  // them, finds the state still admissible.
+  void commit(const double *x, int &newlyFailed);
 
   // Committed quantities.
   double dissipation() const { return dissipationN_; }
@@ -77,7 +79,8 @@ class CohesiveZone {
   void findFragments();
   void updateBodies();
 
-  Discretization<dim> *disc_ = nullptr;
+  const Discretization<dim> *disc_ = nullptr;
+  SurfaceListener *surface_ = nullptr;
   std::vector<CohesiveLaw> laws_;        // per link
   std::vector<double> kOld_, kNew_;      // per link Gauss point: largest normal opening
   std::vector<double> shearOld_, shearNew_;  // per link Gauss point: slip energy released by damage

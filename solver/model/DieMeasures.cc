@@ -222,7 +222,7 @@ PetscErrorCode DieMeasures<dim>::compute(const Model<dim> &model, Vec U, Values 
     const int nc = d.numCells(), nqp = d.quadraturePoints(), nen = d.nodesPerCell();
     const int *cn = d.cellNodes().data();
     const double *G = d.gradN().data(), *W = d.wdetJ().data();
-    const double *S = model.points().stress.data();
+    const double *S = model.cells().points().stress.data();
     const bool small = model.kinematics() == Kinematics::Small;
     const double t = model.committedTime();
     const PetscScalar *u;

@@ -22,8 +22,8 @@ EnergyBalance StateMeasures<dim>::Balance(const Model<dim> &m, const StageEnergi
 {
   EnergyBalance e;
   const double Ek = stage.kinetic, Dp = m.plasticDissipation(), Dc = m.contactDissipation();
-  const double Dd = stage.damping + m.stabilizationDissipation(), W = stage.initialKinetic + m.externalWork();
-  const double stored = Ek + m.strainEnergy() + m.contactEnergy() + Dp + Dc + Dd + m.fractureDissipation();
+  const double Dd = stage.damping + m.energy().stabilizationDissipation(), W = stage.initialKinetic + m.energy().externalWork();
+  const double stored = Ek + m.energy().strainEnergy() + m.energy().contactEnergy() + Dp + Dc + Dd + m.fractureDissipation();
   const double scale = std::max({std::abs(W), stored, 1e-300});
   e.kinetic = Ek;
   e.contactDissipation = Dc;

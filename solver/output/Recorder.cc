@@ -103,7 +103,7 @@ PetscErrorCode Recorder<dim>::record(const SolverStats &st, const typename State
   m.contact().nodalPressure(x.data(), t, nodal, &peak);
   const auto &cr = m.contactResult();
   int yielded = 0;
-  for (unsigned char y : m.points().yielded) yielded += y;
+  for (unsigned char y : m.cells().points().yielded) yielded += y;
   std::vector<std::string> row = {std::to_string(st.steps), Num(t), std::to_string(st.lastNewtonIts)};
   for (size_t b = 0; b < m.bodies().size(); ++b) {
     const auto u = m.bodies()[b].displacement(t);
@@ -115,9 +115,9 @@ PetscErrorCode Recorder<dim>::record(const SolverStats &st, const typename State
   row.push_back(Num(st.lastDt));
   row.push_back(std::to_string(st.lastLinearIts));
   row.push_back(Num(t0 - start_));
-  row.push_back(Num(m.strainEnergy()));
-  row.push_back(Num(m.contactEnergy()));
-  row.push_back(Num(m.externalWork()));
+  row.push_back(Num(m.energy().strainEnergy()));
+  row.push_back(Num(m.energy().contactEnergy()));
+  row.push_back(Num(m.energy().externalWork()));
   row.push_back(Num(m.plasticDissipation()));
   row.push_back(std::to_string(yielded));
   row.push_back(Num(v.energy.kinetic));
@@ -191,7 +191,7 @@ PetscErrorCode Recorder<dim>::writeFields(Vec U)
   const Model<dim> &m = *model_;
   const Discretization<dim> &d = m.disc();
   const int nn = d.numNodes(), nc = d.numCells(), nqp = d.quadraturePoints(), nen = d.nodesPerCell();
-  const PointStorage &ps = m.points();
+  const PointStorage &ps = m.cells().points();
   PetscFunctionBeginUser;
   if (!fieldsOpen_) {
     std::vector<std::int64_t> conn(d.cellNodes().begin(), d.cellNodes().end());
@@ -214,7 +214,7 @@ PetscErrorCode Recorder<dim>::writeFields(Vec U)
   const double *W = d.wdetJ().data();
   static const int map9[9] = {0, 3, 5, 3, 1, 4, 5, 4, 2};
   for (int c = 0; c < nc; ++c) {
-    const Material<dim> &mat = m.cellMaterial(c);
+    const Material<dim> &mat = m.cells().material(c);
     const int hs = ps.histSize[c];
     for (int q = 0; q < nqp; ++q) {
       const size_t cq = (size_t)c * nqp + q;

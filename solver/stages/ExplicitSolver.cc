@@ -100,7 +100,7 @@ PetscErrorCode ExplicitSolver<dim>::setup(Model<dim> *model, const ExplicitSetti
     for (size_t k = i; k < X.size(); k += dim) lo = std::min(lo, X[k]), hi = std::max(hi, X[k]);
     L = std::max(L, hi - lo);
   }
-  for (int c = 0; c < model_->disc().numCells(); ++c) E = std::max(E, model_->cellMaterial(c).youngsModulus());
+  for (int c = 0; c < model_->disc().numCells(); ++c) E = std::max(E, model_->cells().material(c).youngsModulus());
   tiny_ = 1e-12 * E * L * L;
   PetscFunctionReturn(0);
 }
@@ -155,7 +155,7 @@ template <int dim>
 PetscErrorCode ExplicitSolver<dim>::begin(Vec V0, double massScalingDt)
 {
   PetscFunctionBeginUser;
-  model_->setRegularization(false);
+  model_->springs().setRegularization(false);
   PetscCall(VecCopy(model_->committed(), U_));
   if (V0) PetscCall(VecCopy(V0, V_));
   else PetscCall(VecZeroEntries(V_));
@@ -198,7 +198,7 @@ PetscErrorCode ExplicitSolver<dim>::begin(Vec V0, double massScalingDt)
   kinetic_ = 0.0;
   for (size_t i = 0; i < m_.size(); ++i) kinetic_ += 0.5 * m_[i] * v[i] * v[i];
   PetscCall(VecRestoreArrayRead(V_, &v));
-  budget_ = kinetic_ + model_->strainEnergy() + model_->contactEnergy() - model_->externalWork();
+  budget_ = kinetic_ + model_->energy().strainEnergy() + model_->energy().contactEnergy() - model_->energy().externalWork();
   stats_->kineticEnergy = kinetic_;
   PetscFunctionReturn(0);
 }
@@ -207,7 +207,7 @@ template <int dim>
 PetscErrorCode ExplicitSolver<dim>::end()
 {
   PetscFunctionBeginUser;
-  model_->setRegularization(true);
+  model_->springs().setRegularization(true);
   stats_->kineticEnergy = 0.0;
   PetscFunctionReturn(0);
 }
@@ -310,7 +310,7 @@ PetscErrorCode ExplicitSolver<dim>::step(double tEnd, StepResult &result)
   }
   // Divergence: a stable run cannot hold more kinetic energy than it started with plus the work
   // done on it since; an unstable one grows exponentially past that within a few steps.
-  const double avail = budget_ + model_->externalWork();
+  const double avail = budget_ + model_->energy().externalWork();
   if (!(std::isfinite(kinetic_) && kinetic_ <= 2.0 * std::max(avail, 0.0) + tiny_)) {
     PetscCall(PetscSNPrintf(why, sizeof(why),
                             "explicit stage diverged at t = %g: kinetic energy %g N.mm/mm exceeds twice the energy "

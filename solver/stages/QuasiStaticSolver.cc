@@ -165,7 +165,7 @@ PetscErrorCode QuasiStaticSolver<dim>::setup(Model<dim> *model, const LoadSettin
   // inexact solves broke Newton's convergence so often that 68 of 87 steps needed stabilisation
   // (bench/case4_spheres.py).
   iterative_ = mode == 2 || (mode == 0 && dim == 3 && model_->disc().numDofs() >= minDofs && model_->symmetricTangent());
-  model_->setNearNullSpace(iterative_);
+  model_->sparsity().setNearNullSpace(iterative_);
   PetscCall(model_->createMatrix(&K_));
   PetscCall(model_->createVector(&U_));
   PetscCall(model_->createVector(&dUprev_));
@@ -259,7 +259,7 @@ PetscErrorCode QuasiStaticSolver<dim>::trySolve(double t, double dt, bool &ok, d
     }
   }
   PetscLogDouble t0, t1;
-  const double eval0 = model_->assemblyTime + model_->contactTime;
+  const double eval0 = model_->timings().assembly + model_->timings().contact;
   PetscCall(PetscTime(&t0));
   // R already holds the residual of the predictor (computed above for its admissibility and the
   // entry control): SNES starts from it instead of evaluating it a second time.
@@ -267,7 +267,7 @@ PetscErrorCode QuasiStaticSolver<dim>::trySolve(double t, double dt, bool &ok, d
   PetscCall(SNESSolve(snes_, nullptr, U_));
   PetscCall(PetscTime(&t1));
   // What SNESSolve spent outside our residual/tangent evaluations is the linear solver's.
-  stats_->solveTime += (t1 - t0) - (model_->assemblyTime + model_->contactTime - eval0);
+  stats_->solveTime += (t1 - t0) - (model_->timings().assembly + model_->timings().contact - eval0);
   PetscCall(SNESGetConvergedReason(snes_, &reason));
   PetscCall(SNESGetIterationNumber(snes_, &its));
   PetscCall(SNESGetLinearSolveIterations(snes_, &lits));

@@ -107,10 +107,10 @@ PetscErrorCode StageController<dim>::setup(Model<dim> *model, const LoadSettings
   // would absorb instead. A scene whose lost paths are mechanisms rather than cracks (a triaxial
   // cell whose frictionless packing rearranges; its brittle particles' failed links still request
   // explicit stages) asks for them.
-  if (mode_ == SolverMode::Hybrid && hy_.stabilization > 0.0 && !model->stabilized() &&
+  if (mode_ == SolverMode::Hybrid && hy_.stabilization > 0.0 && !model->springs().stabilized() &&
       (!model->fracture().active() || hy_.stabilizationGiven)) {
-    model->setStabilization(hy_.stabilization);
-    model->setStabilized(false);
+    model->springs().setStabilization(hy_.stabilization);
+    model->springs().setStabilized(false);
     stabStages_ = true;
   }
   // Hybrid stages are there to find the next static state: damped unless asked otherwise (local
@@ -178,7 +178,7 @@ PetscErrorCode StageController<dim>::failedStep(const StepResult &r)
   // A nearly singular tangent on a second attempt: the path is lost, cutting on cannot help.
   const bool lost = mode_ == SolverMode::Hybrid &&
                     (ls_.fails > hy_.maxCutbacks || next < load_.dt_min || (r.singular && ls_.fails >= 2));
-  if (lost && stabStages_ && !model_->stabilized()) {
+  if (lost && stabStages_ && !model_->springs().stabilized()) {
     // First remedy: the same step again with the dashpots on (the cheap one: a stabilised step
     // costs what a Newton step costs, an explicit stage thousands of steps).
     PetscCall(PetscPrintf(comm,
@@ -192,8 +192,8 @@ PetscErrorCode StageController<dim>::failedStep(const StepResult &r)
   if (lost) {
     std::ostringstream s;
     s << "load step at t = " << ls_.t << " failed " << ls_.fails << " times (" << r.reason << ")";
-    if (model_->stabilized()) s << " with the dashpots on";
-    model_->setStabilized(false);
+    if (model_->springs().stabilized()) s << " with the dashpots on";
+    model_->springs().setStabilized(false);
     stats_.stage = Stage::Implicit;
     PetscCall(explicitStage(s.str(), ls_.dtGood));
     if (stats_.stop.set()) PetscFunctionReturn(0);
@@ -233,8 +233,8 @@ PetscErrorCode StageController<dim>::acceptedStep()
     PetscCall(explicitStage(why, stats_.lastDt));
     if (stats_.stop.set()) PetscFunctionReturn(0);
   }
-  if (plainSince_ >= 0 && !model_->stabilized()) plainSince_++;
-  if (stabStages_ && model_->stabilized() && ++stabSteps_ >= stabMin_) PetscCall(leaveStabilizedStage());
+  if (plainSince_ >= 0 && !model_->springs().stabilized()) plainSince_++;
+  if (stabStages_ && model_->springs().stabilized() && ++stabSteps_ >= stabMin_) PetscCall(leaveStabilizedStage());
   if (model_->committedTime() != ls_.t) {
     // An explicit stage ran: go on from where it left the model.
     ls_.t = model_->committedTime();
@@ -264,7 +264,7 @@ void StageController<dim>::enterStabilizedStage()
 {
   stats_.stageSwitches++;
   stats_.stage = Stage::Stabilized;
-  model_->setStabilized(true);
+  model_->springs().setStabilized(true);
   stabMin_ = plainSince_ >= 0 && plainSince_ < kStabMinSteps ? 4 * stabMin_ : kStabMinSteps;
   stabSteps_ = 0;
 }
@@ -276,14 +276,14 @@ PetscErrorCode StageController<dim>::leaveStabilizedStage()
 {
   PetscFunctionBeginUser;
   const double fsum = model_->bodyForceSum();
-  if (model_->stabilizationForce() > hy_.residualTol * fsum) PetscFunctionReturn(0);
+  if (model_->springs().stabilizationForce() > hy_.residualTol * fsum) PetscFunctionReturn(0);
   plainSince_ = 0;
-  model_->setStabilized(false);
+  model_->springs().setStabilized(false);
   stats_.stage = Stage::Implicit;
   stats_.stageSwitches++;
   PetscCall(PetscPrintf(PetscObjectComm((PetscObject)model_->committed()),
                         "compax: t = %.6g: dashpot forces %.3g of the rigid-body forces, back to Newton\n", ls_.t,
-                        model_->stabilizationForce() / std::max(fsum, 1e-300)));
+                        model_->springs().stabilizationForce() / std::max(fsum, 1e-300)));
   PetscFunctionReturn(0);
 }
 
@@ -305,7 +305,7 @@ PetscErrorCode StageController<dim>::settled(bool &yes)
 {
   double rnorm = 0.0;
   PetscFunctionBeginUser;
-  const double stored = model_->strainEnergy() + model_->contactEnergy();
+  const double stored = model_->energy().strainEnergy() + model_->energy().contactEnergy();
   PetscCall(ex_.residualNorm(rnorm));
   yes = ex_.kineticEnergy() <= hy_.kineticTol * stored && rnorm <= hy_.residualTol * model_->bodyForceSum();
   PetscFunctionReturn(0);

@@ -52,7 +52,7 @@ PetscErrorCode TwiceAssembled(int order, bool cached, Eigen::MatrixXd &D, bool &
   PetscCall(FromEigen(SmoothField(dm.model), U));
   PetscCall(dm.model.createMatrix(&K));
   PetscCall(dm.model.jacobian(U, K));
-  PetscCall(dm.model.cachedPositionsValid(K, used));
+  PetscCall(dm.model.cells().cachedPositionsValid(K, used));
   PetscCall(dm.model.jacobian(U, K));
   PetscCall(ToDense(K, D));
   PetscCall(MatDestroy(&K));

@@ -352,13 +352,13 @@ TEST(ContactDampingSolved, PlatenForceIsLawPlusCTimesIntegralOfRate)
   ASSERT_NEAR(model.committedTime(), 1.0, 1e-12);
   std::printf("  %d steps, worst |F_model − F_predicted|/|F| %.2e, largest damping share %.3f, damping "
               "dissipation %.6g N·mm/mm, external work %.6g\n",
-              steps, worst, share, model.dampingDissipation(), model.externalWork());
+              steps, worst, share, model.energy().dampingDissipation(), model.energy().externalWork());
   // Both are the same sums of the same Gauss-point quantities, computed independently: round-off
   // (the rate x_k − x_{k−1} loses digits to cancellation, ~1e-16 x/Δx per point).
   EXPECT_LT(worst, 1e-9);
   EXPECT_GT(share, 0.05);
-  EXPECT_GT(model.dampingDissipation(), 0.0);
-  EXPECT_LT(model.dampingDissipation(), model.externalWork());
+  EXPECT_GT(model.energy().dampingDissipation(), 0.0);
+  EXPECT_LT(model.energy().dampingDissipation(), model.energy().externalWork());
 }
 
 // ---------------------------------------------------------------------------------------------

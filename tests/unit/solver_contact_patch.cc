@@ -146,7 +146,7 @@ TEST_P(ContactPatch, PressureUniformAcrossNonMatchingInterface)
     if (!touches) continue;
     cells[disc.cellParticle()[e]]++;
     for (int q = 0; q < nqp; ++q) {
-      const double syy = model.points().stress[((size_t)e * nqp + q) * 6 + 1];
+      const double syy = model.cells().points().stress[((size_t)e * nqp + q) * 6 + 1];
       worstS = std::max(worstS, std::abs(syy / sbar - 1.0));
       points++;
     }

@@ -94,7 +94,7 @@ class ThickCylinderT {
     PetscFunctionBeginUser;
     st = IncrementStats();
     double tol = setup.atol;
-    std::vector<unsigned char> prev(model.points().yielded.size(), 0);
+    std::vector<unsigned char> prev(model.cells().points().yielded.size(), 0);
     for (int it = 0; it < setup.maxIterations; ++it) {
       PetscCall(model.jacobian(U, K));
       if (it == 0) PetscCall(model.residual(U, R));  // later: R from the convergence check
@@ -125,7 +125,7 @@ class ThickCylinderT {
       double r;
       PetscCall(FreeNorm(R, r));
       st.res.push_back(r);
-      const std::vector<unsigned char> &yl = model.points().yielded;
+      const std::vector<unsigned char> &yl = model.cells().points().yielded;
       int ny = 0, ns = 0;
       for (size_t q = 0; q < yl.size(); ++q) ny += yl[q], ns += yl[q] != prev[q];
       prev = yl;
@@ -139,7 +139,7 @@ class ThickCylinderT {
     }
     if (!st.converged) PetscFunctionReturn(0);
     PetscCall(model.commit(U));
-    for (unsigned char y : model.points().yielded) st.yieldedPoints += y;
+    for (unsigned char y : model.cells().points().yielded) st.yieldedPoints += y;
     delta += dd;
     PetscFunctionReturn(0);
   }

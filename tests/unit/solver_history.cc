@@ -60,12 +60,12 @@ void Load(ThickCylinder &cyl, int n)
 
 double MaxEquivalentPlasticStrain(const Model<2> &model, const std::vector<double> &hist)
 {
-  const PointStorage &ps = model.points();
+  const PointStorage &ps = model.cells().points();
   const int nqp = model.disc().quadraturePoints();
   double m = 0.0;
   for (int c = 0; c < model.disc().numCells(); ++c)
     for (int q = 0; q < nqp; ++q)
-      m = std::max(m, model.cellMaterial(c).equivalentPlasticStrain(&hist[ps.histOffset[c] + (size_t)q * ps.histSize[c]]));
+      m = std::max(m, model.cells().material(c).equivalentPlasticStrain(&hist[ps.histOffset[c] + (size_t)q * ps.histSize[c]]));
   return m;
 }
 
@@ -86,12 +86,12 @@ TEST(History, PlasticTrialDoesNotLeakIntoCommittedState)
   VecCopy(cyl.U, Uprev);
   ASSERT_NO_FATAL_FAILURE(Load(cyl, 1));  // δ = 1e-3: committed state already plastic
   Model<2> &model = cyl.model;
-  ASSERT_GT(MaxEquivalentPlasticStrain(model, model.points().histOld), 0.0);
+  ASSERT_GT(MaxEquivalentPlasticStrain(model, model.cells().points().histOld), 0.0);
   // Trial: two more increments extrapolated at once; cut back: half an increment.
   VecWAXPY(Utrial, -1.0, Uprev, cyl.U);  // ΔU of the last increment
   VecWAXPY(Uhalf, 0.5, Utrial, cyl.U);
   VecAYPX(Utrial, 2.0, cyl.U);
-  const std::vector<double> hist0 = model.points().histOld;
+  const std::vector<double> hist0 = model.cells().points().histOld;
   const double D0 = model.plasticDissipation();
   const std::vector<double> rCommitted = ResidualAt(cyl, cyl.U);
   const std::vector<double> rHalf = ResidualAt(cyl, Uhalf);
@@ -99,16 +99,16 @@ TEST(History, PlasticTrialDoesNotLeakIntoCommittedState)
   ASSERT_EQ(model.jacobian(Utrial, cyl.K), 0);
   ASSERT_EQ(model.residual(Utrial, cyl.R), 0);
   int flowing = 0;
-  for (unsigned char y : model.points().yielded) flowing += y;
+  for (unsigned char y : model.cells().points().yielded) flowing += y;
   EXPECT_GT(flowing, 0);
-  EXPECT_NE(model.points().histNew, hist0);  // the trial did flow ...
-  EXPECT_EQ(model.points().histOld, hist0);  // ... without touching the committed history
+  EXPECT_NE(model.cells().points().histNew, hist0);  // the trial did flow ...
+  EXPECT_EQ(model.cells().points().histOld, hist0);  // ... without touching the committed history
   EXPECT_EQ(model.plasticDissipation(), D0);
 
   EXPECT_EQ(ResidualAt(cyl, Uhalf), rHalf);
   EXPECT_EQ(ResidualAt(cyl, cyl.U), rCommitted);
   std::printf("trial state: %d of %zu points flowing; committed history and residuals unchanged\n",
-              flowing, model.points().yielded.size());
+              flowing, model.cells().points().yielded.size());
   VecDestroy(&Uprev);
   VecDestroy(&Utrial);
   VecDestroy(&Uhalf);
@@ -139,9 +139,9 @@ TEST(History, CutBackStepLeavesNoTrace)
   ASSERT_EQ(Copy(direct.U, ud), 0);
   ASSERT_EQ(Copy(cut.U, uc), 0);
   EXPECT_EQ(uc, ud);
-  EXPECT_EQ(cut.model.points().histOld, direct.model.points().histOld);
+  EXPECT_EQ(cut.model.cells().points().histOld, direct.model.cells().points().histOld);
   EXPECT_EQ(cut.model.plasticDissipation(), direct.model.plasticDissipation());
-  EXPECT_EQ(cut.model.strainEnergy(), direct.model.strainEnergy());
+  EXPECT_EQ(cut.model.energy().strainEnergy(), direct.model.energy().strainEnergy());
 }
 
 // Requirement (b): committing a plastic step changes the committed history (equivalent plastic
@@ -153,28 +153,28 @@ TEST(History, CommitUpdatesHistoryAndConvergedStateDoesNotFlow)
   ASSERT_EQ(cyl.ierr, 0);
   Model<2> &model = cyl.model;
   ASSERT_NO_FATAL_FAILURE(Load(cyl, 1));  // elastic
-  EXPECT_EQ(MaxEquivalentPlasticStrain(model, model.points().histOld), 0.0);
+  EXPECT_EQ(MaxEquivalentPlasticStrain(model, model.cells().points().histOld), 0.0);
   for (int k = 0; k < 3; ++k) {  // δ = 1e-3 ... 2e-3, the plastic zone spreading
-    const std::vector<double> before = model.points().histOld;
+    const std::vector<double> before = model.cells().points().histOld;
     const double ebarBefore = MaxEquivalentPlasticStrain(model, before);
     ASSERT_NO_FATAL_FAILURE(Load(cyl, 1));
-    const std::vector<double> after = model.points().histOld;
+    const std::vector<double> after = model.cells().points().histOld;
     const double ebar = MaxEquivalentPlasticStrain(model, after);
     EXPECT_NE(after, before);
     EXPECT_GT(ebar, ebarBefore);
-    const double D = model.plasticDissipation(), psi = model.strainEnergy();
+    const double D = model.plasticDissipation(), psi = model.energy().strainEnergy();
 
     ASSERT_EQ(model.residual(cyl.U, cyl.R), 0);
     ASSERT_EQ(model.jacobian(cyl.U, cyl.K), 0);
     int flowing = 0;
-    for (unsigned char y : model.points().yielded) flowing += y;
+    for (unsigned char y : model.cells().points().yielded) flowing += y;
     EXPECT_EQ(flowing, 0);
-    EXPECT_EQ(model.points().histNew, after);
+    EXPECT_EQ(model.cells().points().histNew, after);
     ASSERT_EQ(model.commit(cyl.U), 0);
-    EXPECT_EQ(model.points().histOld, after);
+    EXPECT_EQ(model.cells().points().histOld, after);
     EXPECT_EQ(model.plasticDissipation(), D);
     // ψ is recomputed from ε − εp_{n+1} instead of the return's εe: equal to round-off only.
-    EXPECT_NEAR(model.strainEnergy(), psi, 1e-13 * psi);
+    EXPECT_NEAR(model.energy().strainEnergy(), psi, 1e-13 * psi);
     std::printf("δ = %.1e: max ε̄p %.4e, D_plastic %.6e; re-evaluated: %d points flowing\n", cyl.delta,
                 ebar, D, flowing);
   }
@@ -192,7 +192,7 @@ TEST(History, PlasticDissipationEqualsIncrementalPlasticWork)
   ASSERT_EQ(cyl.ierr, 0);
   Model<2> &model = cyl.model;
   const Discretization<2> &disc = model.disc();
-  const PointStorage &ps = model.points();
+  const PointStorage &ps = model.cells().points();
   const int nc = disc.numCells(), nqp = disc.quadraturePoints();
   const double *W = disc.wdetJ().data();
   constexpr int kEp = VonMises<2>::kPlasticTensor;
@@ -231,11 +231,11 @@ TEST(History, PlasticDissipationEqualsIncrementalPlasticWork)
     sOld = ps.stress;
     uOld = u;
     rOld = r;
-    const double D = model.plasticDissipation(), psi = model.strainEnergy();
+    const double D = model.plasticDissipation(), psi = model.energy().strainEnergy();
     std::printf("  %9.2e %12.6e %12.6e %12.6e %12.6e %+12.3e\n", cyl.delta, Wext, psi, D, Wp,
                 D > 0 ? (Wtrap - psi) / D - 1 : 0.0);
   }
-  const double D = model.plasticDissipation(), psi = model.strainEnergy();
+  const double D = model.plasticDissipation(), psi = model.energy().strainEnergy();
   ASSERT_GT(D, 0.0);
   const double balance = (Wext - psi - Dalg - D) / Wext;
   std::printf("D_plastic %.12e, Σ∫σ:Δεp %.12e (rel. diff %.1e); W_ext %.6e = ψ %.6e + D %.6e + "

@@ -26,7 +26,7 @@ void CheckModes(const std::string &options, int particles)
   ASSERT_EQ(scene.dim, dim);
   Model<dim> model;
   ASSERT_EQ(model.setup(PETSC_COMM_SELF, scene), 0);
-  model.setNearNullSpace(true);
+  model.sparsity().setNearNullSpace(true);
   Mat K;
   Vec U;
   ASSERT_EQ(model.createMatrix(&K), 0);

@@ -45,7 +45,7 @@ TEST(Stabilization, DashpotForceTangentAndWork)
   DiscModel dm(Floating());
   ASSERT_EQ(dm.ierr, 0);
   Model<2> &model = dm.model;
-  ASSERT_TRUE(model.stabilized());
+  ASSERT_TRUE(model.springs().stabilized());
   const Eigen::VectorXd u = SmoothField(model), c = Coefficients(model);
   const int n = model.disc().numNodes();
   model.setTrialTime(kDt);
@@ -53,7 +53,7 @@ TEST(Stabilization, DashpotForceTangentAndWork)
   ASSERT_EQ(Residual(model, u, rOn), 0);
   Mat Kon, Koff;
   ASSERT_EQ(Tangent(model, u, &Kon), 0);
-  model.setStabilized(false);
+  model.springs().setStabilized(false);
   ASSERT_EQ(Residual(model, u, rOff), 0);
   ASSERT_EQ(Tangent(model, u, &Koff), 0);
   Eigen::MatrixXd Don, Doff;
@@ -86,14 +86,14 @@ TEST(Stabilization, DashpotForceTangentAndWork)
 
   // The work of the step, recorded at commit (the dashpot force is constant over a backward-Euler
   // step, so its work is force times increment).
-  model.setStabilized(true);
+  model.springs().setStabilized(true);
   Vec U;
   ASSERT_EQ(model.createVector(&U), 0);
   ASSERT_EQ(FromEigen(u, U), 0);
   ASSERT_EQ(model.commit(U), 0);
   VecDestroy(&U);
-  std::printf("work %.6e, closed form %.6e\n", model.stabilizationDissipation(), work);
-  EXPECT_NEAR(model.stabilizationDissipation(), work, 1e-12 * work);
+  std::printf("work %.6e, closed form %.6e\n", model.energy().stabilizationDissipation(), work);
+  EXPECT_NEAR(model.energy().stabilizationDissipation(), work, 1e-12 * work);
 }
 
 // Requirement: no dashpot force at Δt = 0 (a solve at the committed time), or when switched off.
@@ -106,11 +106,11 @@ TEST(Stabilization, NothingAtZeroStepOrWhenOff)
   Eigen::VectorXd rOn, rOff;
   model.setTrialTime(model.committedTime());
   ASSERT_EQ(Residual(model, u, rOn), 0);
-  EXPECT_EQ(model.stabilizationForce(), 0.0);
-  model.setStabilized(false);
+  EXPECT_EQ(model.springs().stabilizationForce(), 0.0);
+  model.springs().setStabilized(false);
   model.setTrialTime(kDt);
   ASSERT_EQ(Residual(model, u, rOff), 0);
-  EXPECT_EQ(model.stabilizationForce(), 0.0);
+  EXPECT_EQ(model.springs().stabilizationForce(), 0.0);
   // Both are the elastic residual alone, to the last bit.
   EXPECT_EQ((rOn - rOff).cwiseAbs().maxCoeff(), 0.0);
   // Without the option the model has no dashpots to switch on.
@@ -118,9 +118,9 @@ TEST(Stabilization, NothingAtZeroStepOrWhenOff)
   plain.extra = "-load_t_end 2";
   DiscModel none(plain);
   ASSERT_EQ(none.ierr, 0);
-  EXPECT_FALSE(none.model.stabilizationAvailable());
-  none.model.setStabilized(true);
-  EXPECT_FALSE(none.model.stabilized());
+  EXPECT_FALSE(none.model.springs().stabilizationAvailable());
+  none.model.springs().setStabilized(true);
+  EXPECT_FALSE(none.model.springs().stabilized());
 }
 
 }  // namespace

@@ -1,0 +1,212 @@
+#include "solver/model/ModelBuilder.hh"
+
+#include <algorithm>
+
+#include "materials/MaterialRegistry.hh"
+#include "solver/model/CohesiveTerm.hh"
+#include "solver/model/Model.hh"
+#include "solver/model/ParticleContactTerm.hh"
+#include "solver/model/RigidContactTerm.hh"
+
+namespace compax {
+
+template <int dim>
+PetscErrorCode ModelBuilder<dim>::Build(MPI_Comm comm, const Scene &scene, Model<dim> &m)
+{
+  bool brittle = false;
+  PetscFunctionBeginUser;
+  PetscCall(Materials(comm, scene, m));
+  PetscCall(Particles(comm, scene, m, brittle));
+  Springs(scene, m);
+  Terms(m);
+  PetscCall(InitialState(comm, scene, m));
+  PetscFunctionReturn(0);
+}
+
+// Every defined material is created (and so validated), used or not; and the rigid bodies.
+template <int dim>
+PetscErrorCode ModelBuilder<dim>::Materials(MPI_Comm comm, const Scene &scene, Model<dim> &m)
+{
+  PetscFunctionBeginUser;
+  m.materials_.clear();
+  for (const std::string &name : scene.materials) {
+    std::unique_ptr<Material<dim>> mat;
+    PetscCall(CreateMaterial<dim>(comm, name, mat));
+    m.materials_.push_back(std::move(mat));
+  }
+  m.particleMaterial_.clear();
+  for (const ParticleDesc &p : scene.particles) {
+    const auto it = std::find(scene.materials.begin(), scene.materials.end(), p.material);
+    m.particleMaterial_.push_back((int)(it - scene.materials.begin()));
+  }
+  m.bodies_.assign(scene.rigidBodies.size(), RigidBody<dim>());
+  for (size_t b = 0; b < m.bodies_.size(); ++b) PetscCall(m.bodies_[b].setFromOptions(comm, scene.rigidBodies[b]));
+  PetscFunctionReturn(0);
+}
+
+// The discretization of the particles (brittle ones split at their interior edges into cohesive
+// links), their cells' point state, and contact.
+template <int dim>
+PetscErrorCode ModelBuilder<dim>::Particles(MPI_Comm comm, const Scene &scene, Model<dim> &m, bool &anyBrittle)
+{
+  PetscBool cached = PETSC_TRUE;
+  PetscFunctionBeginUser;
+  PetscOptionsBegin(comm, "", "Assembly", "solver");
+  PetscCall(PetscOptionsBool("-assembly_cached_positions",
+                             "Add cell tangents straight into the matrix's value array at places found once per "
+                             "nonzero pattern (sequential AIJ; false: MatSetValuesBlocked)",
+                             nullptr, cached, &cached, nullptr));
+  PetscOptionsEnd();
+  std::vector<char> brittle(scene.particles.size(), 0);
+  anyBrittle = false;
+  for (size_t k = 0; k < brittle.size(); ++k) {
+    brittle[k] = m.materials_[m.particleMaterial_[k]]->tensileStrength() > 0.0;
+    anyBrittle = anyBrittle || brittle[k];
+  }
+  PetscCall(m.disc_.create(comm, scene, anyBrittle ? brittle : std::vector<char>()));
+  if (anyBrittle) {
+    std::vector<CohesiveLaw> laws(brittle.size());
+    std::vector<double> E(brittle.size());
+    for (size_t k = 0; k < brittle.size(); ++k) {
+      const Material<dim> &mat = *m.materials_[m.particleMaterial_[k]];
+      laws[k].ft = mat.tensileStrength();
+      laws[k].Gf = mat.fractureEnergy();
+      E[k] = mat.youngsModulus();
+    }
+    PetscCall(m.cohesive_.setup(comm, &m.disc_, laws, E, scene.fracture.stiffness, &m));
+  }
+  std::vector<const Material<dim> *> cellMaterial(m.disc_.numCells());
+  for (int c = 0; c < m.disc_.numCells(); ++c)
+    cellMaterial[c] = m.materials_[m.particleMaterial_[m.disc_.cellParticle()[c]]].get();
+  m.cells_.setup(&m.disc_, std::move(cellMaterial), scene.load.kinematics, cached);
+  double pairMargin = 0.0;
+  Contact(scene, anyBrittle, brittle, m, pairMargin);
+  m.symmetric_ = SymmetricTangent(m);
+  m.sparsity_.setup(&m.disc_, m.particles_.active() ? &m.particles_ : nullptr, pairMargin, m.symmetric_);
+  PetscFunctionReturn(0);
+}
+
+// Contact laws: k proportional to the particle's Young's modulus, halo a fraction of the surface
+// element size (the paper's stable settings).
+template <int dim>
+void ModelBuilder<dim>::Contact(const Scene &scene, bool anyBrittle, const std::vector<char> &brittle, Model<dim> &m,
+                                double &pairMargin)
+{
+  std::vector<ContactLaw> laws(scene.particles.size());
+  for (size_t k = 0; k < laws.size(); ++k) {
+    laws[k].type = scene.contact.law;
+    laws[k].k = scene.contact.penalty * m.materials_[m.particleMaterial_[k]]->youngsModulus();
+    laws[k].t = scene.contact.halo * scene.mesh.contactSize();
+  }
+  m.rigid_.setup(&m.disc_.surface(), &m.bodies_, laws, scene.contact.friction_penalty, scene.contact.damping);
+  // Particle–particle contact, when particles can meet: several particles, or self-contact (of
+  // the fragments of a brittle particle, or asked for).
+  if (!(scene.particles.size() > 1 || scene.contact.self || anyBrittle)) return;
+  typename ParticleContact<dim>::Settings ps;
+  ps.law = scene.contact.law;
+  ps.penalty = scene.contact.penalty;
+  ps.halo = scene.contact.halo * scene.mesh.contactSize();
+  ps.frictionPenalty = scene.contact.friction_penalty;
+  ps.selfContact = scene.contact.self;
+  if (anyBrittle) ps.selfParticle = brittle;
+  ps.unbiased = scene.contact.unbiased;
+  ps.tangentRegularization = scene.contact.tangent_regularization;
+  ps.damping = scene.contact.damping;
+  std::vector<double> pE(scene.particles.size());
+  for (size_t k = 0; k < pE.size(); ++k) pE[k] = m.materials_[m.particleMaterial_[k]]->youngsModulus();
+  m.particles_.setup(&m.disc_.surface(), ps, pE, m.particleMaterial_, scene.contact.particleFriction,
+                     (int)m.materials_.size());
+  // Pairs within one surface element of each other may touch within a step.
+  pairMargin = scene.mesh.h_surface + ps.halo;
+}
+
+// The node springs and dashpots act per node with the weight E/L²·V (V the node's volume, L the
+// particle diameter); see solver/model/NodeSprings.hh for why each.
+template <int dim>
+void ModelBuilder<dim>::Springs(const Scene &scene, Model<dim> &m)
+{
+  const Discretization<dim> &disc = m.disc_;
+  std::vector<double> weight(disc.numNodes()), spring(disc.numNodes());
+  for (int n = 0; n < disc.numNodes(); ++n) {
+    const int k = disc.nodeParticle()[n];
+    const double L = 2.0 * scene.particles[k].radius, E = m.materials_[m.particleMaterial_[k]]->youngsModulus();
+    weight[n] = E / (L * L) * disc.nodeVolume()[n];
+    spring[n] = scene.load.regularization * E / (L * L) * disc.nodeVolume()[n];
+  }
+  double T = scene.load.t_end;
+  for (const auto &b : m.bodies_)
+    if (scene.load.t_end <= 0.0) T = std::max(T, b.endTime());
+  m.springs_.setup(std::move(weight), std::move(spring), T);
+  m.springs_.setStabilization(scene.load.stabilization);
+  m.springs_.setStabilized(scene.load.stabilization > 0.0);
+}
+
+// The residual's terms, in the order of evaluation: a scene pays only for the ones it has.
+template <int dim>
+void ModelBuilder<dim>::Terms(Model<dim> &m)
+{
+  m.terms_.clear();
+  m.ownedTerms_.clear();
+  auto own = [&m](std::unique_ptr<ResidualTerm> t) {
+    m.terms_.push_back(t.get());
+    m.ownedTerms_.push_back(std::move(t));
+  };
+  m.terms_.push_back(&m.cells_);
+  if (m.cohesive_.active()) own(std::make_unique<CohesiveTerm<dim>>(m.cohesive_, m.cres_));
+  own(std::make_unique<RigidContactTerm<dim>>(m.rigid_, m.contact_));
+  if (m.particles_.active()) own(std::make_unique<ParticleContactTerm<dim>>(m.particles_, m.pcontact_));
+  m.terms_.push_back(&m.springs_);
+}
+
+// The initial configuration must be admissible: nothing may start past a halo barrier.
+template <int dim>
+PetscErrorCode ModelBuilder<dim>::InitialState(MPI_Comm comm, const Scene &scene, Model<dim> &m)
+{
+  PetscFunctionBeginUser;
+  PetscCall(m.createVector(&m.Un_));
+  using BodyVec = typename Model<dim>::BodyVec;
+  m.forceN_.assign(m.bodies_.size(), BodyVec::Zero());
+  m.particleForceN_.assign(m.bodies_.size() * scene.particles.size(), BodyVec::Zero());
+  m.time_ = m.timeN_ = 0.0;
+  PetscCall(m.currentCoordinates(m.Un_, m.x_));
+  typename RigidContact<dim>::Result r;
+  PetscCall(m.rigid_.evaluate(m.x_.data(), 0.0, nullptr, nullptr, r));
+  m.xn_ = m.x_;
+  if (m.particles_.active()) {
+    bool changed;
+    PetscCall(m.updateContactPattern(m.Un_, changed));
+    PetscCall(m.particles_.evaluate(m.x_.data(), m.xn_.data(), nullptr, nullptr, m.pcontact_));
+    PetscCheck(m.pcontact_.admissible, comm, PETSC_ERR_USER_INPUT,
+               "initial state: two particles overlap by more than the halo thickness");
+    // Damping measures rates from the initial state (a particle placed inside a halo has not
+    // moved into it); friction's history is left alone, as before.
+    if (scene.contact.damping > 0.0) m.particles_.commit();
+  }
+  PetscCall(m.rigid_.commitDamping(m.x_.data(), 0.0));
+  PetscCheck(r.admissible, comm, PETSC_ERR_USER_INPUT,
+             "initial state: a particle penetrates a rigid body by more than the halo thickness "
+             "(move the body or the particle)");
+  m.contact_ = r;
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+bool ModelBuilder<dim>::SymmetricTangent(const Model<dim> &m)
+{
+  for (const auto &mat : m.materials_)
+    if (!mat->symmetricTangent(m.cells_.kinematics())) return false;
+  for (const auto &b : m.bodies_)
+    if (b.friction() > 0.0) return false;
+  // The links' frame turns with them: their force is not an energy gradient.
+  if (m.cohesive_.active()) return false;
+  // Particle contact projects along smoothed normals in 2D: its force is not an energy gradient
+  // (contact/ContactPair.hh), so its tangent is unsymmetric even without friction. In 3D the
+  // closest-point normal force is one, but the tangential regularisation's spring acts in a plane
+  // that turns with the master face (contact/TriangleContactPair.hh), so it is not either.
+  return !m.particles_.active();
+}
+
+template class ModelBuilder<2>;
+template class ModelBuilder<3>;
+
+}  // namespace compax
