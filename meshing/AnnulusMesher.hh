@@ -4,7 +4,10 @@
 #pragma once
 
 #include <string>
+#include <tuple>
 
+#include "meshing/Mesher.hh"
+#include "meshing/RawMesh.hh"
 #include "meshing/TemplateMesh.hh"
 
 namespace compax {
@@ -20,8 +23,9 @@ struct AnnulusMeshParams {
   bool quarter = false;
 };
 
-// Meshes annuli centred at the origin, with the same conventions and guarantees as DiscMesher
-// (one process-wide gmsh lock, one thread, no exceptions, deterministic output):
+// Meshes annuli centred at the origin (validate, build, get: Mesher.hh), with the same conventions
+// and guarantees as DiscMesher (one process-wide gmsh lock, one thread, no exceptions,
+// deterministic output):
 //  - nodes [0, numVertices) are triangle corners, the rest are P2 edge nodes, each group in
 //    order of first use by the cells;
 //  - cells in gmsh order (Triangle6: v0 v1 v2 n01 n12 n20), counter-clockwise;
@@ -32,19 +36,14 @@ struct AnnulusMeshParams {
 //    loops in the order of their start vertices' (angle, radius);
 //  - P2 edge nodes of edges on the circles lie on the circles; every other edge node is the exact
 //    midpoint of a straight edge; nodes on the quarter's straight edges have an exact 0 coordinate.
-class AnnulusMesher {
- public:
-  // Empty string if p is valid, else a message saying which parameter is wrong.
-  static std::string validate(const AnnulusMeshParams &p);
-
-  // Meshes the annulus into out. Returns false with a message in error on failure (out is then
-  // left empty).
-  static bool build(const AnnulusMeshParams &p, TemplateMesh &out, std::string &error);
-
-  // Cached build: each distinct parameter set is meshed once per process; the reference stays
-  // valid for the process lifetime. On failure returns an empty mesh (numCells() == 0) and sets
-  // error.
-  static const TemplateMesh &get(const AnnulusMeshParams &p, std::string &error);
+class AnnulusMesher : public Mesher<AnnulusMesher, AnnulusMeshParams> {
+ private:
+  friend class Mesher<AnnulusMesher, AnnulusMeshParams>;
+  static constexpr const char *kName = "annulus mesh";
+  static std::string invalid(const AnnulusMeshParams &p);
+  static std::tuple<double, double, double, int, bool> key(const AnnulusMeshParams &p);
+  static bool meshWithGmsh(const AnnulusMeshParams &p, RawMesh &raw, std::string &error);
+  static bool assemble(RawMesh raw, const AnnulusMeshParams &p, TemplateMesh &out, std::string &error);
 };
 
 }  // namespace compax

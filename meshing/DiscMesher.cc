@@ -7,11 +7,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <exception>
-#include <map>
-#include <mutex>
-#include <sstream>
-#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -23,19 +18,6 @@ namespace compax {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-// gmsh element type numbers (fixed by the MSH format).
-constexpr int kGmshTriangle3 = 2;
-constexpr int kGmshTriangle6 = 9;
-
-// Mesh before the final numbering: 2 coordinates per node, nodesPerCell ids per cell.
-struct RawMesh {
-  int nodesPerCell = 3;
-  std::vector<double> X;
-  std::vector<std::int32_t> cells;
-  int numNodes() const { return static_cast<int>(X.size() / 2); }
-  int numCells() const { return static_cast<int>(cells.size()) / nodesPerCell; }
-};
 
 // The domain gmsh meshes: the whole disc, the quarter disc (sector between +x and +y,
 // mirrored about both axes) or the octant (sector between +x and the diagonal x = y,
@@ -111,117 +93,7 @@ void setSizeField(const DiscMeshParams &p, const Geometry &g) {
   field::setAsBackgroundMesh(thr);
 }
 
-// Marks (flag = value) the nodes classified on curve `curve` or its end points.
-void flagCurveNodes(int curve, const std::vector<int> &tagToLocal, std::vector<char> &flags,
-                    char value) {
-  std::vector<std::size_t> tags;
-  std::vector<double> coords, params;
-  gmsh::model::mesh::getNodes(tags, coords, params, 1, curve, true, false);
-  for (std::size_t t : tags) {
-    if (t < tagToLocal.size() && tagToLocal[t] >= 0) flags[tagToLocal[t]] |= value;
-  }
-}
-
 constexpr char kOnArc = 1, kOnXAxis = 2, kOnYAxis = 4, kOnDiagonal = 8;
-
-// Runs gmsh on the octant (p.symmetric and p.diagonal), the quarter disc (p.symmetric) or
-// the whole disc and extracts the used nodes and the triangles. Exceptions from gmsh
-// propagate to the caller; the session ends (model removed, lock released) before the mesh
-// is post-processed.
-bool meshWithGmsh(const DiscMeshParams &p, RawMesh &raw, std::string &error) {
-  // gmsh meshes the unit disc: its geometric tolerances are absolute (1e-8 by default)
-  // and would break particles measured in metres. Coordinates are scaled back below.
-  DiscMeshParams unit = p;
-  unit.radius = 1.0;
-  unit.h_surface = p.h_surface / p.radius;
-  unit.h_interior = p.h_interior / p.radius;
-  unit.grading_distance = DiscMesher::gradingDistance(p) / p.radius;
-  GmshSession session("compax_disc");
-  gmsh::option::setNumber("Mesh.Algorithm", 6);  // Frontal-Delaunay
-  gmsh::option::setNumber("Mesh.Smoothing", 1);
-  gmsh::option::setNumber("Mesh.MeshSizeMax", unit.h_interior);
-  const Geometry g = buildGeometry(1.0, domainOf(p));
-  setSizeField(unit, g);
-  gmsh::model::mesh::generate(2);
-  if (p.order == 2) gmsh::model::mesh::setOrder(2);
-
-  raw.nodesPerCell = p.order == 2 ? 6 : 3;
-  std::vector<std::size_t> elemTags, elemNodes;
-  gmsh::model::mesh::getElementsByType(p.order == 2 ? kGmshTriangle6 : kGmshTriangle3, elemTags,
-                                       elemNodes, g.surface);
-  std::vector<std::size_t> nodeTags;
-  std::vector<double> coords, params;
-  gmsh::model::mesh::getNodes(nodeTags, coords, params, -1, -1, false, false);
-  if (elemTags.empty() || elemNodes.size() != elemTags.size() * raw.nodesPerCell) {
-    error = "gmsh produced no triangles";
-    return false;
-  }
-  std::size_t maxTag = 0;
-  for (std::size_t t : nodeTags) maxTag = std::max(maxTag, t);
-  std::vector<std::size_t> tagToCoord(maxTag + 1, SIZE_MAX);
-  for (std::size_t i = 0; i < nodeTags.size(); ++i) tagToCoord[nodeTags[i]] = i;
-
-  // Keep only nodes used by triangles (the arc centre of the whole disc is not).
-  std::vector<int> tagToLocal(maxTag + 1, -1);
-  raw.cells.reserve(elemNodes.size());
-  for (std::size_t t : elemNodes) {
-    if (t > maxTag || tagToCoord[t] == SIZE_MAX) {
-      error = "gmsh triangle references an unknown node";
-      return false;
-    }
-    if (tagToLocal[t] < 0) {
-      tagToLocal[t] = raw.numNodes();
-      raw.X.push_back(p.radius * coords[3 * tagToCoord[t]]);
-      raw.X.push_back(p.radius * coords[3 * tagToCoord[t] + 1]);
-    }
-    raw.cells.push_back(tagToLocal[t]);
-  }
-
-  std::vector<char> flags(raw.numNodes(), 0);
-  for (int arc : g.arcs) flagCurveNodes(arc, tagToLocal, flags, kOnArc);
-  // Tag -1 would select every curve: only the mirror lines of this domain are flagged.
-  if (g.lineOnXAxis >= 0) flagCurveNodes(g.lineOnXAxis, tagToLocal, flags, kOnXAxis);
-  if (g.lineOnYAxis >= 0) flagCurveNodes(g.lineOnYAxis, tagToLocal, flags, kOnYAxis);
-  if (g.lineOnDiagonal >= 0) flagCurveNodes(g.lineOnDiagonal, tagToLocal, flags, kOnDiagonal);
-  // Nodes on the mirror lines must lie exactly on them for the mirrored copies to merge
-  // bitwise. gmsh's line interpolation already gives exact zeros; snapping makes that a
-  // guarantee, and a large offset would reveal a misclassified node.
-  for (int i = 0; i < raw.numNodes(); ++i) {
-    for (int axis = 0; axis < 2; ++axis) {
-      if (!(flags[i] & (axis == 0 ? kOnYAxis : kOnXAxis))) continue;
-      double &c = raw.X[2 * i + axis];
-      if (std::abs(c) > 1e-12 * p.radius) {
-        error = "node on a mirror line is off the axis";
-        return false;
-      }
-      c = 0.0;
-    }
-  }
-  // Same for the diagonal: x == y exactly makes a node its own image under x <-> y. The
-  // centre is on the x axis too, where y is already 0: it goes to exactly (0, 0).
-  for (int i = 0; i < raw.numNodes(); ++i) {
-    if (!(flags[i] & kOnDiagonal)) continue;
-    double &x = raw.X[2 * i], &y = raw.X[2 * i + 1];
-    if (std::abs(x - y) > 1e-12 * p.radius) {
-      error = "node on the diagonal mirror line is off x = y";
-      return false;
-    }
-    x = y = (flags[i] & kOnXAxis) ? 0.0 : 0.5 * (x + y);
-  }
-  // Straight edges get their edge node at the exact midpoint; only edges on the circle
-  // keep gmsh's node on the arc.
-  if (p.order == 2) {
-    for (int c = 0; c < raw.numCells(); ++c) {
-      const std::int32_t *n = &raw.cells[6 * c];
-      for (int e = 0; e < 3; ++e) {
-        const int a = n[e], b = n[(e + 1) % 3], m = n[3 + e];
-        if (flags[m] & kOnArc) continue;
-        for (int k = 0; k < 2; ++k) raw.X[2 * m + k] = 0.5 * (raw.X[2 * a + k] + raw.X[2 * b + k]);
-      }
-    }
-  }
-  return true;
-}
 
 // Reverses a cell's orientation (swaps corners 1 and 2 and the edge nodes to match).
 void flipCell(std::int32_t *n, int nodesPerCell) {
@@ -291,7 +163,8 @@ RawMesh mirrorQuarter(const RawMesh &q) {
   return full;
 }
 
-bool assemble(RawMesh raw, const DiscMeshParams &p, TemplateMesh &out, std::string &error) {
+// Numbers the mirrored mesh and lists its boundary as one loop.
+bool assembleLoop(RawMesh raw, const DiscMeshParams &p, TemplateMesh &out, std::string &error) {
   if (!AssembleTriangles(p.order, raw.X, std::move(raw.cells), p.radius, out, error)) return false;
   std::vector<std::int32_t> faces, faceFrom;
   if (!BoundaryFaces(out, faces, faceFrom, error)) return false;
@@ -327,93 +200,91 @@ bool assemble(RawMesh raw, const DiscMeshParams &p, TemplateMesh &out, std::stri
   return true;
 }
 
-// The parameter set with the default grading distance resolved, as a cache key.
-using CacheKey = std::tuple<double, double, double, double, int, bool, bool>;
-
-CacheKey keyOf(const DiscMeshParams &p) {
-  return {p.radius, p.h_surface, p.h_interior, DiscMesher::gradingDistance(p),
-          p.order,  p.symmetric, p.diagonal};
-}
-
 }  // namespace
 
-double DiscMesher::gradingDistance(const DiscMeshParams &p) {
-  return p.grading_distance > 0 ? p.grading_distance : 0.5 * p.radius;
+std::tuple<double, double, double, double, int, bool, bool> DiscMesher::key(const DiscMeshParams &p) {
+  return {p.radius, p.h_surface, p.h_interior, gradingDistance(p), p.order, p.symmetric, p.diagonal};
 }
 
-std::string DiscMesher::validate(const DiscMeshParams &p) {
-  std::ostringstream msg;
-  if (!(std::isfinite(p.radius) && p.radius > 0)) {
-    msg << "disc mesh: radius must be a finite positive number (got " << p.radius << ")";
-  } else if (!(std::isfinite(p.h_surface) && p.h_surface > 0)) {
-    msg << "disc mesh: h_surface must be a finite positive number (got " << p.h_surface << ")";
-  } else if (!(std::isfinite(p.h_interior) && p.h_interior >= p.h_surface)) {
-    msg << "disc mesh: h_interior must be finite and >= h_surface (got h_interior = "
-        << p.h_interior << ", h_surface = " << p.h_surface << ")";
-  } else if (p.h_surface > p.radius) {
-    // Coarser than this leaves fewer than ~6 edges around the circle: not a disc.
-    msg << "disc mesh: h_surface must not exceed the radius (got h_surface = " << p.h_surface
-        << ", radius = " << p.radius << ")";
-  } else if (std::isnan(p.grading_distance) || std::isinf(p.grading_distance)) {
-    msg << "disc mesh: grading_distance must be finite (<= 0 selects 0.5 * radius)";
-  } else if (p.order != 1 && p.order != 2) {
-    msg << "disc mesh: order must be 1 or 2 (got " << p.order << ")";
-  } else if (p.diagonal && !p.symmetric) {
-    // The octant is mirrored into the quarter, which the axis mirrors complete.
-    msg << "disc mesh: diagonal symmetry needs symmetric = true";
+std::string DiscMesher::invalid(const DiscMeshParams &p) {
+  std::string why = GradedSizesProblem(p);
+  // The octant is mirrored into the quarter, which the axis mirrors complete.
+  if (why.empty() && p.diagonal && !p.symmetric) why = "diagonal symmetry needs symmetric = true";
+  return why;
+}
+
+// Runs gmsh on the octant (p.symmetric and p.diagonal), the quarter disc (p.symmetric) or
+// the whole disc and extracts the used nodes and the triangles.
+bool DiscMesher::meshWithGmsh(const DiscMeshParams &p, RawMesh &raw, std::string &error) {
+  // gmsh meshes the unit disc: its geometric tolerances are absolute (1e-8 by default)
+  // and would break particles measured in metres. Coordinates are scaled back below.
+  DiscMeshParams unit = p;
+  unit.radius = 1.0;
+  unit.h_surface = p.h_surface / p.radius;
+  unit.h_interior = p.h_interior / p.radius;
+  unit.grading_distance = gradingDistance(p) / p.radius;
+  GmshSession session("compax_disc");
+  gmsh::option::setNumber("Mesh.Algorithm", 6);  // Frontal-Delaunay
+  gmsh::option::setNumber("Mesh.Smoothing", 1);
+  gmsh::option::setNumber("Mesh.MeshSizeMax", unit.h_interior);
+  const Geometry g = buildGeometry(1.0, domainOf(p));
+  setSizeField(unit, g);
+  gmsh::model::mesh::generate(2);
+  if (p.order == 2) gmsh::model::mesh::setOrder(2);
+
+  std::vector<int> tagToLocal;
+  if (!session.extractCells(2, p.order, g.surface, p.radius, raw, tagToLocal, error)) return false;
+
+  std::vector<char> flags(raw.numNodes(), 0);
+  for (int arc : g.arcs) session.flagNodes(1, arc, tagToLocal, flags, kOnArc);
+  // Tag -1 would select every curve: only the mirror lines of this domain are flagged.
+  if (g.lineOnXAxis >= 0) session.flagNodes(1, g.lineOnXAxis, tagToLocal, flags, kOnXAxis);
+  if (g.lineOnYAxis >= 0) session.flagNodes(1, g.lineOnYAxis, tagToLocal, flags, kOnYAxis);
+  if (g.lineOnDiagonal >= 0) session.flagNodes(1, g.lineOnDiagonal, tagToLocal, flags, kOnDiagonal);
+  // Nodes on the mirror lines must lie exactly on them for the mirrored copies to merge
+  // bitwise. gmsh's line interpolation already gives exact zeros; snapping makes that a
+  // guarantee, and a large offset would reveal a misclassified node.
+  for (int i = 0; i < raw.numNodes(); ++i) {
+    for (int axis = 0; axis < 2; ++axis) {
+      if (!(flags[i] & (axis == 0 ? kOnYAxis : kOnXAxis))) continue;
+      double &c = raw.X[2 * i + axis];
+      if (std::abs(c) > 1e-12 * p.radius) {
+        error = "node on a mirror line is off the axis";
+        return false;
+      }
+      c = 0.0;
+    }
   }
-  return msg.str();
-}
-
-bool DiscMesher::build(const DiscMeshParams &p, TemplateMesh &out, std::string &error) {
-  out = TemplateMesh();
-  error = validate(p);
-  if (!error.empty()) return false;
-  RawMesh raw;
-  try {
-    if (!meshWithGmsh(p, raw, error)) {
-      error = "disc mesh: " + error;
+  // Same for the diagonal: x == y exactly makes a node its own image under x <-> y. The
+  // centre is on the x axis too, where y is already 0: it goes to exactly (0, 0).
+  for (int i = 0; i < raw.numNodes(); ++i) {
+    if (!(flags[i] & kOnDiagonal)) continue;
+    double &x = raw.X[2 * i], &y = raw.X[2 * i + 1];
+    if (std::abs(x - y) > 1e-12 * p.radius) {
+      error = "node on the diagonal mirror line is off x = y";
       return false;
     }
-  } catch (const std::exception &e) {
-    error = std::string("disc mesh: gmsh failed: ") + e.what();
-    return false;
-  } catch (const std::string &e) {
-    error = "disc mesh: gmsh failed: " + e;
-    return false;
-  } catch (...) {
-    error = "disc mesh: gmsh failed with an unknown exception";
-    return false;
+    x = y = (flags[i] & kOnXAxis) ? 0.0 : 0.5 * (x + y);
   }
-  if (p.symmetric && p.diagonal) raw = mirrorOctant(raw);
-  if (p.symmetric) raw = mirrorQuarter(raw);
-  if (!assemble(std::move(raw), p, out, error)) {
-    error = "disc mesh: " + error;
-    out = TemplateMesh();
-    return false;
+  // Straight edges get their edge node at the exact midpoint; only edges on the circle
+  // keep gmsh's node on the arc.
+  if (p.order == 2) {
+    for (int c = 0; c < raw.numCells(); ++c) {
+      const std::int32_t *n = &raw.cells[6 * c];
+      for (int e = 0; e < 3; ++e) {
+        const int a = n[e], b = n[(e + 1) % 3], m = n[3 + e];
+        if (flags[m] & kOnArc) continue;
+        for (int k = 0; k < 2; ++k) raw.X[2 * m + k] = 0.5 * (raw.X[2 * a + k] + raw.X[2 * b + k]);
+      }
+    }
   }
   return true;
 }
 
-const TemplateMesh &DiscMesher::get(const DiscMeshParams &p, std::string &error) {
-  static std::mutex cacheMutex;
-  // std::map never moves its elements, so the returned references stay valid.
-  static std::map<CacheKey, TemplateMesh> cache;
-  static const TemplateMesh empty;
-  error = validate(p);
-  if (!error.empty()) return empty;
-  std::lock_guard<std::mutex> lock(cacheMutex);
-  const CacheKey key = keyOf(p);
-  auto it = cache.find(key);
-  if (it != cache.end()) return it->second;
-  TemplateMesh mesh;
-  if (!build(p, mesh, error)) return empty;
-  return cache.emplace(key, std::move(mesh)).first->second;
-}
-
-const TemplateMesh &DiscMesher::get(const DiscMeshParams &p) {
-  std::string ignored;
-  return get(p, ignored);
+bool DiscMesher::assemble(RawMesh raw, const DiscMeshParams &p, TemplateMesh &out, std::string &error) {
+  if (p.symmetric && p.diagonal) raw = mirrorOctant(raw);
+  if (p.symmetric) raw = mirrorQuarter(raw);
+  return assembleLoop(std::move(raw), p, out, error);
 }
 
 }  // namespace compax

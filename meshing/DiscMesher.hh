@@ -2,7 +2,11 @@
 #pragma once
 
 #include <string>
+#include <tuple>
 
+#include "meshing/GradedSizes.hh"
+#include "meshing/Mesher.hh"
+#include "meshing/RawMesh.hh"
 #include "meshing/TemplateMesh.hh"
 
 namespace compax {
@@ -28,9 +32,8 @@ struct DiscMeshParams {
   bool diagonal = false;
 };
 
-// Meshes discs centred at the origin. gmsh is global state: its use is serialised by one
-// process-wide lock (GmshSession, shared with SphereMesher), so the entry points are
-// thread-safe. None of them throws (gmsh exceptions become messages) or calls PETSc.
+// Meshes discs centred at the origin (validate, build, get: Mesher.hh). gmsh is global state:
+// its use is serialised by one process-wide lock (GmshSession, shared with the other meshers).
 //
 // Output conventions (see TemplateMesh):
 //  - nodes [0, numVertices) are triangle corners, the rest are P2 edge nodes, each group in
@@ -41,25 +44,20 @@ struct DiscMeshParams {
 //  - P2 edge nodes of boundary edges lie on the circle (gmsh places them at the mid
 //    parameter of the arc); all other edge nodes are exact midpoints of straight edges.
 // The mesh is a deterministic function of the parameters: identical calls return bitwise
-// identical meshes, in any process, whatever was meshed before.
-class DiscMesher {
+// identical meshes, in any process, whatever was meshed before. The cache key is the parameter
+// set with a default grading distance replaced by its value.
+class DiscMesher : public Mesher<DiscMesher, DiscMeshParams> {
  public:
-  // Empty string if p is valid, else a message saying which parameter is wrong.
-  static std::string validate(const DiscMeshParams &p);
-
-  // Meshes the disc into out. Returns false with a message in error on failure (out is
-  // then left empty).
-  static bool build(const DiscMeshParams &p, TemplateMesh &out, std::string &error);
-
-  // Cached build: each distinct parameter set (after replacing a default grading distance
-  // by its value) is meshed once per process; the reference stays valid for the process
-  // lifetime. On failure returns an empty mesh (numCells() == 0) and sets error.
-  static const TemplateMesh &get(const DiscMeshParams &p, std::string &error);
-  // Same, for callers that have validated p and only need the mesh.
-  static const TemplateMesh &get(const DiscMeshParams &p);
-
   // The grading distance actually used for p.
-  static double gradingDistance(const DiscMeshParams &p);
+  static double gradingDistance(const DiscMeshParams &p) { return GradingDistance(p); }
+
+ private:
+  friend class Mesher<DiscMesher, DiscMeshParams>;
+  static constexpr const char *kName = "disc mesh";
+  static std::string invalid(const DiscMeshParams &p);
+  static std::tuple<double, double, double, double, int, bool, bool> key(const DiscMeshParams &p);
+  static bool meshWithGmsh(const DiscMeshParams &p, RawMesh &raw, std::string &error);
+  static bool assemble(RawMesh raw, const DiscMeshParams &p, TemplateMesh &out, std::string &error);
 };
 
 }  // namespace compax

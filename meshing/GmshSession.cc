@@ -2,9 +2,19 @@
 
 #include <gmsh.h>
 
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+
 namespace compax {
 
 namespace {
+
+// gmsh element type numbers (fixed by the MSH format).
+constexpr int kGmshTriangle3 = 2;
+constexpr int kGmshTriangle6 = 9;
+constexpr int kGmshTetrahedron4 = 4;
+constexpr int kGmshTetrahedron10 = 11;
 
 std::mutex &gmshMutex() {
   static std::mutex m;
@@ -56,6 +66,53 @@ GmshSession::~GmshSession() {
   } catch (...) {
     // Nothing useful to do: the next session adds a fresh model anyway.
   }
+}
+
+bool GmshSession::extractCells(int dim, int order, int tag, double scale, RawMesh &raw,
+                               std::vector<int> &tagToLocal, std::string &error) const
+{
+  const bool tets = dim == 3;
+  raw.dim = dim;
+  raw.nodesPerCell = tets ? (order == 2 ? 10 : 4) : (order == 2 ? 6 : 3);
+  const int type = tets ? (order == 2 ? kGmshTetrahedron10 : kGmshTetrahedron4)
+                        : (order == 2 ? kGmshTriangle6 : kGmshTriangle3);
+  std::vector<std::size_t> elemTags, elemNodes;
+  gmsh::model::mesh::getElementsByType(type, elemTags, elemNodes, tag);
+  std::vector<std::size_t> nodeTags;
+  std::vector<double> coords, params;
+  gmsh::model::mesh::getNodes(nodeTags, coords, params, -1, -1, false, false);
+  if (elemTags.empty() || elemNodes.size() != elemTags.size() * raw.nodesPerCell) {
+    error = tets ? "gmsh produced no tetrahedra" : "gmsh produced no triangles";
+    return false;
+  }
+  std::size_t maxTag = 0;
+  for (std::size_t t : nodeTags) maxTag = std::max(maxTag, t);
+  std::vector<std::size_t> tagToCoord(maxTag + 1, SIZE_MAX);
+  for (std::size_t i = 0; i < nodeTags.size(); ++i) tagToCoord[nodeTags[i]] = i;
+  tagToLocal.assign(maxTag + 1, -1);
+  raw.cells.reserve(elemNodes.size());
+  for (std::size_t t : elemNodes) {
+    if (t > maxTag || tagToCoord[t] == SIZE_MAX) {
+      error = tets ? "gmsh tetrahedron references an unknown node" : "gmsh triangle references an unknown node";
+      return false;
+    }
+    if (tagToLocal[t] < 0) {
+      tagToLocal[t] = raw.numNodes();
+      for (int k = 0; k < dim; ++k) raw.X.push_back(scale * coords[3 * tagToCoord[t] + k]);
+    }
+    raw.cells.push_back(tagToLocal[t]);
+  }
+  return true;
+}
+
+void GmshSession::flagNodes(int dim, int tag, const std::vector<int> &tagToLocal, std::vector<char> &flags,
+                            char value) const
+{
+  std::vector<std::size_t> tags;
+  std::vector<double> coords, params;
+  gmsh::model::mesh::getNodes(tags, coords, params, dim, tag, true, false);
+  for (std::size_t t : tags)
+    if (t < tagToLocal.size() && tagToLocal[t] >= 0) flags[tagToLocal[t]] |= value;
 }
 
 }  // namespace compax

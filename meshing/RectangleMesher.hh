@@ -5,7 +5,10 @@
 #pragma once
 
 #include <string>
+#include <tuple>
 
+#include "meshing/Mesher.hh"
+#include "meshing/RawMesh.hh"
 #include "meshing/TemplateMesh.hh"
 
 namespace compax {
@@ -22,8 +25,9 @@ struct RectangleMeshParams {
   bool structured = false;
 };
 
-// Meshes rectangles centred at the origin, with the same conventions and guarantees as DiscMesher
-// (one process-wide gmsh lock, one thread, no exceptions, deterministic output):
+// Meshes rectangles centred at the origin (validate, build, get: Mesher.hh), with the same
+// conventions and guarantees as DiscMesher (one process-wide gmsh lock, one thread, no
+// exceptions, deterministic output):
 //  - nodes [0, numVertices) are triangle corners, the rest are P2 edge nodes, each group in
 //    order of first use by the cells;
 //  - cells in gmsh order (Triangle6: v0 v1 v2 n01 n12 n20), counter-clockwise;
@@ -31,19 +35,14 @@ struct RectangleMeshParams {
 //    listed as one closed loop starting at the corner (-a/2, -b/2): bottom side, right, top, left;
 //  - boundary nodes lie exactly on their side (x = ±a/2 or y = ±b/2 bitwise); every P2 edge node
 //    is the exact midpoint of its (straight) edge.
-class RectangleMesher {
- public:
-  // Empty string if p is valid, else a message saying which parameter is wrong.
-  static std::string validate(const RectangleMeshParams &p);
-
-  // Meshes the rectangle into out. Returns false with a message in error on failure (out is then
-  // left empty).
-  static bool build(const RectangleMeshParams &p, TemplateMesh &out, std::string &error);
-
-  // Cached build: each distinct parameter set is meshed once per process; the reference stays
-  // valid for the process lifetime. On failure returns an empty mesh (numCells() == 0) and sets
-  // error.
-  static const TemplateMesh &get(const RectangleMeshParams &p, std::string &error);
+class RectangleMesher : public Mesher<RectangleMesher, RectangleMeshParams> {
+ private:
+  friend class Mesher<RectangleMesher, RectangleMeshParams>;
+  static constexpr const char *kName = "rectangle mesh";
+  static std::string invalid(const RectangleMeshParams &p);
+  static std::tuple<double, double, double, int, bool> key(const RectangleMeshParams &p);
+  static bool meshWithGmsh(const RectangleMeshParams &p, RawMesh &raw, std::string &error);
+  static bool assemble(RawMesh raw, const RectangleMeshParams &p, TemplateMesh &out, std::string &error);
 };
 
 }  // namespace compax

@@ -7,9 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <exception>
 #include <map>
-#include <mutex>
 #include <sstream>
 #include <tuple>
 #include <utility>
@@ -20,10 +18,6 @@
 namespace compax {
 
 namespace {
-
-// gmsh element type numbers (fixed by the MSH format).
-constexpr int kGmshTetrahedron4 = 4;
-constexpr int kGmshTetrahedron10 = 11;
 
 // Corner pairs of the Tetrahedron10 edge nodes 4..9, in gmsh order.
 constexpr int kTetEdge[6][2] = {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {2, 3}, {1, 3}};
@@ -39,14 +33,6 @@ int tetEdgeNode(int a, int b) {
   }
   return -1;
 }
-
-struct RawMesh {
-  int nodesPerCell = 4;
-  std::vector<double> X;  // 3 per node
-  std::vector<std::int32_t> cells;
-  int numNodes() const { return static_cast<int>(X.size() / 3); }
-  int numCells() const { return static_cast<int>(cells.size()) / nodesPerCell; }
-};
 
 struct Geometry {
   int centre = -1;
@@ -151,98 +137,8 @@ void setSizeField(const SphereMeshParams &unit, const Geometry &g) {
   field::setAsBackgroundMesh(both);
 }
 
-void flagSurfaceNodes(int surface, const std::vector<int> &tagToLocal, std::vector<char> &flags,
-                      char value) {
-  std::vector<std::size_t> tags;
-  std::vector<double> coords, params;
-  gmsh::model::mesh::getNodes(tags, coords, params, 2, surface, true, false);
-  for (std::size_t t : tags) {
-    if (t < tagToLocal.size() && tagToLocal[t] >= 0) flags[tagToLocal[t]] |= value;
-  }
-}
-
 constexpr char kOnSphere = 1;
 constexpr char kOnPlane[3] = {2, 4, 8};
-
-// Runs gmsh on the unit octant or sphere and extracts used nodes (scaled by the radius)
-// and tetrahedra. Exceptions from gmsh propagate to the caller.
-bool meshWithGmsh(const SphereMeshParams &p, RawMesh &raw, std::string &error) {
-  // Unit sphere: gmsh's tolerances are absolute (see DiscMesher).
-  SphereMeshParams unit = p;
-  unit.radius = 1.0;
-  unit.h_surface = p.h_surface / p.radius;
-  unit.h_interior = p.h_interior / p.radius;
-  unit.grading_distance = std::min(1.0, SphereMesher::gradingDistance(p) / p.radius);
-  unit.h_pole = p.h_pole / p.radius;
-  unit.pole_radius = p.pole_radius / p.radius;
-  GmshSession session("compax_sphere");
-  gmsh::option::setNumber("Mesh.Algorithm", 6);    // Frontal-Delaunay surfaces
-  gmsh::option::setNumber("Mesh.Algorithm3D", 1);  // Delaunay volumes
-  gmsh::option::setNumber("Mesh.Optimize", 1);
-  gmsh::option::setNumber("Mesh.OptimizeNetgen", 0);
-  gmsh::option::setNumber("Mesh.MeshSizeMax", unit.h_interior);
-  const Geometry g = buildGeometry(p.symmetric);
-  setSizeField(unit, g);
-  gmsh::model::mesh::generate(3);
-  if (p.order == 2) gmsh::model::mesh::setOrder(2);
-
-  raw.nodesPerCell = p.order == 2 ? 10 : 4;
-  std::vector<std::size_t> elemTags, elemNodes;
-  gmsh::model::mesh::getElementsByType(p.order == 2 ? kGmshTetrahedron10 : kGmshTetrahedron4,
-                                       elemTags, elemNodes, g.volume);
-  std::vector<std::size_t> nodeTags;
-  std::vector<double> coords, params;
-  gmsh::model::mesh::getNodes(nodeTags, coords, params, -1, -1, false, false);
-  if (elemTags.empty() || elemNodes.size() != elemTags.size() * raw.nodesPerCell) {
-    error = "gmsh produced no tetrahedra";
-    return false;
-  }
-  std::size_t maxTag = 0;
-  for (std::size_t t : nodeTags) maxTag = std::max(maxTag, t);
-  std::vector<std::size_t> tagToCoord(maxTag + 1, SIZE_MAX);
-  for (std::size_t i = 0; i < nodeTags.size(); ++i) tagToCoord[nodeTags[i]] = i;
-  std::vector<int> tagToLocal(maxTag + 1, -1);
-  raw.cells.reserve(elemNodes.size());
-  for (std::size_t t : elemNodes) {
-    if (t > maxTag || tagToCoord[t] == SIZE_MAX) {
-      error = "gmsh tetrahedron references an unknown node";
-      return false;
-    }
-    if (tagToLocal[t] < 0) {
-      tagToLocal[t] = raw.numNodes();
-      for (int k = 0; k < 3; ++k) raw.X.push_back(p.radius * coords[3 * tagToCoord[t] + k]);
-    }
-    raw.cells.push_back(tagToLocal[t]);
-  }
-
-  std::vector<char> flags(raw.numNodes(), 0);
-  for (int s : g.spherePatches) flagSurfaceNodes(s, tagToLocal, flags, kOnSphere);
-  for (int k = 0; k < 3 && p.symmetric; ++k)
-    flagSurfaceNodes(g.mirrorPlanes[k], tagToLocal, flags, kOnPlane[k]);
-  // Exact zeros on the mirror planes, so that mirrored copies merge bitwise.
-  for (int i = 0; i < raw.numNodes(); ++i) {
-    for (int k = 0; k < 3; ++k) {
-      if (!(flags[i] & kOnPlane[k])) continue;
-      double &c = raw.X[3 * i + k];
-      if (std::abs(c) > 1e-12 * p.radius) {
-        error = "node on a mirror plane is off the plane";
-        return false;
-      }
-      c = 0.0;
-    }
-  }
-  if (p.order == 2) {
-    for (int c = 0; c < raw.numCells(); ++c) {
-      const std::int32_t *n = &raw.cells[10 * c];
-      for (int e = 0; e < 6; ++e) {
-        const int a = n[kTetEdge[e][0]], b = n[kTetEdge[e][1]], m = n[4 + e];
-        if (flags[m] & kOnSphere) continue;
-        for (int k = 0; k < 3; ++k) raw.X[3 * m + k] = 0.5 * (raw.X[3 * a + k] + raw.X[3 * b + k]);
-      }
-    }
-  }
-  return true;
-}
 
 // Reverses a tetrahedron: swap corners 1 and 2, hence edge nodes 01 <-> 20 and 31 <-> 32.
 void flipCell(std::int32_t *n, int nodesPerCell) {
@@ -257,6 +153,7 @@ void flipCell(std::int32_t *n, int nodesPerCell) {
 // plane are their own images and are shared, zeros are never negated.
 RawMesh mirrorOctant(const RawMesh &q) {
   RawMesh full;
+  full.dim = 3;
   full.nodesPerCell = q.nodesPerCell;
   std::vector<std::int32_t> image(8 * q.numNodes(), -1);
   auto imageOf = [&](int node, int octant) {
@@ -297,7 +194,7 @@ double signedVolume6(const std::vector<double> &X, const std::int32_t *n) {
          d[0][2] * (d[1][0] * d[2][1] - d[1][1] * d[2][0]);
 }
 
-bool assemble(RawMesh raw, const SphereMeshParams &p, TemplateMesh &out, std::string &error) {
+bool assembleTetrahedra(RawMesh raw, const SphereMeshParams &p, TemplateMesh &out, std::string &error) {
   const int npc = raw.nodesPerCell;
   const double R3 = p.radius * p.radius * p.radius;
   for (int c = 0; c < raw.numCells(); ++c) {
@@ -393,88 +290,84 @@ bool assemble(RawMesh raw, const SphereMeshParams &p, TemplateMesh &out, std::st
   return true;
 }
 
-using CacheKey = std::tuple<double, double, double, double, int, bool, double, double>;
-
 }  // namespace
 
-double SphereMesher::gradingDistance(const SphereMeshParams &p) {
-  return p.grading_distance > 0 ? p.grading_distance : 0.5 * p.radius;
-}
-
-std::string SphereMesher::validate(const SphereMeshParams &p) {
+std::string SphereMesher::invalid(const SphereMeshParams &p) {
+  const std::string why = GradedSizesProblem(p);
+  if (!why.empty()) return why;
   std::ostringstream msg;
-  if (!(std::isfinite(p.radius) && p.radius > 0)) {
-    msg << "sphere mesh: radius must be a finite positive number (got " << p.radius << ")";
-  } else if (!(std::isfinite(p.h_surface) && p.h_surface > 0)) {
-    msg << "sphere mesh: h_surface must be a finite positive number (got " << p.h_surface << ")";
-  } else if (!(std::isfinite(p.h_interior) && p.h_interior >= p.h_surface)) {
-    msg << "sphere mesh: h_interior must be finite and >= h_surface (got h_interior = "
-        << p.h_interior << ", h_surface = " << p.h_surface << ")";
-  } else if (p.h_surface > p.radius) {
-    msg << "sphere mesh: h_surface must not exceed the radius (got h_surface = " << p.h_surface
-        << ", radius = " << p.radius << ")";
-  } else if (std::isnan(p.grading_distance) || std::isinf(p.grading_distance)) {
-    msg << "sphere mesh: grading_distance must be finite (<= 0 selects 0.5 * radius)";
-  } else if (p.order != 1 && p.order != 2) {
-    msg << "sphere mesh: order must be 1 or 2 (got " << p.order << ")";
-  } else if (!std::isfinite(p.h_pole) || p.h_pole > p.h_surface) {
-    msg << "sphere mesh: h_pole must be finite and <= h_surface (got h_pole = " << p.h_pole
-        << ", h_surface = " << p.h_surface << "; <= 0: no pole refinement)";
+  if (!std::isfinite(p.h_pole) || p.h_pole > p.h_surface) {
+    msg << "h_pole must be finite and <= h_surface (got h_pole = " << p.h_pole << ", h_surface = " << p.h_surface
+        << "; <= 0: no pole refinement)";
   } else if (p.h_pole > 0 && !(std::isfinite(p.pole_radius) && p.pole_radius > 0 && p.pole_radius <= 0.5 * p.radius)) {
-    msg << "sphere mesh: pole_radius must be in (0, radius / 2] with h_pole set (got " << p.pole_radius << ")";
+    msg << "pole_radius must be in (0, radius / 2] with h_pole set (got " << p.pole_radius << ")";
   }
   return msg.str();
 }
 
-bool SphereMesher::build(const SphereMeshParams &p, TemplateMesh &out, std::string &error) {
-  out = TemplateMesh();
-  error = validate(p);
-  if (!error.empty()) return false;
-  RawMesh raw;
-  try {
-    if (!meshWithGmsh(p, raw, error)) {
-      error = "sphere mesh: " + error;
-      return false;
+std::tuple<double, double, double, double, int, bool, double, double> SphereMesher::key(const SphereMeshParams &p) {
+  const bool poles = p.h_pole > 0.0 && p.h_pole < p.h_surface;
+  return {p.radius, p.h_surface, p.h_interior, gradingDistance(p), p.order, p.symmetric,
+          poles ? p.h_pole : 0.0, poles ? p.pole_radius : 0.0};
+}
+
+// Runs gmsh on the unit octant or sphere and extracts used nodes (scaled by the radius)
+// and tetrahedra.
+bool SphereMesher::meshWithGmsh(const SphereMeshParams &p, RawMesh &raw, std::string &error) {
+  // Unit sphere: gmsh's tolerances are absolute (see DiscMesher).
+  SphereMeshParams unit = p;
+  unit.radius = 1.0;
+  unit.h_surface = p.h_surface / p.radius;
+  unit.h_interior = p.h_interior / p.radius;
+  unit.grading_distance = std::min(1.0, gradingDistance(p) / p.radius);
+  unit.h_pole = p.h_pole / p.radius;
+  unit.pole_radius = p.pole_radius / p.radius;
+  GmshSession session("compax_sphere");
+  gmsh::option::setNumber("Mesh.Algorithm", 6);    // Frontal-Delaunay surfaces
+  gmsh::option::setNumber("Mesh.Algorithm3D", 1);  // Delaunay volumes
+  gmsh::option::setNumber("Mesh.Optimize", 1);
+  gmsh::option::setNumber("Mesh.OptimizeNetgen", 0);
+  gmsh::option::setNumber("Mesh.MeshSizeMax", unit.h_interior);
+  const Geometry g = buildGeometry(p.symmetric);
+  setSizeField(unit, g);
+  gmsh::model::mesh::generate(3);
+  if (p.order == 2) gmsh::model::mesh::setOrder(2);
+
+  std::vector<int> tagToLocal;
+  if (!session.extractCells(3, p.order, g.volume, p.radius, raw, tagToLocal, error)) return false;
+
+  std::vector<char> flags(raw.numNodes(), 0);
+  for (int s : g.spherePatches) session.flagNodes(2, s, tagToLocal, flags, kOnSphere);
+  for (int k = 0; k < 3 && p.symmetric; ++k)
+    session.flagNodes(2, g.mirrorPlanes[k], tagToLocal, flags, kOnPlane[k]);
+  // Exact zeros on the mirror planes, so that mirrored copies merge bitwise.
+  for (int i = 0; i < raw.numNodes(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      if (!(flags[i] & kOnPlane[k])) continue;
+      double &c = raw.X[3 * i + k];
+      if (std::abs(c) > 1e-12 * p.radius) {
+        error = "node on a mirror plane is off the plane";
+        return false;
+      }
+      c = 0.0;
     }
-  } catch (const std::exception &e) {
-    error = std::string("sphere mesh: gmsh failed: ") + e.what();
-    return false;
-  } catch (const std::string &e) {
-    error = "sphere mesh: gmsh failed: " + e;
-    return false;
-  } catch (...) {
-    error = "sphere mesh: gmsh failed with an unknown exception";
-    return false;
   }
-  if (p.symmetric) raw = mirrorOctant(raw);
-  if (!assemble(std::move(raw), p, out, error)) {
-    error = "sphere mesh: " + error;
-    out = TemplateMesh();
-    return false;
+  if (p.order == 2) {
+    for (int c = 0; c < raw.numCells(); ++c) {
+      const std::int32_t *n = &raw.cells[10 * c];
+      for (int e = 0; e < 6; ++e) {
+        const int a = n[kTetEdge[e][0]], b = n[kTetEdge[e][1]], m = n[4 + e];
+        if (flags[m] & kOnSphere) continue;
+        for (int k = 0; k < 3; ++k) raw.X[3 * m + k] = 0.5 * (raw.X[3 * a + k] + raw.X[3 * b + k]);
+      }
+    }
   }
   return true;
 }
 
-const TemplateMesh &SphereMesher::get(const SphereMeshParams &p, std::string &error) {
-  static std::mutex cacheMutex;
-  static std::map<CacheKey, TemplateMesh> cache;  // elements never move
-  static const TemplateMesh empty;
-  error = validate(p);
-  if (!error.empty()) return empty;
-  std::lock_guard<std::mutex> lock(cacheMutex);
-  const bool poles = p.h_pole > 0.0 && p.h_pole < p.h_surface;
-  const CacheKey key{p.radius, p.h_surface, p.h_interior, gradingDistance(p), p.order, p.symmetric,
-                     poles ? p.h_pole : 0.0, poles ? p.pole_radius : 0.0};
-  auto it = cache.find(key);
-  if (it != cache.end()) return it->second;
-  TemplateMesh mesh;
-  if (!build(p, mesh, error)) return empty;
-  return cache.emplace(key, std::move(mesh)).first->second;
-}
-
-const TemplateMesh &SphereMesher::get(const SphereMeshParams &p) {
-  std::string ignored;
-  return get(p, ignored);
+bool SphereMesher::assemble(RawMesh raw, const SphereMeshParams &p, TemplateMesh &out, std::string &error) {
+  if (p.symmetric) raw = mirrorOctant(raw);
+  return assembleTetrahedra(std::move(raw), p, out, error);
 }
 
 }  // namespace compax

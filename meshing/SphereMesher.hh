@@ -2,7 +2,11 @@
 #pragma once
 
 #include <string>
+#include <tuple>
 
+#include "meshing/GradedSizes.hh"
+#include "meshing/Mesher.hh"
+#include "meshing/RawMesh.hh"
 #include "meshing/TemplateMesh.hh"
 
 namespace compax {
@@ -23,8 +27,8 @@ struct SphereMeshParams {
   double pole_radius = 0.0;
 };
 
-// Meshes spheres centred at the origin. Same guarantees as DiscMesher (serialised, no
-// exceptions, no PETSc, deterministic, bitwise-exact mirror symmetry).
+// Meshes spheres centred at the origin (validate, build, get: Mesher.hh). Same guarantees as
+// DiscMesher (serialised, no exceptions, no PETSc, deterministic, bitwise-exact mirror symmetry).
 //
 // Output conventions (see TemplateMesh):
 //  - nodes [0, numVertices) are tetrahedron corners, the rest are P2 edge nodes;
@@ -33,14 +37,18 @@ struct SphereMeshParams {
 //  - faces are the boundary triangles [v0 v1 v2] or [v0 v1 v2 n01 n12 n20], with the
 //    outward normal given by the right-hand rule, in order of their cells;
 //  - P2 edge nodes of boundary edges lie on the sphere; all others are exact midpoints.
-class SphereMesher {
+class SphereMesher : public Mesher<SphereMesher, SphereMeshParams> {
  public:
-  static std::string validate(const SphereMeshParams &p);
-  static bool build(const SphereMeshParams &p, TemplateMesh &out, std::string &error);
-  // Cached build, keyed like DiscMesher::get. Empty mesh and error set on failure.
-  static const TemplateMesh &get(const SphereMeshParams &p, std::string &error);
-  static const TemplateMesh &get(const SphereMeshParams &p);
-  static double gradingDistance(const SphereMeshParams &p);
+  static double gradingDistance(const SphereMeshParams &p) { return GradingDistance(p); }
+
+ private:
+  friend class Mesher<SphereMesher, SphereMeshParams>;
+  static constexpr const char *kName = "sphere mesh";
+  static std::string invalid(const SphereMeshParams &p);
+  // Keyed like DiscMesher, pole refinement values dropped where it is off.
+  static std::tuple<double, double, double, double, int, bool, double, double> key(const SphereMeshParams &p);
+  static bool meshWithGmsh(const SphereMeshParams &p, RawMesh &raw, std::string &error);
+  static bool assemble(RawMesh raw, const SphereMeshParams &p, TemplateMesh &out, std::string &error);
 };
 
 }  // namespace compax
