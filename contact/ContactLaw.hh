@@ -88,17 +88,24 @@ inline bool AddDamping(double a, double dx, double &p, double &dp)
   return false;
 }
 
-// The normal traction of a contact point in any scalar type T (dual numbers carry its tangent):
-// the law's pressure at penetration `pen` (its value out.pen), plus the damping a·(x − x_n) when
-// a = damp > 0 (AddDamping, clamp included). pv becomes the (damped) total's value, the limit
-// friction scales; out receives the law's pressure p, the energy w·φ and, with damping, the
-// damping work, the potential beyond w·φ and whether the clamp acted (ContactPair.hh's and
-// TriangleContactPair.hh's results).
-template <class T, class Out>
-T NormalTraction(const ContactLaw &law, const T &pen, double w, double damp, double penOld, double &pv, double dpv,
-                 Out &out)
+// The normal traction pT of a contact point in dual numbers T (they carry its tangent): the law's
+// (*prm.law) pressure at penetration pen, plus the damping a·(x − x_n) when a = prm.damp > 0
+// (AddDamping, clamp included). pv becomes the (damped) total's value, the limit friction scales;
+// out receives the penetration, the law's pressure p (for output), the energy w·φ and, with
+// damping, the damping work, the potential beyond w·φ and whether the clamp acted (ContactPair.hh's
+// and TriangleContactPair.hh's results). Returns false, out.admissible false, past the barrier.
+template <class T, class Params, class Out>
+bool NormalTraction(const T &pen, const Params &prm, double &pv, T &pT, Out &out)
 {
-  T pT = law.lawPressure(pen);
+  const ContactLaw &law = *prm.law;
+  out.pen = pen.value();
+  double dpv;
+  if (!law.pressure(out.pen, pv, dpv)) {
+    out.admissible = false;
+    return false;
+  }
+  const double w = prm.w, damp = prm.damp, penOld = prm.penOld;
+  pT = law.lawPressure(pen);
   out.p = pv;
   out.energy = w * law.energy(out.pen);
   if (damp > 0.0) {
@@ -109,7 +116,7 @@ T NormalTraction(const ContactLaw &law, const T &pen, double w, double damp, dou
     out.dampingDissipation = w * (pv - pl) * dx;
     out.dampingPotential = w * (law.dampedEnergy(out.pen, penOld, damp) - law.energy(out.pen));
   }
-  return pT;
+  return true;
 }
 
 }  // namespace compax

@@ -23,6 +23,7 @@
 #include <cmath>
 
 #include "contact/ContactLaw.hh"
+#include "contact/PairForces.hh"
 
 namespace compax {
 
@@ -235,12 +236,8 @@ void EvaluatePair(const double *const *xs, const double *const *xm, const double
   out.dampingDissipation = out.dampingPotential = 0.0;
   using Der = Eigen::Matrix<double, n, 1>;
   using T = Eigen::AutoDiffScalar<Der>;
-  T Xs[nfn][2], Xm[nfn][2], Xp[nfn][2], Xq[nfn][2];
-  for (int a = 0; a < nfn; ++a)
-    for (int d = 0; d < 2; ++d) {
-      Xs[a][d] = T(xs[a][d], Der::Unit(2 * a + d));
-      Xm[a][d] = T(xm[a][d], Der::Unit(2 * nfn + 2 * a + d));
-    }
+  T Xs[nfn][2], Xm[nfn][2], Xp[nfn][2], Xq[nfn][2], x[2];
+  SeedPairNodes<2, nfn>(xs, xm, Ns, Xs, Xm, x);
   // Previous face [e_0, x_m0, e_1 (P2 mid node)], next face [x_m1, e_ne, e_ne+1 (P2 mid node)].
   const bool hasPrev = xe[0] != nullptr, hasNext = xe[ne] != nullptr;
   for (int d = 0; d < 2; ++d) {
@@ -253,9 +250,6 @@ void EvaluatePair(const double *const *xs, const double *const *xm, const double
   }
   MasterFace<T, nfn> mf;
   BuildMasterFace<T, nfn>(Xm, hasPrev ? Xp : nullptr, hasNext ? Xq : nullptr, mf);
-  T x[2] = {T(0.0), T(0.0)};
-  for (int a = 0; a < nfn; ++a)
-    for (int d = 0; d < 2; ++d) x[d] += Ns[a] * Xs[a][d];
   // One Newton step of c(ξ) = (x − x_m(ξ)) × m(ξ) = 0 from the converged value: its value is
   // unchanged, its derivative the implicit one, −(∂c/∂x)/c' (c' needed only as a number).
   T s(pr.xi), p[2], m[2];
@@ -267,16 +261,9 @@ void EvaluatePair(const double *const *xs, const double *const *xm, const double
   const T lm = sqrt(m[0] * m[0] + m[1] * m[1]);
   const T nrm[2] = {m[0] / lm, m[1] / lm};
   const T g = (x[0] - p[0]) * nrm[0] + (x[1] - p[1]) * nrm[1];
-  const T pen = -g;
-  const ContactLaw &law = *prm.law;
-  out.pen = pen.value();
-  double pv, dpv;
-  if (!law.pressure(out.pen, pv, dpv)) {
-    out.admissible = false;
-    return;
-  }
-  // out.p stays the law's pressure (output); pv and pT become the damped total.
-  const T pT = NormalTraction(law, pen, prm.w, prm.damp, prm.penOld, pv, dpv, out);
+  double pv;
+  T pT;
+  if (!NormalTraction(T(-g), prm, pv, pT, out)) return;
   T F[2] = {pT * nrm[0], pT * nrm[1]};  // traction on the slave
   // Tangent τ with n its right normal; slip = τ·(Δx_s − Δx_m(ξ)), the slave point's motion
   // relative to the master material point under it since the last accepted step.
@@ -310,17 +297,7 @@ void EvaluatePair(const double *const *xs, const double *const *xm, const double
     F[0] += tT * tau[0], F[1] += tT * tau[1];
   }
   // Residual R = f_int − f_contact: the slave receives +F, the master −F at the closest point.
-  for (int a = 0; a < nfn; ++a)
-    for (int d = 0; d < 2; ++d) {
-      const T fs = -(Ns[a] * prm.w) * F[d];
-      const T fm = (N[a] * prm.w) * F[d];
-      out.f(2 * a + d) = fs.value();
-      out.f(2 * nfn + 2 * a + d) = fm.value();
-      if (wantK) {
-        out.K.row(2 * a + d) = fs.derivatives().transpose();
-        out.K.row(2 * nfn + 2 * a + d) = fm.derivatives().transpose();
-      }
-    }
+  SetPairForces<2, nfn>(Ns, N, prm.w, F, wantK, out);
   out.f.template tail<4 * ne>().setZero();
   if (wantK) out.K.template bottomRows<4 * ne>().setZero();
 }

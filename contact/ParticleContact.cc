@@ -4,10 +4,23 @@
 #include <chrono>
 #include <cmath>
 
-#include "contact/ContactGeometry.hh"
-#include "contact/ContactPair.hh"
+#include "contact/LineFace.hh"
+#include "contact/TriangleFace.hh"
 
 namespace compax {
+
+namespace {
+
+// Calls visit with the face type of a surface of dimension dim with nfn nodes per face: one
+// dispatch per pass, so that each pass compiles with fixed face and stencil sizes.
+template <int dim, class Visit>
+auto WithFaces(int nfn, Visit visit)
+{
+  if constexpr (dim == 2) return nfn == 2 ? visit(LineFace<2>()) : visit(LineFace<3>());
+  else return nfn == 3 ? visit(TriangleFace<3>()) : visit(TriangleFace<6>());
+}
+
+}  // namespace
 
 template <int dim>
 void ParticleContact<dim>::setup(const SurfaceMesh *surface, const Settings &s,
@@ -97,30 +110,13 @@ PetscErrorCode ParticleContact<dim>::evaluate(const double *x, const double *xn,
 {
   PetscFunctionBeginUser;
   res = Result();
-  if constexpr (dim == 3) {
-    if (surf_->nfn == 3) PetscCall(evaluateTri<3>(x, xn, R, K, res));
-    else PetscCall(evaluateTri<6>(x, xn, R, K, res));
-  } else {
-    if (surf_->nfn == 2) PetscCall(evaluateT<2>(x, xn, R, K, res));
-    else PetscCall(evaluateT<3>(x, xn, R, K, res));
-  }
+  PetscCall(WithFaces<dim>(surf_->nfn, [&](auto face) { return evaluateFaces<decltype(face)>(x, xn, R, K, res); }));
   PetscFunctionReturn(0);
 }
 
 template <int dim>
-template <int nfn>
-PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn, double *R, Mat K,
-                                               Result &res)
+double ParticleContact<dim>::beginEvaluation()
 {
-  static_assert(nfn == 2 || nfn == 3, "line faces only");
-  const int nf = surf_->numFaces(), nqp = surf_->nqp;
-  PetscFunctionBeginUser;
-  // Detection is interleaved with the laws (one projection per slave point), so its share is
-  // summed call by call (two clock reads per slave point, beside a broad-phase query and projections).
-  using Clock = std::chrono::steady_clock;
-  Clock::time_point c0 = Clock::now();
-  buildBoxes(x, set_.halo);
-  Clock::duration search = Clock::now() - c0;
   std::fill(gpPressure_.begin(), gpPressure_.end(), 0.0);
   if (hasFriction_) {
     std::copy(tOld_.begin(), tOld_.end(), tNew_.begin());
@@ -129,17 +125,34 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
   // Damping: the trial penetrations are recorded whenever c > 0 (commit needs them even at Δt = 0),
   // the term itself acts only with a rate.
   const bool damped = set_.damping > 0.0;
-  const double dampRate = damped && stepTime_ > 0.0 ? set_.damping / stepTime_ : 0.0;
   if (damped) {
     std::fill(penNew_.begin(), penNew_.end(), 0.0);
     if (!hasFriction_) std::fill(mNew_.begin(), mNew_.end(), -1);
   }
-  PairResult<nfn> pr;
-  constexpr int nodes = PairResult<nfn>::nodes;
+  return damped && stepTime_ > 0.0 ? set_.damping / stepTime_ : 0.0;
+}
+
+template <int dim>
+template <class Face>
+PetscErrorCode ParticleContact<dim>::evaluateFaces(const double *x, const double *xn, double *R, Mat K,
+                                                   Result &res)
+{
+  static_assert(Face::dim == dim, "faces of the contact's dimension");
+  constexpr int nfn = Face::nfn, nt = Face::nt, nodes = Face::Result::nodes;
+  const int nf = surf_->numFaces(), nqp = surf_->nqp;
+  PetscFunctionBeginUser;
+  // Detection is interleaved with the laws (one projection per slave point), so its share is
+  // summed call by call (two clock reads per slave point, beside a broad-phase query and projections).
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point c0 = Clock::now();
+  buildBoxes(x, set_.halo);
+  Clock::duration search = Clock::now() - c0;
+  const double dampRate = beginEvaluation();
+  typename Face::Result pr;
   PetscInt idx[nodes];
-  const double *xs[nfn], *xm[nfn], *xe[2 * (nfn - 1)], *xsn[nfn], *xmn[nfn];
-  // Rows of the slave and master nodes only (the neighbour nodes' rows are zero).
-  Eigen::Matrix<double, 4 * nfn, PairResult<nfn>::n, Eigen::RowMajor> Kr;
+  const double *xs[nfn], *xm[nfn], *xsn[nfn], *xmn[nfn];
+  // Rows of the slave and master nodes only (a line pair's neighbour nodes have zero rows).
+  Eigen::Matrix<double, 2 * nfn * dim, Face::Result::n, Eigen::RowMajor> Kr;
   const int rows = set_.unbiased ? nfn : 2 * nfn;  // nodes that receive force: slave (and master)
   for (int f = 0; f < nf; ++f) {
     if (!surf_->isActive(f)) continue;
@@ -147,18 +160,19 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
     const int ps = surf_->faceParticle[f];
     for (int a = 0; a < nfn; ++a) xs[a] = &x[(size_t)fs[a] * dim], xsn[a] = xn ? &xn[(size_t)fs[a] * dim] : xs[a];
     for (int q = 0; q < nqp; ++q) {
-      const double *N = &surf_->N[(size_t)q * nfn], *dN = &surf_->dN[(size_t)q * nfn];
-      double xq[2] = {0.0, 0.0}, tq[2] = {0.0, 0.0};
-      for (int a = 0; a < nfn; ++a)
-        for (int d = 0; d < 2; ++d) xq[d] += N[a] * xs[a][d], tq[d] += dN[a] * xs[a][d];
-      const double nsx = tq[1], nsy = -tq[0];  // slave outward normal (unnormalised)
-      double xqn[2] = {0.0, 0.0};
-      for (int a = 0; a < nfn && xn; ++a)
-        for (int d = 0; d < 2; ++d) xqn[d] += N[a] * xsn[a][d];
-      Projection bp;
+      const double *N = &surf_->N[(size_t)q * nfn];
+      double xq[dim], ns[dim], xqn[dim] = {};
+      Face::slavePoint(*surf_, q, xs, xq, ns);
       const size_t gq = (size_t)f * nqp + q;
+      PointMemory memory;
+      if constexpr (Face::kFragments) {
+        for (int a = 0; a < nfn && xn; ++a)
+          for (int d = 0; d < dim; ++d) xqn[d] += N[a] * xsn[a][d];
+        memory = {xn ? xqn : nullptr, xn, (long)gq, &ignNew_[gq * kIgnoredSlots]};
+      }
+      typename Face::Projection bp;
       c0 = Clock::now();
-      const int best = findMaster<nfn>(f, xq, nsx, nsy, x, bp, xn ? xqn : nullptr, xn, (long)gq, &ignNew_[gq * kIgnoredSlots]);
+      const int best = findMaster<Face>(f, xq, ns, x, bp, memory);
       search += Clock::now() - c0;
       const bool in = best >= 0 && bp.gap < 0.0;
       bodyNew_[gq] = in ? surf_->body(best) : -1;
@@ -178,42 +192,28 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
       const int *fm = &surf_->faceNodes[(size_t)best * nfn];
       for (int b = 0; b < nfn; ++b) xm[b] = &x[(size_t)fm[b] * dim], xmn[b] = xn ? &xn[(size_t)fm[b] * dim] : xm[b];
       const ContactLaw law = pairLaw(ps, pm);
-      PairParams prm;
-      prm.law = &law;
-      prm.w = (set_.unbiased ? 1.0 : 0.5) * surf_->dS[(size_t)f * nqp + q];
-      const size_t gi = (size_t)f * nqp + q;
-      if (hasFriction_) {
-        prm.mu = mu_[(size_t)mat_[ps] * nmat_ + mat_[pm]];
-        prm.epsT = set_.frictionPenalty * law.k / law.t;
-        prm.tOld = mOld_[gi] == pm ? tOld_[gi] : 0.0;  // history is relative to one master body
-      }
-      if (dampRate > 0.0) {
-        prm.damp = dampRate;
-        prm.penOld = mOld_[gi] == pm ? penOld_[gi] : 0.0;  // the rate of this contact only
-      }
-      if (set_.tangentRegularization > 0.0) prm.epsReg = set_.tangentRegularization * law.k / law.t;
-      if (held) prm.mu = 0.0, prm.damp = 0.0, prm.epsReg = 0.0;  // an open held point: no tangential force
-      int ie[2 * (nfn - 1)];
-      neighbourNodes<nfn>(best, ie);
-      for (int k = 0; k < 2 * (nfn - 1); ++k) xe[k] = ie[k] >= 0 ? &x[(size_t)ie[k] * dim] : nullptr;
-      EvaluatePair<nfn>(xs, xm, xe, xsn, xmn, N, bp, prm, K != nullptr, pr);
+      const typename Face::Params prm = pairParams<Face>(gq, ps, pm, law, dampRate, held);
+      Face::stencil(*surf_, fs, best, idx);
+      Face::evaluate(x, idx, xs, xm, xsn, xmn, N, bp, prm, K != nullptr, pr);
       if (!pr.admissible) {
         res.admissible = false;
-        PetscInfo(nullptr, "contact: face %d (particle %d, body %d) past the barrier of face %d (particle %d, body %d): penetration %g, halo %g\n",
-                  f, ps, surf_->body(f), best, pm, surf_->body(best), pr.pen, law.t);
+        if constexpr (Face::kFragments)
+          PetscInfo(nullptr, "contact: face %d (particle %d, body %d) past the barrier of face %d (particle %d, body %d): penetration %g, halo %g\n",
+                    f, ps, surf_->body(f), best, pm, surf_->body(best), pr.pen, law.t);
+        else
+          PetscInfo(nullptr, "contact: face %d (particle %d) past the barrier of face %d (particle %d): penetration %g, halo %g\n",
+                    f, ps, best, pm, pr.pen, law.t);
         continue;
       }
-      for (int a = 0; a < nfn; ++a) idx[a] = fs[a], idx[nfn + a] = fm[a];
-      for (int k = 0; k < 2 * (nfn - 1); ++k) idx[2 * nfn + k] = ie[k];  // -1: ignored by PETSc
       if (!probed) {
-        recordPoint(gi, f, best, pm, law, prm.mu > 0.0, dampRate > 0.0, pr, res);
-        if (hasFriction_) tNew_[gi] = pr.tT;
+        recordPoint(gq, f, best, pm, law, prm.mu > 0.0, dampRate > 0.0, pr, res);
+        for (int d = 0; d < nt && hasFriction_; ++d) tNew_[nt * gq + d] = Face::traction(pr)[d];
         if (R)
           for (int a = 0; a < rows; ++a)
-            for (int d = 0; d < 2; ++d) R[(size_t)idx[a] * dim + d] += pr.f(2 * a + d);
+            for (int d = 0; d < dim; ++d) R[(size_t)idx[a] * dim + d] += pr.f(dim * a + d);
       }
       if (K) {
-        Kr = pr.K.template topRows<4 * nfn>();
+        Kr = pr.K.template topRows<2 * nfn * dim>();
         PetscCall(MatSetValuesBlocked(K, rows, idx, nodes, idx, Kr.data(), ADD_VALUES));
       }
     }
@@ -223,157 +223,183 @@ PetscErrorCode ParticleContact<dim>::evaluateT(const double *x, const double *xn
 }
 
 template <int dim>
-template <int nfn>
-void ParticleContact<dim>::neighbourNodes(int g, int *ie) const
+template <class Face>
+typename Face::Params ParticleContact<dim>::pairParams(size_t gq, int ps, int pm, const ContactLaw &law,
+                                                       double dampRate, bool held) const
 {
-  const int fp = surf_->facePrev[g], fq = surf_->faceNext[g];
-  for (int k = 0; k < nfn - 1; ++k) {
-    ie[k] = fp >= 0 ? surf_->faceNodes[(size_t)fp * nfn + (k == 0 ? 0 : 2)] : -1;
-    ie[nfn - 1 + k] = fq >= 0 ? surf_->faceNodes[(size_t)fq * nfn + k + 1] : -1;
+  constexpr int nt = Face::nt;
+  typename Face::Params prm;
+  prm.law = &law;
+  prm.w = (set_.unbiased ? 1.0 : 0.5) * surf_->dS[gq];
+  if (hasFriction_) {
+    prm.mu = mu_[(size_t)mat_[ps] * nmat_ + mat_[pm]];
+    prm.epsT = set_.frictionPenalty * law.k / law.t;
+    double *tOld = Face::committedTraction(prm);
+    for (int d = 0; d < nt; ++d) tOld[d] = mOld_[gq] == pm ? tOld_[nt * gq + d] : 0.0;  // history is relative to one master body
+  }
+  if (dampRate > 0.0) {
+    prm.damp = dampRate;
+    prm.penOld = mOld_[gq] == pm ? penOld_[gq] : 0.0;  // the rate of this contact only
+  }
+  if (set_.tangentRegularization > 0.0) prm.epsReg = set_.tangentRegularization * law.k / law.t;
+  if (held) prm.mu = 0.0, prm.damp = 0.0, prm.epsReg = 0.0;  // an open held point: no tangential force
+  return prm;
+}
+
+template <int dim>
+template <class Pair>
+void ParticleContact<dim>::recordPoint(size_t gq, int f, int best, int pm, const ContactLaw &law, bool frictional,
+                                       bool rated, const Pair &pr, Result &res)
+{
+  gpPressure_[gq] = pr.p;
+  res.active++;
+  if (law.significant(pr.pen)) res.signature = res.signature * 1000003u + (std::uint64_t)(gq * 7919u + best + 1);
+  res.energy += pr.energy;
+  res.frictionDissipation += pr.dissipation;
+  if (frictional) {
+    // Stick/slip belongs to the active set, as for the rigid bodies: Newton's "active set
+    // unchanged" acceptance test must see a point switching between them.
+    if (pr.slipping) res.slipping++, res.signature = res.signature * 1000003u + 2;
+    else res.sticking++;
+  }
+  res.maxPenetrationRatio = std::max(res.maxPenetrationRatio, law.penetrationRatio(pr.pen, surf_->h[f]));
+  if (hasFriction_) mNew_[gq] = pm;
+  if (set_.damping > 0.0) {
+    penNew_[gq] = pr.pen, mNew_[gq] = pm;
+    if (rated) {
+      res.dampingDissipation += pr.dampingDissipation;
+      res.dampingPotential += pr.dampingPotential;
+      if (pr.clamped) res.dampingClamped++, res.signature = res.signature * 1000003u + 1;
+    }
   }
 }
 
 template <int dim>
-template <int nfn>
-void ParticleContact<dim>::masterFace(int g, const double *x, MasterFace<double, nfn> &mf) const
-{
-  double xf[nfn][2], xp[nfn][2], xq[nfn][2];
-  const int fp = surf_->facePrev[g], fq = surf_->faceNext[g];
-  for (int b = 0; b < nfn; ++b)
-    for (int d = 0; d < 2; ++d) {
-      xf[b][d] = x[(size_t)surf_->faceNodes[(size_t)g * nfn + b] * dim + d];
-      if (fp >= 0) xp[b][d] = x[(size_t)surf_->faceNodes[(size_t)fp * nfn + b] * dim + d];
-      if (fq >= 0) xq[b][d] = x[(size_t)surf_->faceNodes[(size_t)fq * nfn + b] * dim + d];
-    }
-  BuildMasterFace<double, nfn>(xf, fp >= 0 ? xp : nullptr, fq >= 0 ? xq : nullptr, mf);
-}
-
-template <int dim>
-template <int nfn>
-int ParticleContact<dim>::findMaster(int f, const double *xq, double nsx, double nsy, const double *x,
-                                     Projection &bp, const double *xqn, const double *xn, long gi,
-                                     int *ignored) const
+template <class Face>
+int ParticleContact<dim>::findMaster(int f, const double *xq, const double *ns, const double *x,
+                                     typename Face::Projection &bp, const PointMemory &memory) const
 {
   broad_.query(xq, xq, cand_);
   int best = -1;
-  if (ignored) std::fill(ignored, ignored + kIgnoredSlots, -1);
-  const int *before = gi >= 0 ? &ignOld_[(size_t)gi * kIgnoredSlots] : nullptr;
+  if (memory.ignored) std::fill(memory.ignored, memory.ignored + kIgnoredSlots, -1);
   int nIgnored = 0;
-  auto ignore = [&](int b) {
-    if (ignored && nIgnored < kIgnoredSlots) ignored[nIgnored++] = b;
-  };
   for (int g : cand_) {
     if (!allowed(f, g)) continue;
-    MasterFace<double, nfn> mf;
-    masterFace<nfn>(g, x, mf);
-    const Projection p = ProjectOnFace<nfn>(xq, mf);
-    if (!p.valid || p.n[0] * nsx + p.n[1] * nsy >= 0.0) continue;  // faces must oppose
-    const int bg = surf_->body(g);
-    const bool fragments = surf_->faceParticle[f] == surf_->faceParticle[g];
-    // A point ignored inside a body at the committed state (by the rules below: between fragments
-    // of one particle, or behind a released face) stays ignored while it is inside it: rising from
-    // just past the halo barrier to just above it, it would otherwise become a contact at the
-    // barrier, with an unbounded force, from a motion of nothing (measured on case 2 at
-    // f_t = 20 MPa: a point at 1.0014 halos, ignored, came up to 0.99994 halos in one explicit step
-    // and the kinetic energy rose by six orders). Between particles the barrier keeps points out:
-    // only the released-face rule below ignores points there.
-    if (before && p.gap < 0.0 && std::find(before, before + kIgnoredSlots, bg) != before + kIgnoredSlots) {
-      ignore(bg);
-      continue;
+    const typename Face::Projection p = Face::project(*surf_, g, x, xq);
+    if (!p.valid || Face::facing(p.n, ns) >= 0.0) continue;  // faces must oppose
+    if constexpr (Face::kFragments) {
+      if (fragmentRulesSkip<Face>(f, g, p, memory, nIgnored)) continue;
+    } else if (p.gap <= -set_.halo && surf_->body(f) == surf_->body(g)) {
+      continue;  // deeper than the halo behind a face of its own body (self-contact): the far side of it
     }
-    // A crack face released since the committed state (its link failed and opened) was inside its
-    // particle until then: a point already deeper than half a halo behind it, or behind another
-    // face from it, did not arrive through the halo, and a contact there would start with most of
-    // the barrier's force from no motion at all. (The release check in Model::commit only keeps
-    // points from being past the barrier.) Such a point is ignored, and stays so while inside (the
-    // memory above), for any pair.
-    if (!activeOld_.empty() && (!activeOld_[g] || !activeOld_[f]) && p.gap <= -kFragmentEntry * set_.halo) {
-      ignore(bg);
-      continue;
-    }
-    // A point deeper than the halo behind a face of its own fragment is on the far side of it (a
-    // piece a few elements thick), not in contact with it: the barrier keeps real contacts above
-    // that depth (measured on the brittle impact: an outer face projected through its own
-    // two-triangle fragment onto a crack face, gap -8 halos, and stopped the run). Separate
-    // fragments of one particle are separate bodies: between them the barrier holds as between
-    // particles.
-    if (p.gap <= -set_.halo && surf_->body(f) == bg) {
-      if (fragments) ignore(bg);
-      continue;
-    }
-    // A point can pass a barrier only by moving through the halo. One that is past it now but
-    // was not within a halo of the face at the committed state (its projection was off the face,
-    // or already as deep) has not pressed through it: the face has turned or slid onto it (faces of
-    // two fragments meeting in a notch), and it is not a contact. Measured on case 2 at
-    // f_t = 20 MPa: without this, a point of one fragment projected 1.3 halos deep onto the next
-    // fragment's face as soon as it moved at all, and no increment could be taken.
-    // Between fragments of one particle the rule applies from half the halo on: their faces meet
-    // in notches, where a face end sliding onto a point put it 0.6 halos deep from nowhere (a
-    // force jump of 8e5 MPa on case 2's brittle particles); a real contact there arrives through
-    // the halo's first half, and one that was on the face within the halo at the committed state
-    // stays. Between particles the halo itself is the threshold, so that a ductile scene's
-    // contacts are never ignored before their barrier.
-    const double entry = fragments ? kFragmentEntry * set_.halo : set_.halo;
-    // Between fragments a new contact (the point was not in contact with this body at the
-    // committed state) must start within the first tenth of the halo: an explicit step moves a
-    // point by far less, so a deeper one did not arrive through the halo, and it would start with
-    // the halo's potential at that depth, energy from nothing. A point just outside a fragment's
-    // corner, in front of one face (its nearest master, not in contact) and below the plane of the
-    // next, became a contact 0.97 halos deep on the next face as soon as the first stopped facing
-    // it: measured on case 2 at f_t = 200 MPa, the kinetic energy jumped from 0.2 to 131 N mm/mm
-    // within 100 explicit steps (the energy guard's stop at t = 0.55). With the bound at half a
-    // halo, new contacts at 0.14, 0.27 and 0.44 halos put 0.2, 0.8 and 3.8 N mm/mm of contact
-    // energy into single steps between t = 0.534 and 0.556 s, and energy_error reached 9.9%.
-    // Self-contact of one body (a slot closing) is left out: its faces close in steps of any
-    // size, also implicit ones (unit.solver_particle_contact, SelfContact).
-    if (fragments && surf_->body(f) != bg && gi >= 0 && bodyOld_[(size_t)gi] != bg &&
-        p.gap <= -kNewContactDepth * set_.halo) {
-      ignore(bg);
-      continue;
-    }
-    if (p.gap <= -entry && xqn) {
-      MasterFace<double, nfn> mn;
-      masterFace<nfn>(g, xn, mn);
-      const Projection pn = ProjectOnFace<nfn>(xqn, mn);
-      if (!pn.valid || pn.gap <= -set_.halo) {
-        if (fragments) ignore(bg);
-        continue;
-      }
-    }
-    // The nearer projection (at a shared node both faces give the same point and normal).
-    if (best < 0 || p.dist < bp.dist) {
-      best = g;
-      bp = p;
-    }
+    if (best < 0 || Face::nearer(p, bp)) best = g, bp = p;
   }
   return best;
 }
 
 template <int dim>
+template <class Face>
+bool ParticleContact<dim>::fragmentRulesSkip(int f, int g, const typename Face::Projection &p,
+                                             const PointMemory &memory, int &nIgnored) const
+{
+  const int bg = surf_->body(g);
+  const bool fragments = surf_->faceParticle[f] == surf_->faceParticle[g];
+  const int *before = memory.gi >= 0 ? &ignOld_[(size_t)memory.gi * kIgnoredSlots] : nullptr;
+  // Skips g, recording its body as ignored.
+  auto ignore = [&]() {
+    if (memory.ignored && nIgnored < kIgnoredSlots) memory.ignored[nIgnored++] = bg;
+    return true;
+  };
+  // A point ignored inside a body at the committed state (by the rules below: between fragments
+  // of one particle, or behind a released face) stays ignored while it is inside it: rising from
+  // just past the halo barrier to just above it, it would otherwise become a contact at the
+  // barrier, with an unbounded force, from a motion of nothing (measured on case 2 at
+  // f_t = 20 MPa: a point at 1.0014 halos, ignored, came up to 0.99994 halos in one explicit step
+  // and the kinetic energy rose by six orders). Between particles the barrier keeps points out:
+  // only the released-face rule below ignores points there.
+  if (before && p.gap < 0.0 && std::find(before, before + kIgnoredSlots, bg) != before + kIgnoredSlots)
+    return ignore();
+  // A crack face released since the committed state (its link failed and opened) was inside its
+  // particle until then: a point already deeper than half a halo behind it, or behind another
+  // face from it, did not arrive through the halo, and a contact there would start with most of
+  // the barrier's force from no motion at all. (The release check in Model::commit only keeps
+  // points from being past the barrier.) Such a point is ignored, and stays so while inside (the
+  // memory above), for any pair.
+  if (!activeOld_.empty() && (!activeOld_[g] || !activeOld_[f]) && p.gap <= -kFragmentEntry * set_.halo)
+    return ignore();
+  // A point deeper than the halo behind a face of its own fragment is on the far side of it (a
+  // piece a few elements thick), not in contact with it: the barrier keeps real contacts above
+  // that depth (measured on the brittle impact: an outer face projected through its own
+  // two-triangle fragment onto a crack face, gap -8 halos, and stopped the run). Separate
+  // fragments of one particle are separate bodies: between them the barrier holds as between
+  // particles.
+  if (p.gap <= -set_.halo && surf_->body(f) == bg) return fragments ? ignore() : true;
+  // A point can pass a barrier only by moving through the halo. One that is past it now but
+  // was not within a halo of the face at the committed state (its projection was off the face,
+  // or already as deep) has not pressed through it: the face has turned or slid onto it (faces of
+  // two fragments meeting in a notch), and it is not a contact. Measured on case 2 at
+  // f_t = 20 MPa: without this, a point of one fragment projected 1.3 halos deep onto the next
+  // fragment's face as soon as it moved at all, and no increment could be taken.
+  // Between fragments of one particle the rule applies from half the halo on: their faces meet
+  // in notches, where a face end sliding onto a point put it 0.6 halos deep from nowhere (a
+  // force jump of 8e5 MPa on case 2's brittle particles); a real contact there arrives through
+  // the halo's first half, and one that was on the face within the halo at the committed state
+  // stays. Between particles the halo itself is the threshold, so that a ductile scene's
+  // contacts are never ignored before their barrier.
+  const double entry = fragments ? kFragmentEntry * set_.halo : set_.halo;
+  // Between fragments a new contact (the point was not in contact with this body at the
+  // committed state) must start within the first tenth of the halo: an explicit step moves a
+  // point by far less, so a deeper one did not arrive through the halo, and it would start with
+  // the halo's potential at that depth, energy from nothing. A point just outside a fragment's
+  // corner, in front of one face (its nearest master, not in contact) and below the plane of the
+  // next, became a contact 0.97 halos deep on the next face as soon as the first stopped facing
+  // it: measured on case 2 at f_t = 200 MPa, the kinetic energy jumped from 0.2 to 131 N mm/mm
+  // within 100 explicit steps (the energy guard's stop at t = 0.55). With the bound at half a
+  // halo, new contacts at 0.14, 0.27 and 0.44 halos put 0.2, 0.8 and 3.8 N mm/mm of contact
+  // energy into single steps between t = 0.534 and 0.556 s, and energy_error reached 9.9%.
+  // Self-contact of one body (a slot closing) is left out: its faces close in steps of any
+  // size, also implicit ones (unit.solver_particle_contact, SelfContact).
+  if (fragments && surf_->body(f) != bg && memory.gi >= 0 && bodyOld_[(size_t)memory.gi] != bg &&
+      p.gap <= -kNewContactDepth * set_.halo)
+    return ignore();
+  if (p.gap <= -entry && memory.xqn) {
+    const typename Face::Projection pn = Face::project(*surf_, g, memory.xn, memory.xqn);
+    if (!pn.valid || pn.gap <= -set_.halo) return fragments ? ignore() : true;
+  }
+  return false;
+}
+
+template <int dim>
 double ParticleContact<dim>::contactWidth(const double *x) const
 {
-  if constexpr (dim == 3) return surf_->nfn == 3 ? contactAreaTri<3>(x) : contactAreaTri<6>(x);
-  const int nf = surf_->numFaces(), nfn = surf_->nfn;
+  return WithFaces<dim>(surf_->nfn, [&](auto face) { return contactMeasure<decltype(face)>(x); });
+}
+
+template <int dim>
+template <class Face>
+double ParticleContact<dim>::contactMeasure(const double *x) const
+{
+  constexpr int nfn = Face::nfn;
+  const int nf = surf_->numFaces();
   buildBoxes(x, set_.halo);
-  double width = 0.0;
+  double measure = 0.0;
   for (int f = 0; f < nf; ++f) {
     if (!surf_->isActive(f)) continue;
     const int *fs = &surf_->faceNodes[(size_t)f * nfn];
-    const double *x0 = &x[(size_t)fs[0] * dim], *x1 = &x[(size_t)fs[1] * dim];
-    const double tx = x1[0] - x0[0], ty = x1[1] - x0[1], lt = std::hypot(tx, ty);
-    double g[3], c[3];
+    double ns[dim], g[nfn];
+    Face::faceNormal(x, fs, ns);
+    // Nodal gaps against the master found for each node, interpolated over the face and clipped
+    // where negative (ContactGeometry.hh), as for the rigid bodies.
     bool any = false;
     for (int a = 0; a < nfn; ++a) {
-      const double *xa = &x[(size_t)fs[a] * dim];
-      Projection bp;
-      const int m = nfn == 2 ? findMaster<2>(f, xa, ty, -tx, x, bp) : findMaster<3>(f, xa, ty, -tx, x, bp);
+      typename Face::Projection bp;
+      const int m = findMaster<Face>(f, &x[(size_t)fs[a] * dim], ns, x, bp, PointMemory());
       g[a] = m >= 0 ? bp.gap : 1.0;
       any = any || (m >= 0 && bp.gap < 0.0);
-      c[a] = ((xa[0] - x0[0]) * tx + (xa[1] - x0[1]) * ty) / lt;
     }
-    if (any) width += NegativeSpan(nfn, g, c);
+    if (any) measure += Face::negativeMeasure(x, fs, g);
   }
-  return 0.5 * width;  // both surfaces of a contact are slaves
+  return 0.5 * measure;  // both surfaces of a contact are slaves
 }
 
 template <int dim>
@@ -407,40 +433,35 @@ template <int dim>
 double ParticleContact<dim>::stepLimit(const double *x, const double *du, double tau)
 {
   if (set_.law != ContactLawType::Halo) return 1.0;
-  if constexpr (dim == 3) return surf_->nfn == 3 ? stepLimitTri<3>(x, du, tau) : stepLimitTri<6>(x, du, tau);
-  else return surf_->nfn == 2 ? stepLimitT<2>(x, du, tau) : stepLimitT<3>(x, du, tau);
+  return WithFaces<dim>(surf_->nfn, [&](auto face) { return stepLimitFaces<decltype(face)>(x, du, tau); });
 }
 
 template <int dim>
-template <int nfn>
-double ParticleContact<dim>::stepLimitT(const double *x, const double *du, double tau)
+template <class Face>
+double ParticleContact<dim>::stepLimitFaces(const double *x, const double *du, double tau)
 {
+  constexpr int nfn = Face::nfn;
   const int nf = surf_->numFaces(), nqp = surf_->nqp;
   buildBoxes(x, set_.halo);
   double alpha = 1.0;
+  const double *xs[nfn], *ds[nfn];
   for (int f = 0; f < nf; ++f) {
     if (!surf_->isActive(f)) continue;
     const int *fs = &surf_->faceNodes[(size_t)f * nfn];
+    for (int a = 0; a < nfn; ++a) xs[a] = &x[(size_t)fs[a] * dim], ds[a] = &du[(size_t)fs[a] * dim];
     for (int q = 0; q < nqp; ++q) {
-      const double *N = &surf_->N[(size_t)q * nfn], *dN = &surf_->dN[(size_t)q * nfn];
-      double xq[2] = {0.0, 0.0}, dq[2] = {0.0, 0.0}, tq[2] = {0.0, 0.0};
+      double xq[dim], ns[dim], dq[dim] = {};
+      Face::slavePoint(*surf_, q, xs, xq, ns);
+      const double *N = &surf_->N[(size_t)q * nfn];
       for (int a = 0; a < nfn; ++a)
-        for (int d = 0; d < 2; ++d) {
-          xq[d] += N[a] * x[(size_t)fs[a] * dim + d];
-          dq[d] += N[a] * du[(size_t)fs[a] * dim + d];
-          tq[d] += dN[a] * x[(size_t)fs[a] * dim + d];
-        }
-      Projection p;
-      const int g = findMaster<nfn>(f, xq, tq[1], -tq[0], x, p, nullptr, nullptr, (long)f * nqp + q);
+        for (int d = 0; d < dim; ++d) dq[d] += N[a] * ds[a][d];
+      PointMemory memory;  // the bodies ignored at the committed state stay ignored
+      if constexpr (Face::kFragments) memory.gi = (long)f * nqp + q;
+      typename Face::Projection p;
+      const int g = findMaster<Face>(f, xq, ns, x, p, memory);
       if (g < 0) continue;
       // Linearised gap change along the step: n·(Δx_s − Δx_m(ξ)).
-      const int *fm = &surf_->faceNodes[(size_t)g * nfn];
-      double Nm[nfn], dNm[nfn], d2Nm[nfn];
-      LineShape<nfn>::eval(p.xi, Nm, dNm, d2Nm);
-      double dm[2] = {0.0, 0.0};
-      for (int b = 0; b < nfn; ++b)
-        for (int d = 0; d < 2; ++d) dm[d] += Nm[b] * du[(size_t)fm[b] * dim + d];
-      const double dg = p.n[0] * (dq[0] - dm[0]) + p.n[1] * (dq[1] - dm[1]);
+      const double dg = Face::gapChange(&surf_->faceNodes[(size_t)g * nfn], p, dq, du);
       if (dg >= 0.0 || p.gap + dg >= 0.0) continue;
       const double pen0 = std::max(-p.gap, 0.0), allowedPen = pen0 + tau * (set_.halo - pen0);
       if (-(p.gap + dg) <= allowedPen) continue;

@@ -12,8 +12,8 @@
 // uses the same mechanism: the penetration of each slave point and its master particle at the last
 // accepted state, x_n = 0 if it was not in contact then or touched another particle.
 //
-// Line faces (2D) are evaluated here with ContactPair.hh; triangle faces (3D) in
-// ParticleContactTriangles.cc with TriangleContactPair.hh, by the same rules.
+// One pass serves both dimensions: line faces (2D, LineFace.hh over ContactPair.hh) and triangle
+// faces (3D, TriangleFace.hh over TriangleContactPair.hh) supply the face geometry.
 #pragma once
 
 #include <petscmat.h>
@@ -27,10 +27,6 @@
 #include "contact/SurfaceMesh.hh"
 
 namespace compax {
-
-template <class U, int nfn>
-struct MasterFace;
-struct TriangleProjection;
 
 template <int dim>
 class ParticleContact {
@@ -121,36 +117,41 @@ class ParticleContact {
   double searchTime() const { return searchTime_; }
 
  private:
-  // Nearest admissible opposing master face for a point of face f with outward normal (nsx, nsy).
-  template <int nfn>
-  // xqn, xn: the slave point and all nodes at the committed state (optional; see the barrier rule
-  // in the definition).
-  // gi: the slave point's index (face × Gauss point; -1: none), whose committed ignored bodies
-  // (ignOld_) are skipped while the point is inside them; ignored: kIgnoredSlots entries, the
-  // bodies this evaluation ignores (-1: none).
-  int findMaster(int f, const double *xq, double nsx, double nsy, const double *x, struct Projection &bp,
-                 const double *xqn = nullptr, const double *xn = nullptr, long gi = -1,
-                 int *ignored = nullptr) const;
-  // The nodes of master face g's neighbours that shape its smoothed normal (ContactPair.hh order;
-  // -1 at an open end), and the face itself with that normal field at coordinates x.
-  template <int nfn>
-  void neighbourNodes(int g, int *ie) const;
-  template <int nfn>
-  void masterFace(int g, const double *x, MasterFace<double, nfn> &mf) const;
-  template <int nfn>
-  double stepLimitT(const double *x, const double *du, double tau);
-  template <int nfn>
-  PetscErrorCode evaluateT(const double *x, const double *xn, double *R, Mat K, Result &res);
-  // 3D, triangle faces (ParticleContactTriangles.cc): the counterparts of findMaster (ns: the
-  // slave's outward normal), evaluateT, stepLimitT and contactWidth.
-  template <int nfn>
-  int findMasterTri(int f, const double *xq, const double *ns, const double *x, TriangleProjection &bp) const;
-  template <int nfn>
-  PetscErrorCode evaluateTri(const double *x, const double *xn, double *R, Mat K, Result &res);
-  template <int nfn>
-  double stepLimitTri(const double *x, const double *du, double tau);
-  template <int nfn>
-  double contactAreaTri(const double *x) const;
+  // What findMaster's rules between fragments (LineFace::kFragments) read and write for one slave
+  // point: the point and all nodes at the committed state (null: the barrier rule is off); its
+  // index (face × Gauss point; -1: none), whose committed ignored bodies (ignOld_) stay ignored
+  // while the point is inside them; the kIgnoredSlots bodies this evaluation ignores (null: not
+  // recorded; -1: none).
+  struct PointMemory {
+    const double *xqn = nullptr, *xn = nullptr;
+    long gi = -1;
+    int *ignored = nullptr;
+  };
+  // The passes over every active face, for a face type of LineFace.hh or TriangleFace.hh: the
+  // slave points' contact (evaluate), the step limit, the contact measure (contactWidth).
+  template <class Face>
+  PetscErrorCode evaluateFaces(const double *x, const double *xn, double *R, Mat K, Result &res);
+  template <class Face>
+  double stepLimitFaces(const double *x, const double *du, double tau);
+  template <class Face>
+  double contactMeasure(const double *x) const;
+  // Nearest admissible opposing master face for the point xq of face f with outward normal ns, at
+  // coordinates x (-1: none; bp its projection).
+  template <class Face>
+  int findMaster(int f, const double *xq, const double *ns, const double *x, typename Face::Projection &bp,
+                 const PointMemory &memory) const;
+  // Whether the rules between fragments and released faces rule out master face g (projection p)
+  // for face f; nIgnored counts the bodies recorded in memory.ignored.
+  template <class Face>
+  bool fragmentRulesSkip(int f, int g, const typename Face::Projection &p, const PointMemory &memory,
+                         int &nIgnored) const;
+  // The trial histories reset from the committed ones before an evaluation; returns the damping
+  // rate c/Δt (0: none).
+  double beginEvaluation();
+  // The pair parameters of slave point gq (particle ps) against master particle pm.
+  template <class Face>
+  typename Face::Params pairParams(size_t gq, int ps, int pm, const ContactLaw &law, double dampRate,
+                                   bool held) const;
   // An active (not probed) slave point's results, from either dimension's pair evaluation, into
   // res and the trial histories: output pressure, active-set signature, energies, stick/slip
   // (frictional: μ > 0 for the pair), penetration ratio, master particle, damping (rated: a damping
@@ -197,33 +198,5 @@ class ParticleContact {
   std::vector<double> gpPressure_;  // trial pressure per slave point (output)
   double searchTime_ = 0.0;
 };
-
-template <int dim>
-template <class Pair>
-void ParticleContact<dim>::recordPoint(size_t gq, int f, int best, int pm, const ContactLaw &law, bool frictional,
-                                       bool rated, const Pair &pr, Result &res)
-{
-  gpPressure_[gq] = pr.p;
-  res.active++;
-  if (law.significant(pr.pen)) res.signature = res.signature * 1000003u + (std::uint64_t)(gq * 7919u + best + 1);
-  res.energy += pr.energy;
-  res.frictionDissipation += pr.dissipation;
-  if (frictional) {
-    // Stick/slip belongs to the active set, as for the rigid bodies: Newton's "active set
-    // unchanged" acceptance test must see a point switching between them.
-    if (pr.slipping) res.slipping++, res.signature = res.signature * 1000003u + 2;
-    else res.sticking++;
-  }
-  res.maxPenetrationRatio = std::max(res.maxPenetrationRatio, law.penetrationRatio(pr.pen, surf_->h[f]));
-  if (hasFriction_) mNew_[gq] = pm;
-  if (set_.damping > 0.0) {
-    penNew_[gq] = pr.pen, mNew_[gq] = pm;
-    if (rated) {
-      res.dampingDissipation += pr.dampingDissipation;
-      res.dampingPotential += pr.dampingPotential;
-      if (pr.clamped) res.dampingClamped++, res.signature = res.signature * 1000003u + 1;
-    }
-  }
-}
 
 }  // namespace compax

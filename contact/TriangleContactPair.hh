@@ -27,6 +27,7 @@
 #include <cmath>
 
 #include "contact/ContactLaw.hh"
+#include "contact/PairForces.hh"
 
 namespace compax {
 
@@ -171,17 +172,8 @@ void EvaluateTrianglePair(const double *const *xs, const double *const *xm, cons
   out.dampingDissipation = out.dampingPotential = 0.0;
   using Der = Eigen::Matrix<double, n, 1>;
   using T = Eigen::AutoDiffScalar<Der>;
-  T Xs[nfn][3], Xm[nfn][3];
-  for (int a = 0; a < nfn; ++a)
-    for (int d = 0; d < 3; ++d) {
-      Xs[a][d] = T(xs[a][d], Der::Unit(3 * a + d));
-      Xm[a][d] = T(xm[a][d], Der::Unit(3 * nfn + 3 * a + d));
-    }
-  T x[3];
-  for (int d = 0; d < 3; ++d) {
-    x[d] = T(0.0);
-    for (int a = 0; a < nfn; ++a) x[d] += Ns[a] * Xs[a][d];
-  }
+  T Xs[nfn][3], Xm[nfn][3], x[3];
+  SeedPairNodes<3, nfn>(xs, xm, Ns, Xs, Xm, x);
   // One Newton step of c(ξ) = 0 from the converged ξ: ξ − J⁻¹ c, with J the double Jacobian.
   T s(pr.xi[0]), r(pr.xi[1]), p[3], t0[3], t1[3], N[nfn];
   TriangleShape<nfn>::map(s, r, Xm, p, t0, t1, N);
@@ -195,15 +187,9 @@ void EvaluateTrianglePair(const double *const *xs, const double *const *xm, cons
   const T lm = sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
   T nrm[3], g(0.0);
   for (int d = 0; d < 3; ++d) nrm[d] = m[d] / lm, g += (x[d] - p[d]) * nrm[d];
-  const T pen = -g;
-  const ContactLaw &law = *prm.law;
-  out.pen = pen.value();
-  double pv, dpv;
-  if (!law.pressure(out.pen, pv, dpv)) {
-    out.admissible = false;
-    return;
-  }
-  const T pT = NormalTraction(law, pen, prm.w, prm.damp, prm.penOld, pv, dpv, out);
+  double pv;
+  T pT;
+  if (!NormalTraction(T(-g), prm, pv, pT, out)) return;
   T F[3];
   for (int d = 0; d < 3; ++d) F[d] = pT * nrm[d];  // traction on the slave
   // Slip since the last accepted step: the slave point's motion relative to the master material
@@ -239,17 +225,7 @@ void EvaluateTrianglePair(const double *const *xs, const double *const *xm, cons
     }
   }
   // Residual R = f_int − f_contact: the slave receives +F, the master −F at the closest point.
-  for (int a = 0; a < nfn; ++a)
-    for (int d = 0; d < 3; ++d) {
-      const T fs = -(Ns[a] * prm.w) * F[d];
-      const T fm = (N[a] * prm.w) * F[d];
-      out.f(3 * a + d) = fs.value();
-      out.f(3 * nfn + 3 * a + d) = fm.value();
-      if (wantK) {
-        out.K.row(3 * a + d) = fs.derivatives().transpose();
-        out.K.row(3 * nfn + 3 * a + d) = fm.derivatives().transpose();
-      }
-    }
+  SetPairForces<3, nfn>(Ns, N, prm.w, F, wantK, out);
 }
 
 }  // namespace compax

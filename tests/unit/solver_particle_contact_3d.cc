@@ -1,5 +1,5 @@
-// Particle–particle contact in 3D (contact/ParticleContactTriangles.cc, TriangleContactPair.hh)
-// through the whole Model<3>:
+// Particle–particle contact in 3D (contact/ParticleContact.cc on TriangleFace.hh and
+// TriangleContactPair.hh) through the whole Model<3>:
 //
 // (i)  Tangent: two spheres pressed into each other and against two platens; the assembled tangent
 //      against central finite differences of the residual (P1/P2, halo/linear law, with and
