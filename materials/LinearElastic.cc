@@ -17,6 +17,11 @@ LinearElastic<dim>::LinearElastic(std::string name, double E, double nu, double 
 }
 
 template <int dim>
+ModelSpec<dim> LinearElastic<dim>::spec() {
+  return elasticModelSpec<LinearElastic, dim>("elastic", 10000.0, 0.3, 1e-9);
+}
+
+template <int dim>
 void LinearElastic<dim>::evaluate(Kinematics kin, const Eigen::Matrix3d &H, const double *,
                                   double *, PointResponse<dim> &out, bool want_tangent) const {
   out.yielded = false;

@@ -10,7 +10,7 @@
 // Elastic particles carry no history and do no return mapping.
 #pragma once
 
-#include "materials/Material.hh"
+#include "materials/ModelSpec.hh"
 
 namespace compax {
 
@@ -18,6 +18,7 @@ template <int dim>
 class LinearElastic : public Material<dim> {
  public:
   LinearElastic(std::string name, double E, double nu, double density);
+  static ModelSpec<dim> spec();
 
   void evaluate(Kinematics kin, const Eigen::Matrix3d &H, const double *hist_old, double *hist_new,
                 PointResponse<dim> &out, bool want_tangent) const override;

@@ -5,6 +5,9 @@
 // by the caller passing a 3x3 H whose third row and column are zero; the material always works with
 // full 3x3 tensors (σzz matters for plasticity) but returns the tangent only over the dim x dim
 // in-plane components, so 2D kernels do no 3D work they do not need.
+//
+// What only some models can do is a separate capability interface that those models also derive
+// from (fracture: materials/Fracturing.hh), not a member of this one.
 #pragma once
 
 #include <Eigen/Core>
@@ -46,12 +49,6 @@ class Material {
   virtual double dissipatedEnergy(const double *hist) const { return 0.0; }  // per reference volume
   // True when the consistent tangent has major symmetry (lets the solver use Cholesky).
   virtual bool symmetricTangent(Kinematics kin) const { return true; }
-
-  // Brittle materials (model "rankine") fail in cohesive links between their elements
-  // (materials/CohesiveLaw.hh): tensile strength f_t (MPa) and fracture energy G_f (N·mm/mm²).
-  // 0: the material does not fracture.
-  virtual double tensileStrength() const { return 0.0; }
-  virtual double fractureEnergy() const { return 0.0; }
 
   // Elastic constants every material has: used for penalty scaling and stable time steps.
   virtual double youngsModulus() const = 0;

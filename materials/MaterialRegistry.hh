@@ -1,22 +1,23 @@
 // Creation of materials by name from the PETSc options database.
 //
 // A material called <name> is described by options with the prefix -mat_<name>_:
-//   -mat_<name>_model              constitutive model, one of knownMaterialModels()
-//   -mat_<name>_E                  Young's modulus (MPa)                      all models
-//   -mat_<name>_nu                 Poisson's ratio, in (-1, 0.5)              all models
-//   -mat_<name>_density            mass density (t/mm^3)                      all models
-//   -mat_<name>_yield_stress       initial yield stress (MPa), > 0            von_mises
-//   -mat_<name>_hardening_modulus  dσy/dε̄p (MPa), >= 0                       von_mises
-//   -mat_<name>_tensile_strength   f_t of the cohesive links (MPa), > 0        rankine
-//   -mat_<name>_fracture_energy    G_f per unit crack area (N·mm/mm²), > 0     rankine
+//   -mat_<name>_model      constitutive model, one of knownMaterialModels()
+//   -mat_<name>_E          Young's modulus (MPa)              all models
+//   -mat_<name>_nu         Poisson's ratio, in (-1, 0.5)      all models
+//   -mat_<name>_density    mass density (t/mm^3)              all models
+//   -mat_<name>_<key>      each further parameter of the model, as its spec declares it (for
+//                          example von_mises: yield_stress, hardening_modulus; rankine:
+//                          tensile_strength, fracture_energy); -help lists them all.
 // Every parameter a model uses is required: a missing value is an error, never a silent default.
 // All parameters of all models are queried for every material, so -help lists each of them and a
 // parameter of another model (e.g. a yield stress left in the defaults table after switching the
 // model to elastic on the command line) counts as used and is ignored rather than reported as an
 // unknown option.
 //
-// Models are rows of a table in MaterialRegistry.cc (model name, parameters it uses, factory);
-// adding one means adding its parameters and one row there.
+// Each model declares its own parameters (key, help, bound, representative value) and factory in a
+// ModelSpec (materials/ModelSpec.hh) next to its class; the registry holds only the list of
+// registered models, one line each in MaterialRegistry.cc. A parameter key shared by several models
+// (E, nu, density) is one option with one help text.
 #pragma once
 
 #include <petscsys.h>
@@ -26,6 +27,7 @@
 #include <vector>
 
 #include "materials/Material.hh"
+#include "materials/ModelSpec.hh"
 
 namespace compax {
 
@@ -36,5 +38,9 @@ PetscErrorCode CreateMaterial(MPI_Comm comm, const std::string &name, std::uniqu
 
 // Model names accepted by -mat_<name>_model, in registration order.
 std::vector<std::string> knownMaterialModels();
+
+// The specs of the registered models, in registration order (the tests iterate over them).
+template <int dim>
+const std::vector<ModelSpec<dim>> &registeredMaterialModels();
 
 }  // namespace compax

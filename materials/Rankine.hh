@@ -5,15 +5,17 @@
 // energy (materials/CohesiveLaw.hh; the links live in solver/fracture/CohesiveZone.hh).
 #pragma once
 
+#include "materials/Fracturing.hh"
 #include "materials/LinearElastic.hh"
 
 namespace compax {
 
 template <int dim>
-class Rankine : public Material<dim> {
+class Rankine : public Material<dim>, public Fracturing {
  public:
   Rankine(std::string name, double E, double nu, double density, double tensileStrength,
           double fractureEnergy);
+  static ModelSpec<dim> spec();
 
   // The bulk is elastic: no history, no return mapping.
   void evaluate(Kinematics kin, const Eigen::Matrix3d &H, const double *hist_old, double *hist_new,

@@ -35,6 +35,23 @@ VonMises<dim>::VonMises(std::string name, double E, double nu, double density, d
   K_ = E / (3.0 * (1.0 - 2.0 * nu));
 }
 
+// Representative values: a light alloy with the paper's hardening modulus, yield strain 1.4e-3.
+template <int dim>
+ModelSpec<dim> VonMises<dim>::spec() {
+  std::vector<ParameterSpec> parameters = elasticConstantSpecs(70000.0, 0.33, 2.7e-9);
+  parameters.push_back(
+      {"yield_stress", "Initial yield stress sigma_y0 (MPa) [von_mises, required]", Bound::Positive, 100.0});
+  parameters.push_back(
+      {"hardening_modulus",
+       "Linear isotropic hardening dsigma_y/d(equivalent log plastic strain) (MPa) [von_mises, required]",
+       Bound::NonNegative, 500.0});
+  return {"von_mises", parameters,
+          [](const std::string &name, const ParameterValues &p) -> std::unique_ptr<Material<dim>> {
+            return std::make_unique<VonMises<dim>>(name, p["E"], p["nu"], p["density"], p["yield_stress"],
+                                                   p["hardening_modulus"]);
+          }};
+}
+
 template <int dim>
 void VonMises<dim>::initHistory(double *hist) const {
   std::fill(hist, hist + kHistorySize, 0.0);

@@ -36,7 +36,7 @@
 // with respect to F, major-symmetric (checked to round-off by the unit tests).
 #pragma once
 
-#include "materials/Material.hh"
+#include "materials/ModelSpec.hh"
 
 namespace compax {
 
@@ -50,6 +50,7 @@ class VonMises : public Material<dim> {
 
   VonMises(std::string name, double E, double nu, double density, double yield_stress,
            double hardening_modulus);
+  static ModelSpec<dim> spec();
 
   int historySize() const override { return kHistorySize; }
   void initHistory(double *hist) const override;

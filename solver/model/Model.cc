@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <set>
 
+#include "materials/Fracturing.hh"
 #include "materials/MaterialRegistry.hh"
 
 namespace compax {
@@ -63,7 +64,7 @@ PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
   std::vector<char> brittle(scene.particles.size(), 0);
   bool anyBrittle = false;
   for (size_t k = 0; k < brittle.size(); ++k) {
-    brittle[k] = materials_[particleMaterial_[k]]->tensileStrength() > 0.0;
+    brittle[k] = fracturing(*materials_[particleMaterial_[k]]) != nullptr;
     anyBrittle = anyBrittle || brittle[k];
   }
   PetscCall(disc_.create(comm, scene, anyBrittle ? brittle : std::vector<char>()));
@@ -72,8 +73,10 @@ PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
     std::vector<double> E(brittle.size());
     for (size_t k = 0; k < brittle.size(); ++k) {
       const Material<dim> &m = *materials_[particleMaterial_[k]];
-      laws[k].ft = m.tensileStrength();
-      laws[k].Gf = m.fractureEnergy();
+      if (const Fracturing *f = fracturing(m)) {
+        laws[k].ft = f->tensileStrength();
+        laws[k].Gf = f->fractureEnergy();
+      }
       E[k] = m.youngsModulus();
     }
     PetscCall(cohesive_.setup(comm, &disc_, laws, E, scene.fracture.stiffness));

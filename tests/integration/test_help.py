@@ -163,6 +163,9 @@ OPTIONS = [
 
 # Help texts whose tail states a default that other work is changing: matched as a prefix.
 PREFIX_ONLY = {"contact_quadrature", "load_dt"}
+# The model list of -mat_<name>_model grows as models are registered (materials/MaterialRegistry.cc),
+# each appended: the models listed above must come first and in that order, others may follow.
+MODEL_OPTION = re.compile(r"mat_\w+_model")
 
 # PETSc's help lines: "  -name <now cur : formerly def>: text (man)", "  -name <cur : def>: text (man)",
 # "  -name: <cur : def> text (man)" (booleans), "  -name <now cur : formerly def> text (choose one of) ...".
@@ -243,6 +246,8 @@ def test_option_listed_with_help_and_default(help_run, name, text, default):
     shown = m["text"].split(" (choose one of)")[0]
     if name in PREFIX_ONLY:
         assert shown.startswith(text), (name, shown)
+    elif MODEL_OPTION.fullmatch(name):
+        assert re.fullmatch(re.escape(text[:-1]) + r"(, \w+)*\)", shown), (name, shown)
     else:
         assert shown == text, (name, shown)
     assert same_value(m["default"], default), (name, m["default"], default)

@@ -1,5 +1,7 @@
-// Unit tests of LinearElastic: closed-form uniaxial and shear responses at small and finite strain,
-// hyperelastic consistency, plane strain, objectivity and the small-strain limit.
+// Unit tests of LinearElastic: closed-form uniaxial and shear responses at small and finite strain
+// and the elasticity tensor at the undeformed state. Hyperelastic consistency, plane strain,
+// objectivity and the small-strain limit are checked for every elastic model in
+// materials_hyperelastic.cc.
 #include "materials/LinearElastic.hh"
 
 #include <cmath>
@@ -107,97 +109,6 @@ void checkSimpleShear() {
 TEST(LinearElastic, SimpleShear2D) { checkSimpleShear<2>(); }
 TEST(LinearElastic, SimpleShear3D) { checkSimpleShear<3>(); }
 
-// Requirement: the finite-strain model is hyperelastic, P = ∂ψ/∂H (checked by central differences
-// of ψ at a strongly deformed state). Tolerance 1e-8 relative: step 1e-6 on ψ ~ 1e3 gives
-// round-off 1e-13·1e3/1e-6 ~ 1e-4 MPa against |P| ~ 1e4 MPa, truncation ~1e-12.
-TEST(LinearElastic, FiniteStrainIsHyperelastic) {
-  auto mat = material<3>();
-  Matrix3d H;
-  H << 0.2, -0.1, 0.05, 0.15, -0.25, 0.1, -0.05, 0.3, 0.1;
-  PointResponse<3> r, rp, rm;
-  mat.evaluate(Kinematics::Finite, H, nullptr, nullptr, r, false);
-  Matrix3d dpsi;
-  const double h = 1e-6;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      Matrix3d Hp = H, Hm = H;
-      Hp(i, j) += h, Hm(i, j) -= h;
-      mat.evaluate(Kinematics::Finite, Hp, nullptr, nullptr, rp, false);
-      mat.evaluate(Kinematics::Finite, Hm, nullptr, nullptr, rm, false);
-      dpsi(i, j) = (rp.psi - rm.psi) / (2 * h);
-    }
-  EXPECT_LT(relDiff(r.P, dpsi), 1e-8);
-}
-
-// Requirement: the 2D material is the 3D one restricted to plane strain: same P (including P33)
-// and the in-plane block of the 3D tangent. Tolerance 1e-14: identical arithmetic up to the
-// ordering inside the eigen solver.
-TEST(LinearElastic, PlaneStrainMatches3D) {
-  auto m2 = material<2>();
-  auto m3 = material<3>();
-  Matrix3d H = Matrix3d::Zero();
-  H.topLeftCorner<2, 2>() << 0.12, -0.3, 0.05, -0.2;
-  for (Kinematics kin : {Kinematics::Small, Kinematics::Finite}) {
-    PointResponse<2> r2;
-    PointResponse<3> r3;
-    m2.evaluate(kin, H, nullptr, nullptr, r2, true);
-    m3.evaluate(kin, H, nullptr, nullptr, r3, true);
-    EXPECT_LT(relDiff(r2.P, r3.P), 1e-14);
-    Eigen::Matrix4d block;
-    for (int i = 0; i < 2; ++i)
-      for (int J = 0; J < 2; ++J)
-        for (int k = 0; k < 2; ++k)
-          for (int L = 0; L < 2; ++L) block(i * 2 + J, k * 2 + L) = r3.A(i * 3 + J, k * 3 + L);
-    EXPECT_LT(relDiff(r2.A, block), 1e-14);
-  }
-}
-
-// Requirement: objectivity. A rigid rotation F → R F leaves the invariants of τ unchanged and maps
-// P → R P and A_iJkL → R_ia R_kb A_aJbL. Tolerance 1e-13 relative: a few 3x3 products and an
-// eigen-decomposition of a rotated tensor, each at round-off.
-template <int dim>
-void checkObjectivity(const Matrix3d &R) {
-  auto mat = material<dim>();
-  Matrix3d H = Matrix3d::Zero();
-  H.topLeftCorner<dim, dim>() = Matrix3d((Matrix3d() << 0.25, -0.1, 0.05, 0.2, -0.15, 0.1, 0.0, 0.12, 0.08).finished())
-                                    .topLeftCorner<dim, dim>();
-  PointResponse<dim> r, rr;
-  mat.evaluate(Kinematics::Finite, H, nullptr, nullptr, r, true);
-  const Matrix3d Hr = R * (Matrix3d::Identity() + H) - Matrix3d::Identity();
-  mat.evaluate(Kinematics::Finite, Hr, nullptr, nullptr, rr, true);
-  EXPECT_LT(relDiff(rr.P, R * r.P), 1e-13);
-  const Matrix3d tau = kirchhoff(Kinematics::Finite, H, r.P), taur = kirchhoff(Kinematics::Finite, Hr, rr.P);
-  EXPECT_NEAR(taur.trace(), tau.trace(), 1e-13 * tau.norm());
-  EXPECT_NEAR(taur.squaredNorm(), tau.squaredNorm(), 1e-13 * tau.squaredNorm());
-  EXPECT_NEAR(taur.determinant(), tau.determinant(), 1e-13 * std::pow(tau.norm(), 3));
-  typename PointResponse<dim>::Tangent Arot = PointResponse<dim>::Tangent::Zero();
-  for (int i = 0; i < dim; ++i)
-    for (int J = 0; J < dim; ++J)
-      for (int k = 0; k < dim; ++k)
-        for (int L = 0; L < dim; ++L)
-          for (int a = 0; a < dim; ++a)
-            for (int b = 0; b < dim; ++b) Arot(i * dim + J, k * dim + L) += R(i, a) * R(k, b) * r.A(a * dim + J, b * dim + L);
-  EXPECT_LT(relDiff(rr.A, Arot), 1e-13);
-  EXPECT_NEAR(rr.psi, r.psi, 1e-13 * r.psi);
-}
-TEST(LinearElastic, Objectivity2D) { checkObjectivity<2>(rotation(Vector3d::UnitZ(), 1.1)); }
-TEST(LinearElastic, Objectivity3D) { checkObjectivity<3>(rotation(Vector3d(0.3, -1.0, 2.0), 2.3)); }
-
-// Requirement: at strains of 1e-6 the finite-strain response equals the small-strain one to
-// relative order |H| (geometric terms are quadratic in H): tolerance 5e-6 on P, A and ψ.
-TEST(LinearElastic, FiniteReducesToSmall) {
-  auto mat = material<3>();
-  Matrix3d H;
-  H << 0.7, -0.3, 0.2, 0.4, -0.5, 0.1, -0.6, 0.3, 0.9;
-  H *= 1e-6;
-  PointResponse<3> rs, rf;
-  mat.evaluate(Kinematics::Small, H, nullptr, nullptr, rs, true);
-  mat.evaluate(Kinematics::Finite, H, nullptr, nullptr, rf, true);
-  EXPECT_LT(relDiff(rf.P, rs.P), 5e-6);
-  EXPECT_LT(relDiff(rf.A, rs.A), 5e-6);
-  EXPECT_NEAR(rf.psi, rs.psi, 5e-6 * rs.psi);
-}
-
 // Requirement: the finite-strain tangent at the undeformed state (three equal eigenvalues of b)
 // is exactly the small-strain elasticity tensor. Tolerance 1e-15 relative: identity eigenvectors,
 // only the rounding of λ and μ products remains.
@@ -209,14 +120,4 @@ TEST(LinearElastic, UndeformedTangentIsElasticityTensor) {
   EXPECT_LT(relDiff(rf.A, rs.A), 1e-15);
   EXPECT_EQ(rf.P.norm(), 0.0);
   EXPECT_NEAR(rs.A(0, 0), kLambda + 2 * kMu, 1e-12 * kE);
-}
-
-// Requirement: an inverted element (det F <= 0) yields NaN stress rather than a plausible number.
-TEST(LinearElastic, InvertedElementGivesNaN) {
-  auto mat = material<3>();
-  PointResponse<3> r;
-  Matrix3d H = Matrix3d::Zero();
-  H(0, 0) = -1.5;
-  mat.evaluate(Kinematics::Finite, H, nullptr, nullptr, r, true);
-  EXPECT_TRUE(std::isnan(r.P(0, 0)));
 }

@@ -3,8 +3,10 @@
 #include "materials/MaterialRegistry.hh"
 
 #include <cstdarg>
+#include <cstdio>
 
 #include "PetscTestMain.hh"
+#include "materials/Fracturing.hh"
 #include "materials/LinearElastic.hh"
 #include "materials/Rankine.hh"
 #include "materials/VonMises.hh"
@@ -32,6 +34,31 @@ std::string creationError3(const char *options, const std::string &name) {
   const std::string message = creationError<3>(options, name, mat);
   EXPECT_EQ(message.empty(), mat != nullptr);
   return message;
+}
+
+// The models registered today, in their registration order; models registered later follow them.
+const std::vector<std::string> kExistingModels = {"elastic", "von_mises", "rankine"};
+
+// The "(known: ...)" tail of the model messages: every registered model, in registration order.
+std::string known() {
+  std::string s;
+  for (const std::string &m : knownMaterialModels()) s += (s.empty() ? "" : ", ") + m;
+  return "(known: " + s + ")";
+}
+
+// Options describing material "r" of the given model with its representative parameters, leaving
+// out the parameter `omit` and giving `override` the value `value` (formatted to round-trip).
+template <int dim>
+std::string representativeOptions(const ModelSpec<dim> &spec, const std::string &omit = "",
+                                  const std::string &override = "", double value = 0.0) {
+  std::string opts = std::string("-mat_r_model ") + spec.model;
+  char buf[64];
+  for (const ParameterSpec &s : spec.parameters) {
+    if (s.key == omit) continue;
+    std::snprintf(buf, sizeof(buf), " -mat_r_%s %.17g", s.key, s.key == override ? value : s.representative);
+    opts += buf;
+  }
+  return opts;
 }
 
 const char *kVonMises =
@@ -68,8 +95,10 @@ TEST(MaterialRegistry, CreatesRankine) {
   ASSERT_NE(dynamic_cast<Rankine<2> *>(m.get()), nullptr);
   EXPECT_EQ(m->model(), "rankine");
   EXPECT_EQ(m->name(), "b");
-  EXPECT_EQ(m->tensileStrength(), 0.2);
-  EXPECT_EQ(m->fractureEnergy(), 0.002);
+  const Fracturing *f = fracturing(*m);
+  ASSERT_NE(f, nullptr);
+  EXPECT_EQ(f->tensileStrength(), 0.2);
+  EXPECT_EQ(f->fractureEnergy(), 0.002);
   EXPECT_EQ(m->historySize(), 0);
   LinearElastic<2> ref("ref", 5e5, 0.2, 2e-9);
   Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
@@ -82,7 +111,7 @@ TEST(MaterialRegistry, CreatesRankine) {
   // Elastic materials do not fracture.
   std::unique_ptr<Material<2>> e;
   EXPECT_EQ(creationError<2>("-mat_e_model elastic -mat_e_E 1 -mat_e_nu 0.3 -mat_e_density 1", "e", e), "");
-  EXPECT_EQ(e->tensileStrength(), 0.0);
+  EXPECT_EQ(fracturing(*e), nullptr);
 }
 
 // Requirement: a complete von Mises description creates a VonMises with those values.
@@ -119,10 +148,10 @@ TEST(MaterialRegistry, MissingParametersAreErrors) {
   EXPECT_EQ(creationError3("-mat_x_model von_mises -mat_x_E 1 -mat_x_nu 0.3 -mat_x_density 1 -mat_x_yield_stress 1", "x"),
             "material 'x': -mat_x_hardening_modulus is required");
   EXPECT_EQ(creationError3("-mat_x_E 1 -mat_x_nu 0.3 -mat_x_density 1", "x"),
-            "material 'x': -mat_x_model is required (known: elastic, von_mises, rankine)");
+            "material 'x': -mat_x_model is required " + known());
   // Options of another material do not count.
   EXPECT_EQ(creationError3("-mat_y_model elastic -mat_y_E 1 -mat_y_nu 0.3 -mat_y_density 1", "x"),
-            "material 'x': -mat_x_model is required (known: elastic, von_mises, rankine)");
+            "material 'x': -mat_x_model is required " + known());
 }
 
 // Requirement: out-of-range values are rejected with the value and the admissible range.
@@ -154,13 +183,55 @@ TEST(MaterialRegistry, OutOfRangeValuesAreErrors) {
 // model's parameters.
 TEST(MaterialRegistry, UnknownModelAndForeignParameters) {
   EXPECT_EQ(creationError3("-mat_x_model foo -mat_x_E 1 -mat_x_nu 0.3 -mat_x_density 1", "x"),
-            "material 'x': unknown -mat_x_model 'foo' (known: elastic, von_mises, rankine)");
+            "material 'x': unknown -mat_x_model 'foo' " + known());
   std::unique_ptr<Material<3>> mat;
   EXPECT_EQ(creationError<3>("-mat_x_model elastic -mat_x_E 1 -mat_x_nu 0.3 -mat_x_density 1 -mat_x_yield_stress 5",
                              "x", mat),
             "");
   EXPECT_NE(dynamic_cast<LinearElastic<3> *>(mat.get()), nullptr);
-  EXPECT_EQ(knownMaterialModels(), (std::vector<std::string>{"elastic", "von_mises", "rankine"}));
+  const std::vector<std::string> models = knownMaterialModels();
+  ASSERT_GE(models.size(), kExistingModels.size());
+  EXPECT_EQ(std::vector<std::string>(models.begin(), models.begin() + kExistingModels.size()), kExistingModels);
+}
+
+// Requirement: every registered model is created, for dim = 2 and 3, from its representative
+// parameters given as options, with that name, model and those elastic constants.
+template <int dim>
+void checkRepresentativeCreation() {
+  for (const ModelSpec<dim> &spec : registeredMaterialModels<dim>()) {
+    std::unique_ptr<Material<dim>> mat;
+    ASSERT_EQ(creationError<dim>(representativeOptions(spec).c_str(), "r", mat), "") << spec.model;
+    ASSERT_NE(mat, nullptr) << spec.model;
+    EXPECT_EQ(mat->model(), spec.model);
+    EXPECT_EQ(mat->name(), "r");
+    for (const ParameterSpec &s : spec.parameters) {
+      const std::string key = s.key;
+      if (key == "E") EXPECT_EQ(mat->youngsModulus(), s.representative) << spec.model;
+      if (key == "nu") EXPECT_EQ(mat->poissonRatio(), s.representative) << spec.model;
+      if (key == "density") EXPECT_EQ(mat->density(), s.representative) << spec.model;
+    }
+  }
+}
+TEST(MaterialRegistry, EveryModelFromRepresentativeParameters) {
+  checkRepresentativeCreation<2>();
+  checkRepresentativeCreation<3>();
+}
+
+// Requirement: for every registered model, each of its parameters is required (the message names
+// the option) and a value outside its bound is refused with the bound's message.
+TEST(MaterialRegistry, EveryParameterIsRequiredAndBounded) {
+  for (const ModelSpec<3> &spec : registeredMaterialModels<3>())
+    for (const ParameterSpec &s : spec.parameters) {
+      const std::string option = std::string("-mat_r_") + s.key;
+      EXPECT_EQ(creationError3(representativeOptions(spec, s.key).c_str(), "r"),
+                "material 'r': " + option + " is required");
+      const double bad = s.bound == Bound::PoissonRange ? 0.5 : (s.bound == Bound::Positive ? 0.0 : -1.0);
+      const std::string expected = s.bound == Bound::PoissonRange ? " = 0.5 must be in (-1, 0.5)"
+                                   : s.bound == Bound::Positive    ? " = 0 must be positive"
+                                                                   : " = -1 must be non-negative";
+      EXPECT_EQ(creationError3(representativeOptions(spec, "", s.key, bad).c_str(), "r"),
+                "material 'r': " + option + expected);
+    }
 }
 
 namespace {
@@ -197,6 +268,12 @@ TEST(MaterialRegistry, HelpListsAllOptions) {
   PetscOptionsPop();
   PetscOptionsDestroy(&options);
   for (const char *opt : {"-mat_h_model", "-mat_h_E ", "-mat_h_nu", "-mat_h_density", "-mat_h_yield_stress",
-                          "-mat_h_hardening_modulus"})
+                          "-mat_h_hardening_modulus", "-mat_h_tensile_strength", "-mat_h_fracture_energy"})
     EXPECT_NE(gHelp.find(opt), std::string::npos) << opt << "\n" << gHelp;
+  for (const ModelSpec<3> &spec : registeredMaterialModels<3>())
+    for (const ParameterSpec &s : spec.parameters) {
+      const std::string opt = std::string("-mat_h_") + s.key + " ";
+      EXPECT_NE(gHelp.find(opt), std::string::npos) << opt << "\n" << gHelp;
+      EXPECT_NE(gHelp.find(s.help), std::string::npos) << s.help << "\n" << gHelp;
+    }
 }

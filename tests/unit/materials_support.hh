@@ -1,19 +1,41 @@
-// Helpers shared by the materials unit tests: finite-difference tangents, material-point drivers
-// (history bookkeeping, mixed stress/strain control) and stress measures.
+// Helpers shared by the materials unit tests: the registered models built from their
+// representative parameters, finite-difference tangents, material-point drivers (history
+// bookkeeping, mixed stress/strain control) and stress measures.
 #pragma once
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "materials/Material.hh"
+#include "materials/MaterialRegistry.hh"
 
 namespace compax::test {
 
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
+
+// Every registered model, named after itself, built from its representative parameter values.
+template <int dim>
+std::vector<std::unique_ptr<Material<dim>>> representativeMaterials() {
+  std::vector<std::unique_ptr<Material<dim>>> out;
+  for (const ModelSpec<dim> &spec : registeredMaterialModels<dim>()) {
+    ParameterValues p;
+    for (const ParameterSpec &s : spec.parameters) p.set(s.key, s.representative);
+    out.push_back(spec.create(spec.model, p));
+  }
+  return out;
+}
+
+// "<model> dim=<dim> small|finite", to say where an expectation failed.
+template <int dim>
+std::string describe(const Material<dim> &mat, Kinematics kin) {
+  return mat.model() + " dim=" + std::to_string(dim) + (kin == Kinematics::Small ? " small" : " finite");
+}
 
 inline double relDiff(const Eigen::MatrixXd &a, const Eigen::MatrixXd &b) {
   return (a - b).norm() / b.norm();

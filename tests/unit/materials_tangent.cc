@@ -1,16 +1,17 @@
-// Consistent-tangent verification for every material: the returned A against central finite
-// differences of P, in elastic and plastic states, small and finite strain, dim = 2 and 3, including
-// the undeformed state (three equal eigenvalues), states with two equal and nearly equal
+// Consistent-tangent verification for every registered material model (materials/
+// MaterialRegistry.cc), built from its representative parameters: the returned A against central
+// finite differences of P, in elastic and plastic states, small and finite strain, dim = 2 and 3,
+// including the undeformed state (three equal eigenvalues), states with two equal and nearly equal
 // eigenvalues, non-coaxial plastic history and large deformation. Also checks the major symmetry
-// each material claims through symmetricTangent().
+// each material claims through symmetricTangent(). A newly registered model is tested here with
+// no edit. Every model is run in both kinematics because -kinematics is a scene option that
+// applies to whichever materials the scene uses.
 #include <cmath>
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "PetscTestMain.hh"
-#include "materials/LinearElastic.hh"
-#include "materials/VonMises.hh"
 #include "materials_support.hh"
 
 using namespace compax;
@@ -18,9 +19,12 @@ using namespace compax::test;
 
 namespace {
 
-// FD step on H. Truncation error is ~(h/s)² with s the smallest strain scale on which P bends
-// (the elastic deviatoric strain ~σy/G ≈ 4e-3 in plastic states): ≤ 1e-9. Round-off is
-// ~1e-16 |P|/h ≤ 1e-11 |A|. Both are far below the 1e-6 requirement.
+// FD step on H. Truncation error is ~(h/s)² with s the smallest strain scale on which P bends:
+// O(1) for a hyperelastic law (the stretches themselves), and in plastic states the elastic
+// deviatoric strain, ~σy/G ≈ 4e-3 for von_mises' representative values: ≤ 1e-9. Round-off is
+// ~1e-16 |P|/h ≤ 1e-11 |A|. Both are far below the 1e-6
+// requirement, which still catches a wrong term in a tangent: such an error is O(1) relative
+// wherever that term matters, and the states below make every term matter somewhere.
 constexpr double kStep = 1e-7;
 constexpr double kTolerance = 1e-6;
 // Major symmetry is exact in exact arithmetic; the returned matrix is built column by column
@@ -45,7 +49,8 @@ Matrix3d direction(int which) {
   return d / d.norm();
 }
 
-// The states every material is checked in. The plastic ones carry their committed history.
+// The states every material is checked in: the elastic ones, then either large elastic
+// deformations or, for a material that yields, plastic ones carrying their committed history.
 template <int dim>
 std::vector<State> states(const Material<dim> &mat, Kinematics kin, bool plasticMaterial) {
   std::vector<State> out;
@@ -82,67 +87,81 @@ std::vector<State> states(const Material<dim> &mat, Kinematics kin, bool plastic
   return out;
 }
 
-struct Worst {
-  double fd = 0.0, symmetry = 0.0;
-  int plasticStates = 0;
+struct Summary {
+  double fd = 0.0, symmetry = 0.0;  // worst over all states
+  int plasticStates = 0, plasticCases = 0;
+  std::string models;
 };
 
+// Whether the material yields from its virgin state under uniaxial strain 0.03 (about twenty times
+// the yield strain of von_mises' representative values): decides which states it is checked in.
 template <int dim>
-void checkMaterial(const Material<dim> &mat, Kinematics kin, bool plasticMaterial, Worst &worst) {
+bool yields(const Material<dim> &mat, Kinematics kin) {
+  MaterialPoint<dim> virgin(mat, kin);
+  return virgin.evaluate(inPlane<dim>(Matrix3d(Vector3d(0.03, 0, 0).asDiagonal())), false).yielded;
+}
+
+template <int dim>
+void checkMaterial(const Material<dim> &mat, Kinematics kin, bool plasticMaterial, Summary &sum) {
   for (const State &s : states(mat, kin, plasticMaterial)) {
     PointResponse<dim> r;
     std::vector<double> scratch(s.hist.size());
     mat.evaluate(kin, s.H, s.hist.data(), scratch.data(), r, true);
-    const std::string where = mat.model() + " dim=" + std::to_string(dim) +
-                              (kin == Kinematics::Small ? " small: " : " finite: ") + s.label;
+    const std::string where = describe(mat, kin) + ": " + s.label;
     EXPECT_EQ(r.yielded, s.plastic) << where;
-    worst.plasticStates += r.yielded;
+    sum.plasticStates += r.yielded;
     const auto fd = fdTangent(mat, kin, s.H, s.hist.data(), kStep);
     const double diff = relDiff(r.A, fd);
     EXPECT_LT(diff, kTolerance) << where;
-    worst.fd = std::max(worst.fd, diff);
+    sum.fd = std::max(sum.fd, diff);
     if (mat.symmetricTangent(kin)) {
       const double asym = relDiff(r.A.transpose(), r.A);
       EXPECT_LT(asym, kSymmetryTolerance) << where;
-      worst.symmetry = std::max(worst.symmetry, asym);
+      sum.symmetry = std::max(sum.symmetry, asym);
     }
   }
 }
 
 template <int dim>
-void checkAll(Worst &worst) {
-  const LinearElastic<dim> elastic("e", 10000.0, 0.3, 1e-9);
-  const VonMises<dim> plastic("p", 70000.0, 0.33, 2.7e-9, 100.0, 500.0);
-  for (Kinematics kin : {Kinematics::Small, Kinematics::Finite}) {
-    checkMaterial<dim>(elastic, kin, false, worst);
-    checkMaterial<dim>(plastic, kin, true, worst);
+void checkAll() {
+  Summary sum;
+  for (const auto &mat : representativeMaterials<dim>()) {
+    sum.models += (sum.models.empty() ? "" : ", ") + mat->model();
+    for (Kinematics kin : {Kinematics::Small, Kinematics::Finite}) {
+      const bool plastic = yields(*mat, kin);
+      sum.plasticCases += plastic;
+      checkMaterial<dim>(*mat, kin, plastic, sum);
+    }
   }
+  std::cout << "[ measured ] dim=" << dim << " (" << sum.models << "): worst FD relative difference " << sum.fd
+            << ", worst asymmetry " << sum.symmetry << " (" << sum.plasticStates << " plastic states)\n";
+  // Five plastic states per yielding model and kinematics, and the plastic branch is exercised at
+  // all: von_mises yields in both kinematics.
+  EXPECT_EQ(sum.plasticStates, 5 * sum.plasticCases);
+  EXPECT_GE(sum.plasticCases, 2);
 }
 
 }  // namespace
 
-// Requirement: the consistent tangent equals a central FD of P to relative 1e-6 (Frobenius) in
-// every state listed in states(), and is major-symmetric wherever symmetricTangent() says so.
-TEST(MaterialTangent, MatchesFiniteDifferences2D) {
-  Worst worst;
-  checkAll<2>(worst);
-  std::cout << "[ measured ] dim=2 worst FD relative difference " << worst.fd << ", worst asymmetry "
-            << worst.symmetry << " (" << worst.plasticStates << " plastic states)\n";
-  EXPECT_EQ(worst.plasticStates, 2 * 5);
-}
-TEST(MaterialTangent, MatchesFiniteDifferences3D) {
-  Worst worst;
-  checkAll<3>(worst);
-  std::cout << "[ measured ] dim=3 worst FD relative difference " << worst.fd << ", worst asymmetry "
-            << worst.symmetry << " (" << worst.plasticStates << " plastic states)\n";
-  EXPECT_EQ(worst.plasticStates, 2 * 5);
-}
+// Requirement: for every registered model the consistent tangent equals a central FD of P to
+// relative 1e-6 (Frobenius) in every state listed in states(), and is major-symmetric wherever
+// symmetricTangent() says so.
+TEST(MaterialTangent, MatchesFiniteDifferences2D) { checkAll<2>(); }
+TEST(MaterialTangent, MatchesFiniteDifferences3D) { checkAll<3>(); }
 
-// Requirement: at the undeformed state (b = I, three equal eigenvalues) the finite-strain tangent
-// of both materials is exactly the small-strain elasticity tensor. Tolerance 1e-15: only the
-// rounding of the moduli remains.
+// Requirement: for every registered model, at the undeformed state (b = I, three equal
+// eigenvalues) the finite-strain tangent is exactly the small-strain one: small kinematics is the
+// linearisation of the finite law at F = I. Tolerance 1e-15: only the rounding of the moduli
+// remains.
+template <int dim>
+void checkUndeformed() {
+  for (const auto &mat : representativeMaterials<dim>()) {
+    MaterialPoint<dim> small(*mat, Kinematics::Small), finite(*mat, Kinematics::Finite);
+    EXPECT_LT(relDiff(finite.evaluate(Matrix3d::Zero()).A, small.evaluate(Matrix3d::Zero()).A), 1e-15)
+        << mat->model() << " dim=" << dim;
+  }
+}
 TEST(MaterialTangent, UndeformedFiniteEqualsSmall) {
-  const VonMises<3> plastic("p", 70000.0, 0.33, 2.7e-9, 100.0, 500.0);
-  MaterialPoint<3> small(plastic, Kinematics::Small), finite(plastic, Kinematics::Finite);
-  EXPECT_LT(relDiff(finite.evaluate(Matrix3d::Zero()).A, small.evaluate(Matrix3d::Zero()).A), 1e-15);
+  checkUndeformed<2>();
+  checkUndeformed<3>();
 }
