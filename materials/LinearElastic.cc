@@ -1,7 +1,6 @@
 #include "materials/LinearElastic.hh"
 
 #include <cmath>
-#include <limits>
 
 #include <Eigen/LU>
 
@@ -54,11 +53,7 @@ void LinearElastic<dim>::evaluateFinite(const Eigen::Matrix3d &H, PointResponse<
   const Eigen::Matrix3d F = Eigen::Matrix3d::Identity() + H;
   const double J = F.determinant();
   if (!(J > 0.0)) {
-    // An inverted or degenerate element has no physical stress; NaN makes the failure visible to
-    // the solver (which should reject the step) instead of returning the stress of a mirror image.
-    out.P.setConstant(std::numeric_limits<double>::quiet_NaN());
-    out.A.setConstant(std::numeric_limits<double>::quiet_NaN());
-    out.psi = std::numeric_limits<double>::quiet_NaN();
+    out.setNotANumber();
     return;
   }
   // b − I formed from H directly keeps the strain accurate when it is small.

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 
 namespace compax {
@@ -26,6 +27,15 @@ struct PointResponse {
   Tangent A;          // ∂P_iJ/∂H_kL, row index i*dim+J, column k*dim+L (in-plane only)
   double psi = 0.0;   // recoverable strain energy per unit reference volume
   bool yielded = false;  // the point left the elastic domain in this evaluation
+
+  // The response of an inverted or degenerate element (det F <= 0), which has no physical stress:
+  // NaN makes the failure visible to the solver, which rejects the step, instead of returning a
+  // plausible number (such as the stress of a mirror image).
+  void setNotANumber() {
+    P.setConstant(std::numeric_limits<double>::quiet_NaN());
+    A.setConstant(std::numeric_limits<double>::quiet_NaN());
+    psi = std::numeric_limits<double>::quiet_NaN();
+  }
 };
 
 template <int dim>

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include <Eigen/LU>
 
@@ -153,9 +152,7 @@ void VonMises<dim>::evaluateFinite(const Eigen::Matrix3d &H, const double *hist_
   if (!(F.determinant() > 0.0)) {
     // No physical stress for an inverted element: NaN lets the solver reject the step. The
     // committed state is carried over unchanged so a rejected iterate cannot corrupt it.
-    out.P.setConstant(std::numeric_limits<double>::quiet_NaN());
-    out.A.setConstant(std::numeric_limits<double>::quiet_NaN());
-    out.psi = std::numeric_limits<double>::quiet_NaN();
+    out.setNotANumber();
     out.yielded = false;
     if (hist_new != hist_old) std::copy(hist_old, hist_old + kHistorySize, hist_new);
     return;
