@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "materials/LinearElastic.hh"
+#include "materials/NeoHookean.hh"
 #include "materials/Rankine.hh"
 #include "materials/VonMises.hh"
 
@@ -18,6 +19,7 @@ const std::vector<ModelSpec<dim>> &registeredMaterialModels() {
       LinearElastic<dim>::spec(),
       VonMises<dim>::spec(),
       Rankine<dim>::spec(),
+      NeoHookean<dim>::spec(),
   };
   return models;
 }
