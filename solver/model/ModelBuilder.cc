@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "materials/Fracturing.hh"
 #include "materials/MaterialRegistry.hh"
 #include "solver/model/CohesiveTerm.hh"
 #include "solver/model/Model.hh"
@@ -60,7 +61,7 @@ PetscErrorCode ModelBuilder<dim>::Particles(MPI_Comm comm, const Scene &scene, M
   std::vector<char> brittle(scene.particles.size(), 0);
   anyBrittle = false;
   for (size_t k = 0; k < brittle.size(); ++k) {
-    brittle[k] = m.materials_[m.particleMaterial_[k]]->tensileStrength() > 0.0;
+    brittle[k] = fracturing(*m.materials_[m.particleMaterial_[k]]) != nullptr;
     anyBrittle = anyBrittle || brittle[k];
   }
   PetscCall(m.disc_.create(comm, scene, anyBrittle ? brittle : std::vector<char>()));
@@ -69,8 +70,10 @@ PetscErrorCode ModelBuilder<dim>::Particles(MPI_Comm comm, const Scene &scene, M
     std::vector<double> E(brittle.size());
     for (size_t k = 0; k < brittle.size(); ++k) {
       const Material<dim> &mat = *m.materials_[m.particleMaterial_[k]];
-      laws[k].ft = mat.tensileStrength();
-      laws[k].Gf = mat.fractureEnergy();
+      if (const Fracturing *f = fracturing(mat)) {
+        laws[k].ft = f->tensileStrength();
+        laws[k].Gf = f->fractureEnergy();
+      }
       E[k] = mat.youngsModulus();
     }
     PetscCall(m.cohesive_.setup(comm, &m.disc_, laws, E, scene.fracture.stiffness, &m));
