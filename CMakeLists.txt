@@ -39,14 +39,14 @@ file(GLOB IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/output/*Writer
 file(GLOB_RECURSE SOLVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/*.cc)
 list(REMOVE_ITEM SOLVER_SOURCES ${CMAKE_SOURCE_DIR}/solver/main.cc ${IO_SOURCES})
 
-compax_component(utils SOURCES ${UTILS_SOURCES} DEPS PkgConfig::YAML)
+compax_component(utils SOURCES ${UTILS_SOURCES})
 compax_component(materials SOURCES ${MATERIALS_SOURCES} DEPS compax_utils)
-compax_component(meshing SOURCES ${MESHING_SOURCES} DEPS ${GMSH_LIBRARY})
+compax_component(meshing SOURCES ${MESHING_SOURCES} DEPS ${GMSH_LIBRARY} compax_utils)
 target_include_directories(compax_meshing PUBLIC ${GMSH_INCLUDE_DIR})
 compax_component(io SOURCES ${IO_SOURCES} DEPS compax_utils PkgConfig::HDF5)
 compax_component(contact SOURCES ${CONTACT_SOURCES} DEPS compax_utils)
 compax_component(solver SOURCES ${SOLVER_SOURCES}
-  DEPS compax_materials compax_meshing compax_io compax_contact compax_utils)
+  DEPS compax_materials compax_meshing compax_io compax_contact compax_utils PkgConfig::YAML)
 
 add_executable(compax solver/main.cc)
 target_link_libraries(compax PRIVATE compax_solver)

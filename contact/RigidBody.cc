@@ -21,26 +21,26 @@ PetscErrorCode RigidBody<dim>::setFromOptions(MPI_Comm comm, const std::string &
   name_ = name;
   PetscOptionsBegin(comm, pre.c_str(), ("Rigid body " + name).c_str(), "contact");
   if (dim == 2)
-    PetscCall(OptionsRealArray(PetscOptionsObject, "-segment",
+    PetscCall(OptionsRealArray(comm, pre.c_str(), "-segment",
                                "Face of the body in the reference configuration: x0,y0,x1,y1 (mm)",
                                nullptr, seg, &hasSeg));
   else
-    PetscCall(OptionsRealArray(PetscOptionsObject, "-rectangle",
+    PetscCall(OptionsRealArray(comm, pre.c_str(), "-rectangle",
                                "Face of the body in the reference configuration (3D): a corner and the "
                                "ends of its two edges, x0,y0,z0,x1,y1,z1,x2,y2,z2 (mm)",
                                nullptr, rect, &hasRect));
-  PetscCall(OptionsRealArray(PetscOptionsObject, "-normal",
+  PetscCall(OptionsRealArray(comm, pre.c_str(), "-normal",
                              "Unit normal of the face, pointing towards the particles", nullptr,
                              normal, &hasNormal));
-  PetscCall(OptionsRealArray(PetscOptionsObject, "-times",
+  PetscCall(OptionsRealArray(comm, pre.c_str(), "-times",
                              "Load times of the displacement history (increasing)", nullptr, times,
                              &hasTimes));
-  PetscCall(OptionsRealArray(PetscOptionsObject, "-ux", "x displacement at each history time (mm)",
+  PetscCall(OptionsRealArray(comm, pre.c_str(), "-ux", "x displacement at each history time (mm)",
                              nullptr, comp[0], &hasComp[0]));
-  PetscCall(OptionsRealArray(PetscOptionsObject, "-uy", "y displacement at each history time (mm)",
+  PetscCall(OptionsRealArray(comm, pre.c_str(), "-uy", "y displacement at each history time (mm)",
                              nullptr, comp[1], &hasComp[1]));
   if (dim == 3)
-    PetscCall(OptionsRealArray(PetscOptionsObject, "-uz", "z displacement at each history time (mm)",
+    PetscCall(OptionsRealArray(comm, pre.c_str(), "-uz", "z displacement at each history time (mm)",
                                nullptr, comp[2], &hasComp[2]));
   PetscCall(PetscOptionsReal("-friction", "Coulomb friction coefficient against particles", nullptr,
                              mu, &mu, nullptr));

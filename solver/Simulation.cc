@@ -7,13 +7,15 @@
 #include <map>
 
 #include "contact/RigidBody.hh"
+#include "solver/CommandLine.hh"
+#include "solver/RunSettings.hh"
 #include "solver/model/DieMeasures.hh"
 #include "solver/stages/EnergyGuard.hh"
 #include "solver/model/Model.hh"
-#include "utils/Options.hh"
 #include "solver/stages/StageController.hh"
 #include "solver/output/Recorder.hh"
 #include "solver/scene/Scene.hh"
+#include "utils/Format.hh"
 
 namespace compax {
 
@@ -23,10 +25,10 @@ namespace {
 // (the contact law's barrier), or behind its face, is a placement error; name the particle and the
 // body. (Model::setup checks the meshed surface again, at every node.)
 template <int dim>
-PetscErrorCode CheckInitialPlacement(MPI_Comm comm, const Scene &scene)
+PetscErrorCode CheckInitialPlacement(MPI_Comm comm, const Scene &scene, const RunSettings &settings)
 {
   PetscFunctionBeginUser;
-  const double halo = scene.contact.halo * scene.mesh.contactSize();
+  const double halo = settings.contact.halo * settings.mesh.contactSize();
   for (const std::string &name : scene.rigidBodies) {
     RigidBody<dim> body;
     PetscCall(body.setFromOptions(comm, name));
@@ -54,16 +56,16 @@ PetscErrorCode CheckInitialPlacement(MPI_Comm comm, const Scene &scene)
   PetscFunctionReturn(0);
 }
 
-// Before meshing: the die walls must bound a finite region (the names were checked with the scene).
+// Before meshing: the die walls must bound a finite region (DieSettings has checked the names).
 template <int dim>
-PetscErrorCode CheckDie(MPI_Comm comm, const Scene &scene)
+PetscErrorCode CheckDie(MPI_Comm comm, const Scene &scene, const DieSettings &dieSettings)
 {
   PetscFunctionBeginUser;
-  if (scene.die.walls.empty()) PetscFunctionReturn(0);
+  if (dieSettings.walls.empty()) PetscFunctionReturn(0);
   std::vector<RigidBody<dim>> bodies(scene.rigidBodies.size());
   for (size_t b = 0; b < bodies.size(); ++b) PetscCall(bodies[b].setFromOptions(comm, scene.rigidBodies[b]));
   DieMeasures<dim> die;
-  PetscCall(die.setup(comm, scene.die.walls, bodies, 0.0));
+  PetscCall(die.setup(comm, dieSettings.walls, bodies, 0.0));
   PetscFunctionReturn(0);
 }
 
@@ -83,7 +85,7 @@ PetscErrorCode InitialVelocity(const Model<dim> &model, const Scene &scene, Vec 
 }
 
 template <int dim>
-PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
+PetscErrorCode Run(MPI_Comm comm, const Scene &scene, RunSettings &settings, PetscLogDouble start)
 {
   Model<dim> model;
   StageController<dim> solver;
@@ -91,12 +93,12 @@ PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
   EnergyGuard guard;
   PetscBool help = PETSC_FALSE;
   PetscFunctionBeginUser;
-  PetscCall(CheckInitialPlacement<dim>(comm, scene));
-  PetscCall(CheckDie<dim>(comm, scene));
-  PetscCall(model.setup(comm, scene));
+  PetscCall(CheckInitialPlacement<dim>(comm, scene, settings));
+  PetscCall(CheckDie<dim>(comm, scene, settings.die));
+  PetscCall(model.setup(comm, scene, settings.model()));
   double tEnd = 0.0, E = 0.0, L = 0.0;
   for (const auto &b : model.bodies()) tEnd = std::max(tEnd, b.endTime());
-  LoadSettings &ld = scene.load;
+  LoadSettings &ld = settings.load;
   if (ld.t_end <= 0.0) ld.t_end = tEnd;
   PetscCheck(ld.t_end > 0.0, comm, PETSC_ERR_USER_INPUT,
              "-load_t_end must be positive (rigid-body histories end at t = 0)");
@@ -120,11 +122,11 @@ PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
   PetscCall(PetscOptionsHasName(nullptr, nullptr, "-help", &help));
   if (help) PetscFunctionReturn(0);
 
-  PetscCall(recorder.setup(scene, &model));
+  PetscCall(recorder.setup(scene, settings.output, settings.die, ld.t_end, &model));
   PetscCall(PetscPrintf(comm, "compax: scene %s: %d particles, %d cells, %d dofs (P%d), output %s\n",
                         scene.name.c_str(), model.disc().numParticles(), model.disc().numCells(),
-                        model.disc().numDofs(), model.disc().order(), scene.output.dir.c_str()));
-  const double target = scene.die.stop_relative_density;
+                        model.disc().numDofs(), model.disc().order(), settings.output.dir.c_str()));
+  const double target = settings.die.stop_relative_density;
   auto accepted = [&](const SolverStats &st, std::string &stop) -> PetscErrorCode {
     PetscFunctionBeginUser;
     PetscCall(recorder.step(st, solver.solution(), model.committedTime() >= ld.t_end * (1 - 1e-12)));
@@ -200,8 +202,10 @@ PetscErrorCode RunSimulation(MPI_Comm comm, const std::string &sceneName)
   Scene scene;
   scene.name = sceneName;
   PetscCall(scene.setFromOptions(comm));
-  if (scene.dim == 2) PetscCall(Run<2>(comm, scene, start));
-  else PetscCall(Run<3>(comm, scene, start));
+  RunSettings settings;
+  PetscCall(settings.setFromOptions(comm, scene));
+  if (scene.dim == 2) PetscCall(Run<2>(comm, scene, settings, start));
+  else PetscCall(Run<3>(comm, scene, settings, start));
   PetscFunctionReturn(0);
 }
 

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <string>
 
-#include "utils/Options.hh"
+#include "solver/CommandLine.hh"
 #include "solver/Simulation.hh"
 
 static const char help[] =

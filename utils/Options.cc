@@ -1,397 +1,66 @@
 #include "utils/Options.hh"
 
-#include <sys/stat.h>
-#include <yaml.h>
-
-#include <cctype>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
-#include <sstream>
+#include <set>
+
+#include "utils/Format.hh"
 
 namespace compax {
 
 namespace {
 
-// Parse YAML completely with libyaml: PETSc's own reader aborts inside PetscInitialize with a long
-// traceback, so malformed scenes are caught here first with the line and the reason. `what` names
-// the input in messages ("scene file 'x.yaml'").
-bool CheckYAML(yaml_parser_t &parser, const std::string &what, std::string &msg)
+// More items than any compax array holds (a load history, the centres of a packing).
+constexpr PetscInt kMaxItems = 4096;
+
+// PETSc's own -help line for an array shows only its first value and no default. This prints the
+// "<current : default>" form PETSc uses for scalars. PETSc lists a block only the first time it
+// runs (the rigid bodies' blocks run several times); the same holds here per option.
+PetscErrorCode PrintHelpOnce(MPI_Comm comm, const std::string &name, const char *text, const char *man,
+                             const std::string &current, const std::string &def)
 {
-  bool ok = true, done = false, seenRoot = false;
-  while (ok && !done) {
-    yaml_event_t ev;
-    if (!yaml_parser_parse(&parser, &ev)) {
-      std::ostringstream s;
-      s << what << ": malformed YAML at line " << parser.problem_mark.line + 1 << ", column "
-        << parser.problem_mark.column + 1 << ": " << (parser.problem ? parser.problem : "parse error");
-      // Where the unfinished construct began (an unclosed '[' is only noticed at the end).
-      if (parser.context)
-        s << " (" << parser.context << " at line " << parser.context_mark.line + 1 << ", column "
-          << parser.context_mark.column + 1 << ")";
-      msg = s.str();
-      ok = false;
-      break;
-    }
-    // The first node of the document must be a mapping of option names to values.
-    if (!seenRoot && (ev.type == YAML_MAPPING_START_EVENT || ev.type == YAML_SEQUENCE_START_EVENT ||
-                      ev.type == YAML_SCALAR_EVENT)) {
-      seenRoot = true;
-      if (ev.type != YAML_MAPPING_START_EVENT) {
-        std::ostringstream s;
-        s << what << ": line " << ev.start_mark.line + 1
-          << ": the top level must be a mapping of option names to values";
-        msg = s.str();
-        ok = false;
-      }
-    }
-    done = ev.type == YAML_STREAM_END_EVENT;
-    yaml_event_delete(&ev);
-  }
-  return ok;
+  static std::set<std::string> listed;
+  PetscBool help = PETSC_FALSE;
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsHasHelp(nullptr, &help));
+  if (!help || !listed.insert(name).second) PetscFunctionReturn(0);
+  PetscCall((*PetscHelpPrintf)(comm, "  -%s <%s : %s>: %s (%s)\n", name.c_str(),
+                               current.empty() ? "none" : current.c_str(), def.empty() ? "none" : def.c_str(),
+                               text, man ? man : "None"));
+  PetscFunctionReturn(0);
 }
 
-// A regular file that can be read: otherwise msg is "<kind> '<file>': <reason>".
-bool CheckReadableFile(const std::string &file, const char *kind, std::string &msg)
-{
-  struct stat st;
-  const std::string what = std::string(kind) + " '" + file + "'";
-  if (stat(file.c_str(), &st) != 0) {
-    msg = what + ": " + std::strerror(errno);
-    return false;
-  }
-  if (S_ISDIR(st.st_mode)) {
-    msg = what + ": is a directory, not a file";
-    return false;
-  }
-  std::ifstream probe(file);
-  if (!probe.good()) {
-    msg = what + ": cannot be read: " + std::strerror(errno);
-    return false;
-  }
-  return true;
-}
-
-bool CheckYAMLFile(const std::string &file, const char *kind, std::string &msg)
-{
-  if (!CheckReadableFile(file, kind, msg)) return false;
-  FILE *fp = std::fopen(file.c_str(), "rb");
-  if (!fp) {
-    msg = std::string(kind) + " '" + file + "': " + std::strerror(errno);
-    return false;
-  }
-  yaml_parser_t parser;
-  yaml_parser_initialize(&parser);
-  yaml_parser_set_input_file(&parser, fp);
-  const bool ok = CheckYAML(parser, std::string(kind) + " '" + file + "'", msg);
-  yaml_parser_delete(&parser);
-  std::fclose(fp);
-  return ok;
-}
-
-// The option of the database whose value (or one comma-separated item of it) is `value`; "" if
-// none. Values never contain blanks in compax input, so the " -key value ..." dump splits cleanly.
-std::string OptionHolding(const std::string &value)
-{
-  char *all = nullptr;
-  if (PetscOptionsGetAll(nullptr, &all) || !all) return "";
-  std::istringstream in(all);
-  std::string tok, key, found;
-  while (found.empty() && in >> tok) {
-    if (tok.size() > 1 && tok[0] == '-' && std::isalpha((unsigned char)tok[1])) {
-      key = tok;
-      continue;
-    }
-    std::istringstream items(tok);
-    for (std::string item; std::getline(items, item, ',');)
-      if (item == value && !key.empty()) found = key;
-  }
-  PetscFree(all);
-  return found;
-}
-
-// PETSc reports a value that does not parse by the value alone ("Input string abc has no numeric
-// value"): name the option that holds it.
-std::string NameUnparsableValue(const std::string &m)
-{
-  static const struct {
-    const char *head, *tail, *what;
-  } forms[] = {{"Input string ", " has no numeric value", "a number"},
-               {"Input string ", " has no integer value", "an integer"},
-               {"Unknown logical value: ", "", "a boolean (true/false, yes/no, 1/0)"}};
-  for (const auto &f : forms) {
-    const size_t h = std::strlen(f.head);
-    if (m.compare(0, h, f.head) != 0) continue;
-    const size_t end = *f.tail ? m.find(f.tail, h) : m.size();
-    if (end == std::string::npos) continue;
-    const std::string value = m.substr(h, end - h), option = OptionHolding(value);
-    if (!option.empty()) return "option " + option + ": '" + value + "' is not " + f.what;
-  }
-  return m;
-}
-
-PetscErrorCode CompaxErrorHandler(MPI_Comm comm, int line, const char *fun, const char *file,
-                                  PetscErrorCode n, PetscErrorType p, const char *mess, void *ctx)
-{
-  if (p == PETSC_ERROR_INITIAL) {
-    // One line: PETSc's messages may hold newlines, tabs and trailing blanks.
-    std::string m;
-    for (const char *c = mess ? mess : ""; *c; ++c) {
-      const bool blank = std::isspace((unsigned char)*c);
-      if (!(blank && (m.empty() || m.back() == ' '))) m += blank ? ' ' : *c;
-    }
-    while (!m.empty() && m.back() == ' ') m.pop_back();
-    m = NameUnparsableValue(m);
-    if (m.empty()) {
-      const char *text = nullptr;
-      PetscErrorMessage(n, &text, nullptr);
-      m = text ? text : "unknown error";
-      m += " (in " + std::string(fun) + ")";
-    }
-    std::fprintf(stderr, "compax: error: %s\n", m.c_str());
-    std::fflush(stderr);
-  }
-  return n;
-}
-
-bool StartsWith(const std::string &s, const char *prefix)
-{
-  return s.compare(0, std::strlen(prefix), prefix) == 0;
-}
-
-// Options that PETSc itself reads at initialisation or finalisation, or only when the event they
-// concern happens (viewers, factorization packages): never "unknown" at set-up time.
-bool IsLatePetscOption(const std::string &o)
-{
-  static const char *exact[] = {"help", "version", "options_left", "options_view", "options_monitor",
-                                "options_monitor_cancel", "history", "no_signal_handler", "fp_trap",
-                                "memory_view", "objects_dump", "skip_petscrc", "checkstack",
-                                "compax_traceback", "start_in_debugger", "stop_for_debugger",
-                                "on_error_abort", "on_error_attach_debugger", "check_pointer_intensity",
-                                "options_file", "options_file_yaml", "options_string_yaml",
-                                "use_gpu_aware_mpi"};
-  for (const char *e : exact)
-    if (o == e) return true;
-  static const char *prefixes[] = {"log", "info", "malloc", "debugger", "viewer_", "saws",
-                                   "petsc_", "mpiuni", "options_"};
-  for (const char *p : prefixes)
-    if (StartsWith(o, p)) return true;
-  // Options of sub-solvers that PCSetUp creates at the first linear solve (block Jacobi/ASM blocks,
-  // multigrid levels, field splits): read then, if at all.
-  static const char *subSolvers[] = {"sub_", "mg_levels_", "mg_coarse_", "mg_fine_", "fieldsplit_",
-                                     "redundant_", "telescope_"};
-  for (const char *p : subSolvers)
-    if (StartsWith(o, p)) return true;
-  // PETSc solver-object options read only when the object views itself or reports (viewers,
-  // -ksp_converged_rate, -ksp_compute_eigenvalues), at the first Jacobian (-snes_test_jacobian) or
-  // when it factors (-mat_mumps_icntl_14). Any other option with an object prefix is read by
-  // SNESSetFromOptions if it applies, so a leftover one is a typo (-snes_rtl) or has no effect in
-  // this configuration (-ksp_rtol with the default direct solver).
-  static const char *objects[] = {"snes_", "ksp_", "pc_", "ts_", "dm_", "vec_", "mat_",
-                                  "is_", "sf_", "petscpartitioner_"};
-  static const char *reports[] = {"view", "converged_reason", "converged_rate", "eigenvalues",
-                                  "singularvalues"};
-  for (const char *p : objects) {
-    if (!StartsWith(o, p)) continue;
-    for (const char *r : reports)
-      if (o.find(r) != std::string::npos) return true;
-    if (StartsWith(o, "snes_test_")) return true;
-    if (std::strcmp(p, "mat_") == 0) {
-      static const char *pkgs[] = {"mat_mumps_", "mat_superlu", "mat_cholmod_", "mat_umfpack_",
-                                   "mat_klu_", "mat_pastix_", "mat_strumpack_", "mat_mkl_"};
-      for (const char *k : pkgs)
-        if (StartsWith(o, k)) return true;
-    }
-  }
-  return false;
-}
+std::string FullName(const char *prefix, const char *opt) { return std::string(prefix ? prefix : "") + (opt + 1); }
 
 }  // namespace
 
-bool PrevalidateArgs(int argc, char **argv, std::string &msg)
+PetscErrorCode OptionsRealArray(MPI_Comm comm, const char *prefix, const char *opt, const char *text,
+                                const char *man, std::vector<double> &v, PetscBool *set)
 {
-  for (int i = 1; i < argc; ++i) {
-    const bool yamlFile = std::strcmp(argv[i], "-options_file_yaml") == 0;
-    const bool yamlString = std::strcmp(argv[i], "-options_string_yaml") == 0;
-    const bool file = std::strcmp(argv[i], "-options_file") == 0;
-    if (!yamlFile && !yamlString && !file) continue;
-    if (i + 1 >= argc) {
-      msg = std::string(argv[i]) + " needs " + (yamlString ? "a YAML string" : "a file name");
-      return false;
-    }
-    if (yamlFile && !CheckYAMLFile(argv[i + 1], "scene file", msg)) return false;
-    if (file && !CheckReadableFile(argv[i + 1], "options file", msg)) return false;
-    if (yamlString) {
-      yaml_parser_t parser;
-      yaml_parser_initialize(&parser);
-      const char *in = argv[i + 1];
-      yaml_parser_set_input_string(&parser, (const unsigned char *)in, std::strlen(in));
-      const bool ok = CheckYAML(parser, "-options_string_yaml", msg);
-      yaml_parser_delete(&parser);
-      if (!ok) return false;
-    }
-  }
-  return true;
-}
-
-PetscErrorCode PushCompaxErrorHandler()
-{
-  PetscBool trace = PETSC_FALSE;
-  PetscFunctionBeginUser;
-  PetscOptionsBegin(PETSC_COMM_WORLD, "", "compax error reporting", "compax");
-  PetscCall(PetscOptionsBool(
-    "-compax_traceback", "Show PETSc's full error traceback instead of one line 'compax: error: ...'",
-    nullptr, trace, &trace, nullptr));
-  PetscOptionsEnd();
-  if (!trace) PetscCall(PetscPushErrorHandler(CompaxErrorHandler, nullptr));
-  PetscFunctionReturn(0);
-}
-
-PetscErrorCode InsertDefaultsFromYAML(MPI_Comm comm, const std::string &file)
-{
-  PetscOptions defaults;
-  char *all = nullptr;
-  PetscFunctionBeginUser;
-  std::string msg;
-  PetscCheck(CheckYAMLFile(file, "materials file", msg), comm, PETSC_ERR_FILE_UNEXPECTED, "%s",
-             msg.c_str());
-  PetscCall(PetscOptionsCreate(&defaults));
-  PetscCall(PetscOptionsInsertFileYAML(comm, defaults, file.c_str(), PETSC_TRUE));
-  PetscCall(PetscOptionsGetAll(defaults, &all));
-  // GetAll returns " -key value -key value ...": values never contain blanks in our files.
-  std::istringstream in(all ? all : "");
-  std::string tok, key;
-  std::vector<std::pair<std::string, std::string>> kv;
-  while (in >> tok) {
-    if (tok[0] == '-' && !(tok.size() > 1 && (std::isdigit((unsigned char)tok[1]) || tok[1] == '.'))) {
-      if (!key.empty()) kv.emplace_back(key, "");
-      key = tok;
-    } else if (!key.empty()) {
-      kv.emplace_back(key, tok);
-      key.clear();
-    }
-  }
-  if (!key.empty()) kv.emplace_back(key, "");
-  for (auto &[k, v] : kv) {
-    PetscBool has;
-    PetscCall(PetscOptionsHasName(nullptr, nullptr, k.c_str(), &has));
-    if (!has) PetscCall(PetscOptionsSetValue(nullptr, k.c_str(), v.empty() ? nullptr : v.c_str()));
-  }
-  PetscCall(PetscFree(all));
-  PetscCall(PetscOptionsDestroy(&defaults));
-  PetscFunctionReturn(0);
-}
-
-PetscErrorCode CheckUnknownOptions(MPI_Comm comm, const std::vector<std::string> &materialNames)
-{
-  PetscInt n;
-  char **names, **values;
-  PetscFunctionBeginUser;
-  PetscCall(PetscOptionsLeftGet(nullptr, &n, &names, &values));
-  std::vector<std::string> bad;
-  for (PetscInt i = 0; i < n; ++i) {
-    std::string o = names[i];
-    bool ours = false;
-    // -mat_<material>_... of a defined material was queried in full: leftovers are misspelt.
-    for (const auto &m : materialNames)
-      if (StartsWith(o, ("mat_" + m + "_").c_str())) ours = true;
-    if (ours || !IsLatePetscOption(o)) bad.push_back("-" + o);
-  }
-  PetscCall(PetscOptionsLeftRestore(nullptr, &n, &names, &values));
-  // All of them at once, so a scene with several typos is fixed in one go.
-  PetscCheck(bad.empty(), comm, PETSC_ERR_USER_INPUT,
-             "unknown option%s %s (no compax or PETSc component uses %s; see -help)",
-             bad.size() > 1 ? "s" : "", Join(bad, ", ").c_str(), bad.size() > 1 ? "them" : "it");
-  PetscFunctionReturn(0);
-}
-
-PetscErrorCode ReportUnusedOptions(MPI_Comm comm)
-{
-  PetscInt n;
-  char **names, **values;
-  PetscFunctionBeginUser;
-  PetscCall(PetscOptionsLeftGet(nullptr, &n, &names, &values));
-  for (PetscInt i = 0; i < n; ++i) {
-    std::string o = names[i];
-    if (o == "help" || o == "compax_traceback" || StartsWith(o, "options_") || StartsWith(o, "log"))
-      continue;
-    PetscCall(PetscPrintf(comm, "compax: warning: option -%s was never used\n", names[i]));
-  }
-  PetscCall(PetscOptionsLeftRestore(nullptr, &n, &names, &values));
-  PetscFunctionReturn(0);
-}
-
-namespace {
-
-// PETSc's -help line for an array shows only its first value when the option is unset, and no
-// default: print "-<name> <current : default>: text (man)" as PETSc does for scalars instead.
-bool PrintsHelp(PetscOptionItems *PetscOptionsObject)
-{
-  return PetscOptionsObject->printhelp && PetscOptionsObject->count == 1 &&
-         !PetscOptionsObject->alreadyprinted;
-}
-
-PetscErrorCode PrintArrayHelp(PetscOptionItems *PetscOptionsObject, const char *opt,
-                              const char *text, const char *man, const std::string &current,
-                              const std::string &def)
-{
-  PetscFunctionBeginUser;
-  PetscCall((*PetscHelpPrintf)(PetscOptionsObject->comm, "  -%s%s <%s : %s>: %s (%s)\n",
-                               PetscOptionsObject->prefix ? PetscOptionsObject->prefix : "", opt + 1,
-                               current.empty() ? "none" : current.c_str(),
-                               def.empty() ? "none" : def.c_str(), text, man ? man : "None"));
-  PetscFunctionReturn(0);
-}
-
-}  // namespace
-
-PetscErrorCode OptionsRealArray(PetscOptionItems *PetscOptionsObject, const char *opt,
-                                const char *text, const char *man, std::vector<double> &v,
-                                PetscBool *set)
-{
-  std::vector<PetscReal> buf(4096);
-  PetscInt n = static_cast<PetscInt>(buf.size());
+  std::vector<PetscReal> buf(kMaxItems);
+  PetscInt n = kMaxItems;
   PetscBool flg = PETSC_FALSE;
-  const PetscBool help = PetscOptionsObject->printhelp;
-  const std::string def = FormatReals(v);
+  const std::string name = FullName(prefix, opt), def = FormatReals(v);
   PetscFunctionBeginUser;
-  for (size_t i = 0; i < v.size() && i < buf.size(); ++i) buf[i] = v[i];
-  const bool printHelp = PrintsHelp(PetscOptionsObject);
-  PetscOptionsObject->printhelp = PETSC_FALSE;
-  PetscErrorCode ierr =
-    PetscOptionsRealArray_Private(PetscOptionsObject, opt, text, man, buf.data(), &n, &flg);
-  PetscOptionsObject->printhelp = help;
-  PetscCall(ierr);
+  PetscCall(PetscOptionsGetRealArray(nullptr, prefix, opt, buf.data(), &n, &flg));
   if (flg) v.assign(buf.begin(), buf.begin() + n);
-  if (printHelp) PetscCall(PrintArrayHelp(PetscOptionsObject, opt, text, man, FormatReals(v), def));
+  PetscCall(PrintHelpOnce(comm, name, text, man, FormatReals(v), def));
   // Every array compax reads is geometry, a load history or a list of sizes: nan or inf is a typo.
   for (PetscInt i = 0; flg && i < n; ++i)
-    PetscCheck(std::isfinite(v[i]), PetscOptionsObject->comm, PETSC_ERR_USER_INPUT,
-               "-%s%s = %s: value %d is not a finite number",
-               PetscOptionsObject->prefix ? PetscOptionsObject->prefix : "", opt + 1,
-               FormatReals(v).c_str(), (int)i + 1);
+    PetscCheck(std::isfinite(v[i]), comm, PETSC_ERR_USER_INPUT, "-%s = %s: value %d is not a finite number",
+               name.c_str(), FormatReals(v).c_str(), (int)i + 1);
   if (set) *set = flg;
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode OptionsStringList(PetscOptionItems *PetscOptionsObject, const char *opt,
-                                 const char *text, const char *man, std::vector<std::string> &v,
-                                 PetscBool *set)
+PetscErrorCode OptionsStringList(MPI_Comm comm, const char *prefix, const char *opt, const char *text,
+                                 const char *man, std::vector<std::string> &v, PetscBool *set)
 {
-  std::vector<char *> buf(4096, nullptr);
-  PetscInt n = static_cast<PetscInt>(buf.size());
+  std::vector<char *> buf(kMaxItems, nullptr);
+  PetscInt n = kMaxItems;
   PetscBool flg = PETSC_FALSE;
-  const PetscBool help = PetscOptionsObject->printhelp;
-  const std::string def = Join(v);
+  const std::string name = FullName(prefix, opt), def = Join(v);
   PetscFunctionBeginUser;
-  const bool printHelp = PrintsHelp(PetscOptionsObject);
-  PetscOptionsObject->printhelp = PETSC_FALSE;
-  PetscErrorCode ierr =
-    PetscOptionsStringArray_Private(PetscOptionsObject, opt, text, man, buf.data(), &n, &flg);
-  PetscOptionsObject->printhelp = help;
-  PetscCall(ierr);
+  PetscCall(PetscOptionsGetStringArray(nullptr, prefix, opt, buf.data(), &n, &flg));
   if (flg) {
     v.clear();
     for (PetscInt i = 0; i < n; ++i) {
@@ -399,23 +68,9 @@ PetscErrorCode OptionsStringList(PetscOptionItems *PetscOptionsObject, const cha
       PetscCall(PetscFree(buf[i]));
     }
   }
-  if (printHelp) PetscCall(PrintArrayHelp(PetscOptionsObject, opt, text, man, Join(v), def));
+  PetscCall(PrintHelpOnce(comm, name, text, man, Join(v), def));
   if (set) *set = flg;
   PetscFunctionReturn(0);
-}
-
-std::string Join(const std::vector<std::string> &v, const char *sep)
-{
-  std::string s;
-  for (size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
-  return s;
-}
-
-std::string FormatReals(const std::vector<double> &v)
-{
-  std::ostringstream s;
-  for (size_t i = 0; i < v.size(); ++i) s << (i ? "," : "") << v[i];
-  return s.str();
 }
 
 }  // namespace compax

@@ -1,4 +1,5 @@
-// Command line, scene files and the PETSc options database: compax's only parameter source.
+// Array options, whose length is not known in advance, read with PETSc's public API and listed by
+// -help as PETSc lists scalar options.
 #pragma once
 
 #include <petscsys.h>
@@ -8,33 +9,16 @@
 
 namespace compax {
 
-// Before PetscInitialize: every -options_file_yaml file on the command line must exist and be a
-// YAML mapping PETSc can read. On failure returns false with a one-line reason in msg.
-bool PrevalidateArgs(int argc, char **argv, std::string &msg);
+// Reads -<prefix><opt> (opt starts with '-'; prefix may be null) into v, which holds the default
+// on entry and keeps it when the option is not set. Call it inside the PetscOptionsBegin/End block
+// of the same prefix, so that -help lists it in that block, as
+// "-<prefix><name> <current : default>: text (man)", once however often the block runs. Every
+// number must be finite.
+PetscErrorCode OptionsRealArray(MPI_Comm comm, const char *prefix, const char *opt, const char *text,
+                                const char *man, std::vector<double> &v, PetscBool *set);
 
-// Replace PETSc's multi-line traceback with one line "compax: error: <message>" (the full trace is
-// still available with -compax_traceback).
-PetscErrorCode PushCompaxErrorHandler();
-
-// Lowest-precedence defaults: insert every option of a YAML file that is not already set (used for
-// inputs/materials.yaml, so scenes and the command line override the shipped material table).
-PetscErrorCode InsertDefaultsFromYAML(MPI_Comm comm, const std::string &file);
-
-// After the run is fully set up: an option nobody asked for is a typo or a wrong name, so it is an
-// error. Options PETSc only reads later (viewers, factorization packages) are deferred to
-// ReportUnusedOptions at the end of the run.
-PetscErrorCode CheckUnknownOptions(MPI_Comm comm, const std::vector<std::string> &materialNames);
-PetscErrorCode ReportUnusedOptions(MPI_Comm comm);
-
-// Array options inside a PetscOptionsBegin/End block (lengths are not known in advance).
-PetscErrorCode OptionsRealArray(PetscOptionItems *PetscOptionsObject, const char *opt,
-                                const char *text, const char *man, std::vector<double> &v,
-                                PetscBool *set);
-PetscErrorCode OptionsStringList(PetscOptionItems *PetscOptionsObject, const char *opt,
-                                 const char *text, const char *man, std::vector<std::string> &v,
-                                 PetscBool *set);
-
-std::string Join(const std::vector<std::string> &v, const char *sep = ",");
-std::string FormatReals(const std::vector<double> &v);
+// The same for a comma-separated list of names; empty names are dropped.
+PetscErrorCode OptionsStringList(MPI_Comm comm, const char *prefix, const char *opt, const char *text,
+                                 const char *man, std::vector<std::string> &v, PetscBool *set);
 
 }  // namespace compax

@@ -29,7 +29,8 @@ const char *Discretization<dim>::xdmfTopology() const
 }
 
 template <int dim>
-PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, const std::vector<char> &split)
+PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, const MeshSettings &mesh,
+                                           int faceQuadrature, const std::vector<char> &split)
 {
   PetscMPIInt size;
   PetscFunctionBeginUser;
@@ -37,9 +38,9 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, co
   PetscCheck(size == 1, comm, PETSC_ERR_SUP, "compax runs serially for now (got %d MPI ranks)", size);
   PetscCheck(dim == 2 || std::none_of(split.begin(), split.end(), [](char s) { return s != 0; }), comm,
              PETSC_ERR_SUP, "brittle particles (cohesive splitting) are implemented in 2D only");
-  order_ = scene.mesh.order;
+  order_ = mesh.order;
   numParticles_ = static_cast<int>(scene.particles.size());
-  hSurface_ = scene.mesh.h_surface;
+  hSurface_ = mesh.h_surface;
 
   // Identical particles share one template mesh: the mesher caches by parameters.
   std::vector<const TemplateMesh *> meshes(numParticles_);
@@ -57,22 +58,22 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, co
     std::string err;
     auto common = [&](auto &p) {
       p.radius = scene.particles[k].radius;
-      p.h_surface = scene.mesh.h_surface;
-      p.h_interior = scene.mesh.h_interior;
-      p.grading_distance = scene.mesh.grading_distance;
-      p.order = scene.mesh.order;
-      p.symmetric = scene.mesh.symmetric;
+      p.h_surface = mesh.h_surface;
+      p.h_interior = mesh.h_interior;
+      p.grading_distance = mesh.grading_distance;
+      p.order = mesh.order;
+      p.symmetric = mesh.symmetric;
     };
     if constexpr (dim == 2) {
       DiscMeshParams p;
       common(p);
-      p.diagonal = scene.mesh.diagonal_symmetry;
+      p.diagonal = mesh.diagonal_symmetry;
       meshes[k] = &DiscMesher::get(p, err);
     } else {
       SphereMeshParams p;
       common(p);
-      p.h_pole = scene.mesh.h_pole;
-      p.pole_radius = scene.mesh.pole_radius;
+      p.h_pole = mesh.h_pole;
+      p.pole_radius = mesh.pole_radius;
       meshes[k] = &SphereMesher::get(p, err);
     }
     PetscCheck(meshes[k]->numCells() > 0, comm, PETSC_ERR_LIB, "meshing particle %d: %s", k,
@@ -269,7 +270,7 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, co
   surface_.nfn = dim == 2 ? (order_ == 1 ? 2 : 3) : (order_ == 1 ? 3 : 6);
   // No brittle particles: every face is active, and SurfaceMesh says so by an empty list.
   if (linkCells_.empty()) surface_.active.clear();
-  const int fq = scene.contact.quadrature > 0 ? scene.contact.quadrature : order_ + 1;
+  const int fq = faceQuadrature > 0 ? faceQuadrature : order_ + 1;
   if constexpr (dim == 2) {
     buildSurfaceLoops();
     if (order_ == 1) computeGeometry<Triangle<3>, Line<2>>(fq);

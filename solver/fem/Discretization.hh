@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "contact/SurfaceMesh.hh"
+#include "meshing/MeshSettings.hh"
 #include "solver/scene/Scene.hh"
 
 namespace compax {
@@ -27,7 +28,9 @@ class Discretization {
   // Particles with split[k] set (brittle ones) are split at every interior edge
   // (meshing/CohesiveSplitter.hh): their triangles get private nodes, their interior edges become
   // cohesive links (below) and both sides of each link are listed as inactive surface faces.
-  PetscErrorCode create(MPI_Comm comm, const Scene &scene, const std::vector<char> &split = {});
+  // faceQuadrature: Gauss points per surface face (-contact_quadrature; 0: order + 1).
+  PetscErrorCode create(MPI_Comm comm, const Scene &scene, const MeshSettings &mesh, int faceQuadrature,
+                        const std::vector<char> &split = {});
 
   DM dm() const { return dm_; }
   int order() const { return order_; }

@@ -8,7 +8,7 @@
 #include <numeric>
 #include <utility>
 
-#include "utils/Options.hh"
+#include "utils/Format.hh"
 
 namespace compax {
 

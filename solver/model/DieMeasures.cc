@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "solver/model/Model.hh"
-#include "utils/Options.hh"
+#include "utils/Format.hh"
 
 namespace compax {
 
@@ -17,9 +17,6 @@ struct HalfPlane {
   Point2 n;
   double c;
 };
-
-// A number for a message (no trailing '.' on integral values).
-std::string Num(double v) { return FormatReals({v}); }
 
 }  // namespace
 
@@ -44,7 +41,7 @@ PetscErrorCode DieMeasures<dim>::setup(MPI_Comm comm, const std::vector<std::str
     int idx = -1;
     for (size_t b = 0; b < bodies.size(); ++b)
       if (bodies[b].name() == w) idx = (int)b;
-    // Scene::setFromOptions has checked the names against -rigid_bodies.
+    // DieSettings::setFromOptions has checked the names against -rigid_bodies.
     PetscCheck(idx >= 0, comm, PETSC_ERR_PLIB, "-die_walls: '%s' is not a rigid body", w.c_str());
     walls_.push_back(bodies[idx]);
     index_.push_back(idx);
@@ -103,7 +100,7 @@ PetscErrorCode DieMeasures<dim>::region(const std::string &label, const std::vec
       scale = std::max(scale, walls[k].length());
     }
     for (size_t k = 0; k < nw; ++k) scale = std::max(scale, (anchor[k] - centre).norm());
-    const std::string when = t == 0.0 ? "" : " at t = " + Num(t);
+    const std::string when = t == 0.0 ? "" : " at t = " + FormatReal(t);
     // Clip a box much larger than the walls' layout by each half-plane (Sutherland–Hodgman on a
     // convex polygon), keeping for each edge the constraint it lies on. A box edge left at the end
     // means the walls leave the region open.
@@ -177,7 +174,7 @@ PetscErrorCode DieMeasures<dim>::boxRegion(const std::string &label, const std::
   std::vector<int> axis(nw, -1);
   std::vector<double> plane(nw, 0.0);
   double lo[3] = {-INFINITY, -INFINITY, -INFINITY}, hi[3] = {INFINITY, INFINITY, INFINITY};
-  const std::string when = t == 0.0 ? "" : " at t = " + Num(t);
+  const std::string when = t == 0.0 ? "" : " at t = " + FormatReal(t);
   PetscFunctionBeginUser;
   for (size_t k = 0; k < nw; ++k) {
     const Point n = walls[k].normal();
@@ -269,7 +266,7 @@ PetscErrorCode DieMeasures<dim>::compute(const Model<dim> &model, Vec U, Values 
       if (axis_[k] < 0) continue;
       PetscCheck(r.wallLength[k] > 0.0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT,
                  "%s: at t = %s wall '%s' no longer bounds the die region", label_.c_str(),
-                 Num(t).c_str(), walls_[k].name().c_str());
+                 FormatReal(t).c_str(), walls_[k].name().c_str());
       const Point n = walls_[k].normal().normalized();
       sum[axis_[k]] += -model.bodyForce()[index_[k]].dot(n) / r.wallLength[k];
       count[axis_[k]]++;

@@ -32,11 +32,11 @@ Model<dim>::~Model()
 }
 
 template <int dim>
-PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
+PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene, const ModelSettings &settings)
 {
   PetscFunctionBeginUser;
   PetscCall(RegisterEvents());
-  kin_ = scene.load.kinematics;
+  kin_ = settings.kinematics;
   PetscOptionsBegin(comm, "", "Assembly", "solver");
   PetscCall(PetscOptionsBool("-assembly_cached_positions",
                              "Add cell tangents straight into the matrix's value array at places found once per "
@@ -66,7 +66,8 @@ PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
     brittle[k] = materials_[particleMaterial_[k]]->tensileStrength() > 0.0;
     anyBrittle = anyBrittle || brittle[k];
   }
-  PetscCall(disc_.create(comm, scene, anyBrittle ? brittle : std::vector<char>()));
+  PetscCall(disc_.create(comm, scene, settings.mesh, settings.contact.quadrature,
+                         anyBrittle ? brittle : std::vector<char>()));
   if (anyBrittle) {
     std::vector<CohesiveLaw> laws(brittle.size());
     std::vector<double> E(brittle.size());
@@ -76,7 +77,7 @@ PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
       laws[k].Gf = m.fractureEnergy();
       E[k] = m.youngsModulus();
     }
-    PetscCall(cohesive_.setup(comm, &disc_, laws, E, scene.fracture.stiffness));
+    PetscCall(cohesive_.setup(comm, &disc_, laws, E, settings.fracture.stiffness));
   }
   const int nc = disc_.numCells(), nqp = disc_.quadraturePoints();
   cellMaterial_.resize(nc);
@@ -101,31 +102,31 @@ PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
   // surface element size (the paper's stable settings).
   std::vector<ContactLaw> laws(scene.particles.size());
   for (size_t k = 0; k < laws.size(); ++k) {
-    laws[k].type = scene.contact.law;
-    laws[k].k = scene.contact.penalty * materials_[particleMaterial_[k]]->youngsModulus();
-    laws[k].t = scene.contact.halo * scene.mesh.contactSize();
+    laws[k].type = settings.contact.law;
+    laws[k].k = settings.contact.penalty * materials_[particleMaterial_[k]]->youngsModulus();
+    laws[k].t = settings.contact.halo * settings.mesh.contactSize();
   }
-  rigid_.setup(&disc_.surface(), &bodies_, laws, scene.contact.friction_penalty, scene.contact.damping);
+  rigid_.setup(&disc_.surface(), &bodies_, laws, settings.contact.friction_penalty, settings.contact.damping);
   // Particle–particle contact, when particles can meet: several particles, or self-contact (of
   // the fragments of a brittle particle, or asked for).
-  const bool particleContact = scene.particles.size() > 1 || scene.contact.self || anyBrittle;
+  const bool particleContact = scene.particles.size() > 1 || settings.contact.self || anyBrittle;
   if (particleContact) {
     typename ParticleContact<dim>::Settings ps;
-    ps.law = scene.contact.law;
-    ps.penalty = scene.contact.penalty;
-    ps.halo = scene.contact.halo * scene.mesh.contactSize();
-    ps.frictionPenalty = scene.contact.friction_penalty;
-    ps.selfContact = scene.contact.self;
+    ps.law = settings.contact.law;
+    ps.penalty = settings.contact.penalty;
+    ps.halo = settings.contact.halo * settings.mesh.contactSize();
+    ps.frictionPenalty = settings.contact.friction_penalty;
+    ps.selfContact = settings.contact.self;
     if (anyBrittle) ps.selfParticle = brittle;
-    ps.unbiased = scene.contact.unbiased;
-    ps.tangentRegularization = scene.contact.tangent_regularization;
-    ps.damping = scene.contact.damping;
+    ps.unbiased = settings.contact.unbiased;
+    ps.tangentRegularization = settings.contact.tangent_regularization;
+    ps.damping = settings.contact.damping;
     std::vector<double> pE(scene.particles.size());
     for (size_t k = 0; k < pE.size(); ++k) pE[k] = materials_[particleMaterial_[k]]->youngsModulus();
-    particles_.setup(&disc_.surface(), ps, pE, particleMaterial_, scene.contact.particleFriction,
+    particles_.setup(&disc_.surface(), ps, pE, particleMaterial_, settings.contact.particleFriction,
                      (int)materials_.size());
     // Pairs within one surface element of each other may touch within a step.
-    pairMargin_ = scene.mesh.h_surface + ps.halo;
+    pairMargin_ = settings.mesh.h_surface + ps.halo;
   }
 
   // Regularisation: a spring from each node to its last accepted position, of stiffness
@@ -141,7 +142,7 @@ PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
     const int k = disc_.nodeParticle()[n];
     const double L = 2.0 * scene.particles[k].radius, E = materials_[particleMaterial_[k]]->youngsModulus();
     weight[n] = E / (L * L) * disc_.nodeVolume()[n];
-    regSpring_[n] = scene.load.regularization * E / (L * L) * disc_.nodeVolume()[n];
+    regSpring_[n] = settings.regularization * E / (L * L) * disc_.nodeVolume()[n];
   }
   // Viscous stabilisation (as Abaqus' *STATIC, STABILIZE): a dashpot c = η·E/L²·V·T per node
   // (T the load duration), which a step of length Δt sees as a spring c/Δt to its last accepted
@@ -153,11 +154,11 @@ PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
   // the force is c times the velocity, a drag of about η·E/L²·V·T·v / F (measured 0.017% of the
   // force on the soft plastic disc at η = 1e-6: tests/integration/test_stabilization.py).
   stabWeight_ = weight;
-  stabTime_ = scene.load.t_end;
+  stabTime_ = settings.t_end;
   for (const auto &b : bodies_)
-    if (scene.load.t_end <= 0.0) stabTime_ = std::max(stabTime_, b.endTime());
-  setStabilization(scene.load.stabilization);
-  stabilized_ = scene.load.stabilization > 0.0;
+    if (settings.t_end <= 0.0) stabTime_ = std::max(stabTime_, b.endTime());
+  setStabilization(settings.stabilization);
+  stabilized_ = settings.stabilization > 0.0;
   PetscCall(createVector(&Un_));
   forceN_.assign(bodies_.size(), BodyVec::Zero());
   particleForceN_.assign(bodies_.size() * scene.particles.size(), BodyVec::Zero());
@@ -175,7 +176,7 @@ PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
                "initial state: two particles overlap by more than the halo thickness");
     // Damping measures rates from the initial state (a particle placed inside a halo has not
     // moved into it); friction's history is left alone, as before.
-    if (scene.contact.damping > 0.0) particles_.commit();
+    if (settings.contact.damping > 0.0) particles_.commit();
   }
   PetscCall(rigid_.commitDamping(x_.data(), 0.0));
   PetscCheck(r.admissible, comm, PETSC_ERR_USER_INPUT,

@@ -15,6 +15,7 @@
 #include "solver/fem/CellScatter.hh"
 #include "solver/fracture/CohesiveZone.hh"
 #include "solver/fem/Discretization.hh"
+#include "solver/model/ModelSettings.hh"
 #include "solver/scene/Scene.hh"
 
 namespace compax {
@@ -24,7 +25,7 @@ class Model {
  public:
   using BodyVec = typename RigidBody<dim>::Vec;
 
-  PetscErrorCode setup(MPI_Comm comm, const Scene &scene);
+  PetscErrorCode setup(MPI_Comm comm, const Scene &scene, const ModelSettings &settings);
   ~Model();
 
   // Residual and tangent at the trial time. A state past a halo barrier is flagged (not

@@ -36,12 +36,15 @@ std::string StageText(const SolverStats &st)
 }  // namespace
 
 template <int dim>
-PetscErrorCode Recorder<dim>::setup(const Scene &scene, const Model<dim> *model)
+PetscErrorCode Recorder<dim>::setup(const Scene &scene, const OutputSettings &output, const DieSettings &die,
+                                    double tEnd, const Model<dim> *model)
 {
   PetscFunctionBeginUser;
   scene_ = &scene;
   model_ = model;
-  dir_ = scene.output.dir;
+  output_ = output;
+  tEnd_ = tEnd;
+  dir_ = output.dir;
   PetscCall(MakeDirectories(dir_));
   columns_ = {"step", "time", "newton_its"};
   // Per body: displacement and force components, and the contact width (2D, per unit thickness)
@@ -58,7 +61,7 @@ PetscErrorCode Recorder<dim>::setup(const Scene &scene, const Model<dim> *model)
     columns_.push_back(s);
   for (int d = 0; d < dim; ++d) columns_.push_back(std::string("momentum_") + xyz[d]);
   columns_.push_back("stage");
-  if (scene.output.particle_forces)
+  if (output.particle_forces)
     for (const auto &b : model->bodies())
       for (int k = 0; k < model->contact().numParticles(); ++k) {
         const std::string pre = b.name() + "_p" + std::to_string(k);
@@ -77,9 +80,9 @@ PetscErrorCode Recorder<dim>::setup(const Scene &scene, const Model<dim> *model)
   hasFracture_ = model->fracture().active();
   if (hasFracture_)
     for (const char *c : {"D_fracture", "n_fragments", "n_broken_particles", "failed_links"}) columns_.push_back(c);
-  hasDie_ = !scene.die.walls.empty();
+  hasDie_ = !die.walls.empty();
   if (hasDie_) {
-    PetscCall(die_.setup(PETSC_COMM_WORLD, scene.die.walls, model->bodies(), model->committedTime()));
+    PetscCall(die_.setup(PETSC_COMM_WORLD, die.walls, model->bodies(), model->committedTime()));
     for (const std::string &c : DieMeasures<dim>::columns()) columns_.push_back(c);
   }
   csv_.clear();
@@ -100,7 +103,7 @@ PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
   std::vector<double> x;
   PetscCall(m.currentCoordinates(U, x));
   std::vector<double> width, nodal(m.disc().numNodes(), 0.0), peak, particleWidth;
-  m.contact().widths(x.data(), t, width, scene_->output.particle_forces ? &particleWidth : nullptr);
+  m.contact().widths(x.data(), t, width, output_.particle_forces ? &particleWidth : nullptr);
   m.contact().nodalPressure(x.data(), t, nodal, &peak);
   const auto &cr = m.contactResult();
   int yielded = 0;
@@ -169,14 +172,14 @@ PetscErrorCode Recorder<dim>::step(const SolverStats &st, Vec U, bool last)
   if (last || t0 - lastHistoryWrite_ >= 1.0) PetscCall(flushHistory(t0));
 
   fieldsWrittenLast_ = false;
-  if (++stepsSinceFields_ >= scene_->output.fields_every || last) {
+  if (++stepsSinceFields_ >= output_.fields_every || last) {
     PetscCall(writeFields(U));
     stepsSinceFields_ = 0;
     fieldsWrittenLast_ = true;
   }
   PetscCall(PetscTime(&t1));
   outputTime_ += t1 - t0;
-  const double frac = t / scene_->load.t_end, elapsed = t1 - start_;
+  const double frac = t / tEnd_, elapsed = t1 - start_;
   const double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : 0.0;
   char density[48] = "";
   if (hasDie_) std::snprintf(density, sizeof(density), "  density %.4f", dieValues_.relativeDensity);

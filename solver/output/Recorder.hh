@@ -9,16 +9,20 @@
 #include <vector>
 
 #include "solver/model/DieMeasures.hh"
+#include "solver/model/DieSettings.hh"
 #include "solver/model/Model.hh"
-#include "solver/stages/QuasiStaticSolver.hh"
+#include "solver/output/OutputSettings.hh"
 #include "solver/output/XdmfWriter.hh"
+#include "solver/stages/QuasiStaticSolver.hh"
 
 namespace compax {
 
 template <int dim>
 class Recorder {
  public:
-  PetscErrorCode setup(const Scene &scene, const Model<dim> *model);
+  // tEnd: the end of the load (the progress line's percentage).
+  PetscErrorCode setup(const Scene &scene, const OutputSettings &output, const DieSettings &die, double tEnd,
+                       const Model<dim> *model);
   // After an accepted step (U: its displacement).
   PetscErrorCode step(const SolverStats &st, Vec U, bool last);
   // Summary of the run; timings in seconds.
@@ -38,6 +42,8 @@ class Recorder {
 
   const Scene *scene_ = nullptr;
   const Model<dim> *model_ = nullptr;
+  OutputSettings output_;
+  double tEnd_ = 0.0;
   std::string dir_;
   std::vector<std::string> columns_;
   std::string csv_;

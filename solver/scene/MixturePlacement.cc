@@ -4,8 +4,6 @@
 #include <string>
 #include <utility>
 
-#include "utils/Options.hh"
-
 namespace compax {
 
 namespace {

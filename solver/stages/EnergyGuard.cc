@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "utils/Options.hh"
+#include "utils/Format.hh"
 
 namespace compax {
 

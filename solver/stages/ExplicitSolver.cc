@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "utils/Options.hh"
+#include "utils/Format.hh"
 
 namespace compax {
 

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "solver/model/Model.hh"
+#include "solver/stages/LoadSettings.hh"
 
 namespace compax {
 

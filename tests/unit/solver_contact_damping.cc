@@ -103,15 +103,17 @@ TEST(ContactDampingOption, BadValueIsRefusedNamingTheOption)
     ScopedOptions options(SceneOptions(s).c_str());
     Scene scene;
     scene.name = "unit";
+    ASSERT_EQ(scene.setFromOptions(PETSC_COMM_SELF), 0);
+    RunSettings settings;
     PetscErrorCapture capture;
-    EXPECT_NE(scene.setFromOptions(PETSC_COMM_SELF), 0);
+    EXPECT_NE(settings.setFromOptions(PETSC_COMM_SELF, scene), 0);
     EXPECT_EQ(capture.message(), std::string("-contact_damping = ") + v + " must be non-negative and finite");
   }
   DiscSetup s;
   s.extra = "-contact_damping 2.5";
   DiscModel dm(s);
   ASSERT_EQ(dm.ierr, 0);
-  EXPECT_EQ(dm.scene.contact.damping, 2.5);
+  EXPECT_EQ(dm.settings.contact.damping, 2.5);
   EXPECT_TRUE(dm.model.contact().damped());
 }
 
@@ -156,12 +158,14 @@ BlockEval EvalBlock(double d0, double d1, double c, double t)
   scene.name = "damping_block";
   BlockEval r;
   EXPECT_EQ(scene.setFromOptions(PETSC_COMM_SELF), 0);
+  RunSettings settings;
+  EXPECT_EQ(settings.setFromOptions(PETSC_COMM_SELF, scene), 0);
   std::string err;
   const TemplateMesh &mesh = RectangleMesher::get({kBlockA, kBlockB, kBlockH, 2, false}, err);
   EXPECT_GT(mesh.numCells(), 0) << err;
   scene.particles[0].mesh = &mesh;
   Model<2> model;
-  EXPECT_EQ(model.setup(PETSC_COMM_SELF, scene), 0);
+  EXPECT_EQ(model.setup(PETSC_COMM_SELF, scene, settings.model()), 0);
   const Eigen::VectorXd u = Eigen::VectorXd::Zero(model.disc().numDofs());
   EXPECT_EQ(Commit(model, u, 1.0), 0);
   model.setTrialTime(t);
@@ -236,12 +240,14 @@ PairEval EvalStack(double d0, double d1, double c, int order)
   scene.name = "damping_stack";
   PairEval r;
   EXPECT_EQ(scene.setFromOptions(PETSC_COMM_SELF), 0);
+  RunSettings settings;
+  EXPECT_EQ(settings.setFromOptions(PETSC_COMM_SELF, scene), 0);
   std::string err;
   const TemplateMesh &mesh = RectangleMesher::get({kBlockA, kBlockB, kBlockH, order, false}, err);
   EXPECT_GT(mesh.numCells(), 0) << err;
   scene.particles[0].mesh = scene.particles[1].mesh = &mesh;
   Model<2> model;
-  EXPECT_EQ(model.setup(PETSC_COMM_SELF, scene), 0);
+  EXPECT_EQ(model.setup(PETSC_COMM_SELF, scene, settings.model()), 0);
   const std::vector<int> &np = model.disc().nodeParticle();
   const int nn = model.disc().numNodes();
   auto translated = [&](double d) {
@@ -310,7 +316,7 @@ TEST(ContactDampingSolved, PlatenForceIsLawPlusCTimesIntegralOfRate)
   ContactLaw law;
   law.k = kE, law.t = 0.1 * s.h;
   QuasiStaticSolver<2> solver;
-  LoadSettings ld = dm.scene.load;
+  LoadSettings ld = dm.settings.load;
   ld.t_end = 1.0, ld.dt = 0.01, ld.dt_min = 1e-6, ld.dt_max = 0.05;
   ASSERT_EQ(solver.setup(&model, ld, kE * 2 * s.radius), 0);
   const SurfaceMesh &S = model.disc().surface();
@@ -554,10 +560,11 @@ struct TwoDiscs {
   TwoDiscs(const Case &c, double h, double damping) : options(TwoDiscOptions(c, h, damping).c_str())
   {
     scene.name = "unit";
-    ierr = SetupModel(model, scene);
+    ierr = SetupModel(model, scene, settings);
   }
   ScopedOptions options;
   Scene scene;
+  RunSettings settings;
   Model<2> model;
   PetscErrorCode ierr = 0;
 };

@@ -98,6 +98,8 @@ TEST_P(ContactPatch, PressureUniformAcrossNonMatchingInterface)
   scene.name = "contact_patch";
   ASSERT_EQ(scene.setFromOptions(PETSC_COMM_SELF), 0);
   ASSERT_EQ(scene.particles.size(), 2u);
+  RunSettings settings;
+  ASSERT_EQ(settings.setFromOptions(PETSC_COMM_SELF, scene), 0);
   std::string err;
   const TemplateMesh &upper = RectangleMesher::get({kA, kB, kHUpper, c.order, false}, err);
   ASSERT_GT(upper.numCells(), 0) << err;
@@ -106,11 +108,11 @@ TEST_P(ContactPatch, PressureUniformAcrossNonMatchingInterface)
   scene.particles[0].mesh = &upper;
   scene.particles[1].mesh = &lower;
   Model<2> model;
-  ASSERT_EQ(model.setup(PETSC_COMM_SELF, scene), 0);
+  ASSERT_EQ(model.setup(PETSC_COMM_SELF, scene, settings.model()), 0);
   ASSERT_TRUE(model.particleContact().active());
 
   QuasiStaticSolver<2> solver;
-  LoadSettings ld = scene.load;
+  LoadSettings ld = settings.load;
   ld.t_end = 1.0, ld.dt = 0.1, ld.dt_min = 1e-8, ld.dt_max = 0.5;
   ASSERT_EQ(solver.setup(&model, ld, kE * kA), 0);
   PetscErrorCapture capture;

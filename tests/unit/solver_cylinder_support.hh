@@ -21,6 +21,7 @@
 #include "PetscTestMain.hh"
 #include "meshing/AnnulusMesher.hh"
 #include "solver_prism_mesh.hh"
+#include "solver/RunSettings.hh"
 #include "solver/model/Model.hh"
 #include "solver/scene/Scene.hh"
 
@@ -179,10 +180,11 @@ class ThickCylinderT {
   CylinderSetup setup;
 
  private:
-  ScopedOptions options_;  // before scene and model: they read it
+  ScopedOptions options_;  // before scene, settings and model: they read it
 
  public:
   Scene scene;
+  RunSettings settings;
   Model<dim> model;
   const TemplateMesh *mesh = nullptr;
   PetscErrorCode ierr = 0;
@@ -228,8 +230,9 @@ class ThickCylinderT {
     PetscCheck(mesh->numCells() > 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "%s", err.c_str());
     scene.name = "thick_cylinder";
     PetscCall(scene.setFromOptions(PETSC_COMM_SELF));
+    PetscCall(settings.setFromOptions(PETSC_COMM_SELF, scene));
     scene.particles[0].mesh = mesh;
-    PetscCall(model.setup(PETSC_COMM_SELF, scene));
+    PetscCall(model.setup(PETSC_COMM_SELF, scene, settings.model()));
     const Discretization<dim> &disc = model.disc();
     const std::vector<double> &X = disc.X();
     const int nn = disc.numNodes();

@@ -42,12 +42,14 @@ struct StripModel {
     const TemplateMesh &T = RectangleMesher::get({2 * h, kB, h, order, true}, err);
     scene.name = "strip";
     ierr = scene.setFromOptions(PETSC_COMM_SELF);
+    if (!ierr) ierr = settings.setFromOptions(PETSC_COMM_SELF, scene);
     if (ierr || T.numCells() == 0) return;
     scene.particles[0].mesh = &T;
-    ierr = model.setup(PETSC_COMM_SELF, scene);
+    ierr = model.setup(PETSC_COMM_SELF, scene, settings.model());
   }
   ScopedOptions options;
   Scene scene;
+  RunSettings settings;
   Model<2> model;
   PetscErrorCode ierr = 1;
 };

@@ -318,12 +318,14 @@ TEST(FrictionBlock, SlidesAtMuNAndSticksBelow)
   Scene scene;
   scene.name = "friction_block";
   ASSERT_EQ(scene.setFromOptions(PETSC_COMM_SELF), 0);
+  RunSettings settings;
+  ASSERT_EQ(settings.setFromOptions(PETSC_COMM_SELF, scene), 0);
   std::string err;
   const TemplateMesh &mesh = RectangleMesher::get({kBlockA, kBlockB, kBlockH, 2, false}, err);
   ASSERT_GT(mesh.numCells(), 0) << err;
   scene.particles[0].mesh = &mesh;
   Model<2> model;
-  ASSERT_EQ(model.setup(PETSC_COMM_SELF, scene), 0);
+  ASSERT_EQ(model.setup(PETSC_COMM_SELF, scene, settings.model()), 0);
   ASSERT_FALSE(model.symmetricTangent());
   // The accepted initial state starts the friction history (Model::setup does not commit it).
   ASSERT_EQ(model.commit(model.committed()), 0);
@@ -347,7 +349,7 @@ TEST(FrictionBlock, SlidesAtMuNAndSticksBelow)
   const double epsT = kE / (0.1 * kBlockH);  // k/t: default penalty, halo and friction penalty
 
   QuasiStaticSolver<2> solver;
-  LoadSettings ld = scene.load;
+  LoadSettings ld = settings.load;
   ld.t_end = 2.0, ld.dt = 2e-3, ld.dt_min = 1e-8, ld.dt_max = 0.02;
   ASSERT_EQ(solver.setup(&model, ld, kE * 2 * scene.particles[0].radius), 0);
   std::vector<BlockStep> steps;

@@ -25,20 +25,23 @@ using namespace compax::test;
 
 namespace {
 
-// A scene read from an options string, its model, and the error code of the set-up. `prepare`
-// may change the scene (particle meshes) between reading the options and setting the model up.
+// A scene and its settings read from an options string, its model, and the error code of the
+// set-up. `prepare` may change the scene (particle meshes) between reading the options and setting
+// the model up.
 struct SceneModel {
   template <class Prepare>
   SceneModel(const std::string &opts, Prepare &&prepare) : options(opts.c_str())
   {
     scene.name = "unit";
     ierr = scene.setFromOptions(PETSC_COMM_SELF);
+    if (!ierr) ierr = settings.setFromOptions(PETSC_COMM_SELF, scene);
     if (!ierr) ierr = prepare(scene);
-    if (!ierr) ierr = model.setup(PETSC_COMM_SELF, scene);
+    if (!ierr) ierr = model.setup(PETSC_COMM_SELF, scene, settings.model());
   }
   explicit SceneModel(const std::string &opts) : SceneModel(opts, [](Scene &) { return PetscErrorCode(0); }) {}
   ScopedOptions options;
   Scene scene;
+  RunSettings settings;
   Model<2> model;
   PetscErrorCode ierr = 0;
 };
@@ -514,9 +517,9 @@ TEST_P(LargeSliding, DISABLED_NormalForceContinuousAndPenetrationBelowHalo)
   Model<2> &model = sm.model;
   ASSERT_EQ(model.commit(model.committed()), 0);  // starts the platens' friction history
   QuasiStaticSolver<2> solver;
-  LoadSettings ld = sm.scene.load;
+  LoadSettings ld = sm.settings.load;
   ld.t_end = 3.0, ld.dt = 1e-3, ld.dt_min = 1e-8, ld.dt_max = 0.01;
-  ld.regularization = sm.scene.load.regularization;
+  ld.regularization = sm.settings.load.regularization;
   ASSERT_EQ(solver.setup(&model, ld, kE * 0.5), 0);
   struct Step {
     double t, N, Nb, fx, pen, ratio;
@@ -699,9 +702,9 @@ SelfContactRun RunU(int order, bool self)
     return true;
   };
   QuasiStaticSolver<2> solver;
-  LoadSettings ld = sm.scene.load;
+  LoadSettings ld = sm.settings.load;
   ld.t_end = 1.0, ld.dt = 1e-3, ld.dt_min = 1e-8, ld.dt_max = 0.02;
-  ld.regularization = sm.scene.load.regularization;
+  ld.regularization = sm.settings.load.regularization;
   if (solver.setup(&model, ld, kE * 1.0)) {
     run.error = "solver set-up failed";
     return run;

@@ -25,10 +25,12 @@ struct SphereScene {
   {
     scene.name = "unit";
     ierr = scene.setFromOptions(PETSC_COMM_SELF);
-    if (!ierr) ierr = model.setup(PETSC_COMM_SELF, scene);
+    if (!ierr) ierr = settings.setFromOptions(PETSC_COMM_SELF, scene);
+    if (!ierr) ierr = model.setup(PETSC_COMM_SELF, scene, settings.model());
   }
   ScopedOptions options;
   Scene scene;
+  RunSettings settings;
   Model<3> model;
   PetscErrorCode ierr = 0;
 };

@@ -50,7 +50,7 @@ Run Solve(DiscModel &dm)
   Model<2> &model = dm.model;
   QuasiStaticSolver<2> solver;
   Vec prev;
-  LoadSettings ld = dm.scene.load;
+  LoadSettings ld = dm.settings.load;
   ld.dt_min = 1e-6;
   r.ierr = model.createVector(&prev);
   if (r.ierr) return r;

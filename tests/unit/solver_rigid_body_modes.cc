@@ -2,6 +2,7 @@
 // particle's rigid-body modes, orthonormal, and in the kernel of the small-strain elastic stiffness
 // of particles that touch nothing (regularisation off).
 #include "PetscTestMain.hh"
+#include "solver/RunSettings.hh"
 #include "solver/model/Model.hh"
 #include "solver/scene/Scene.hh"
 
@@ -24,8 +25,10 @@ void CheckModes(const std::string &options, int particles)
   scene.name = "unit";
   ASSERT_EQ(scene.setFromOptions(PETSC_COMM_SELF), 0);
   ASSERT_EQ(scene.dim, dim);
+  RunSettings settings;
+  ASSERT_EQ(settings.setFromOptions(PETSC_COMM_SELF, scene), 0);
   Model<dim> model;
-  ASSERT_EQ(model.setup(PETSC_COMM_SELF, scene), 0);
+  ASSERT_EQ(model.setup(PETSC_COMM_SELF, scene, settings.model()), 0);
   model.setNearNullSpace(true);
   Mat K;
   Vec U;

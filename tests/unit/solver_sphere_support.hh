@@ -26,11 +26,12 @@ inline PetscErrorCode CreateSphere(double radius, double h, int order, Discretiz
   ParticleDesc p;
   p.radius = radius;
   scene.particles.push_back(p);
-  scene.mesh.h_surface = h;
-  scene.mesh.h_interior = hInterior > 0.0 ? hInterior : h;
-  scene.mesh.order = order;
+  MeshSettings mesh;
+  mesh.h_surface = h;
+  mesh.h_interior = hInterior > 0.0 ? hInterior : h;
+  mesh.order = order;
   PetscFunctionBeginUser;
-  PetscCall(disc.create(PETSC_COMM_SELF, scene));
+  PetscCall(disc.create(PETSC_COMM_SELF, scene, mesh, 0));
   PetscFunctionReturn(0);
 }
 

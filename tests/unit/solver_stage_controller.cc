@@ -35,7 +35,7 @@ HookRun RunDisc(const char *mode, bool request, const std::vector<int> &again = 
   HookRun r;
   if ((r.ierr = dm.ierr)) return r;
   StageController<2> sc;
-  LoadSettings ld = dm.scene.load;
+  LoadSettings ld = dm.settings.load;
   ld.t_end = 1.0, ld.dt = 0.01, ld.dt_min = 1e-6, ld.dt_max = 0.05;
   if ((r.ierr = sc.setFromOptions(PETSC_COMM_SELF))) return r;
   if ((r.ierr = sc.setup(&dm.model, ld, kE * 2 * s.radius, nullptr))) return r;

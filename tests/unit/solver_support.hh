@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "PetscTestMain.hh"
+#include "solver/RunSettings.hh"
 #include "solver/model/Model.hh"
 #include "solver/scene/Scene.hh"
 
@@ -64,13 +65,15 @@ inline std::string SceneOptions(const DiscSetup &s)
   return o.str();
 }
 
-// Reads the scene from the current options database (see ScopedOptions) and sets the model up.
-inline PetscErrorCode SetupModel(Model<2> &model, Scene &scene)
+// Reads the scene and its settings from the current options database (see ScopedOptions) and sets
+// the model up.
+inline PetscErrorCode SetupModel(Model<2> &model, Scene &scene, RunSettings &settings)
 {
   PetscFunctionBeginUser;
   scene.name = "unit";
   PetscCall(scene.setFromOptions(PETSC_COMM_SELF));
-  PetscCall(model.setup(PETSC_COMM_SELF, scene));
+  PetscCall(settings.setFromOptions(PETSC_COMM_SELF, scene));
+  PetscCall(model.setup(PETSC_COMM_SELF, scene, settings.model()));
   PetscFunctionReturn(0);
 }
 
@@ -78,11 +81,12 @@ inline PetscErrorCode SetupModel(Model<2> &model, Scene &scene)
 struct DiscModel {
   explicit DiscModel(const DiscSetup &s) : setup(s), options(SceneOptions(s).c_str())
   {
-    ierr = SetupModel(model, scene);
+    ierr = SetupModel(model, scene, settings);
   }
   DiscSetup setup;
   ScopedOptions options;
   Scene scene;
+  RunSettings settings;
   Model<2> model;
   PetscErrorCode ierr = 0;
 };

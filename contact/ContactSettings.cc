@@ -1,0 +1,100 @@
+#include "contact/ContactSettings.hh"
+
+#include <cmath>
+
+#include "utils/Format.hh"
+
+namespace compax {
+
+PetscErrorCode ContactSettings::setFromOptions(MPI_Comm comm, const std::vector<std::string> &materials)
+{
+  const char *laws[] = {"halo", "linear"};
+  const char *weightings[] = {"balanced", "unbiased"};
+  PetscInt lawIndex = law == ContactLawType::Halo ? 0 : 1, weighting = unbiased ? 1 : 0;
+  PetscBool selfFlag = self ? PETSC_TRUE : PETSC_FALSE;
+  PetscReal muAll = 0.0;
+  PetscFunctionBeginUser;
+  PetscOptionsBegin(comm, "contact_", "Contact", "contact");
+  PetscCall(PetscOptionsEList("-law", "Normal contact law: halo p = k x/(t-x), or linear p = (k/t) x",
+                              nullptr, laws, 2, laws[lawIndex], &lawIndex, nullptr));
+  PetscCall(PetscOptionsReal("-penalty", "Contact modulus k relative to Young's modulus E", nullptr,
+                             penalty, &penalty, nullptr));
+  PetscCall(PetscOptionsReal("-halo", "Halo thickness t relative to the surface element size",
+                             nullptr, halo, &halo, nullptr));
+  PetscCall(PetscOptionsInt("-quadrature", "Gauss points per surface face (0: order + 1, exact for the contact mass-like products)", nullptr,
+                            quadrature, &quadrature, nullptr));
+  PetscCall(PetscOptionsBool("-self", "Faces of one particle may touch each other (fragments)", nullptr,
+                             selfFlag, &selfFlag, nullptr));
+  PetscCall(PetscOptionsEList("-weighting",
+                              "Particle-particle half-passes: balanced (each loads both surfaces, "
+                              "action = reaction) or unbiased (each loads its slave, patch-test exact)",
+                              nullptr, weightings, 2, weightings[weighting], &weighting, nullptr));
+  unbiased = weighting == 1;
+  PetscCall(PetscOptionsReal("-tangent_regularization",
+                             "Spring on the tangential slip of each particle-particle contact point "
+                             "over a load step, relative to k/t (holds frictionless rotations)",
+                             nullptr, tangent_regularization, &tangent_regularization, nullptr));
+  PetscCall(PetscOptionsReal("-friction", "Coulomb friction coefficient between particles (all pairs)",
+                             nullptr, muAll, &muAll, nullptr));
+  PetscCall(PetscOptionsReal("-friction_penalty",
+                             "Tangential (stick) penalty of Coulomb friction relative to the normal "
+                             "penalty stiffness k/t",
+                             nullptr, friction_penalty, &friction_penalty, nullptr));
+  PetscCall(PetscOptionsReal("-damping",
+                             "Normal damping c: traction c*v added while in contact, v the penetration "
+                             "rate over the load step (MPa s/mm; 0: off)",
+                             nullptr, damping, &damping, nullptr));
+  PetscOptionsEnd();
+  PetscCheck(tangent_regularization >= 0.0 && std::isfinite(tangent_regularization), comm, PETSC_ERR_USER_INPUT,
+             "-contact_tangent_regularization = %s must be non-negative and finite",
+             FormatReal(tangent_regularization).c_str());
+  PetscCheck(friction_penalty > 0.0 && std::isfinite(friction_penalty), comm, PETSC_ERR_USER_INPUT,
+             "-contact_friction_penalty = %s must be positive and finite", FormatReal(friction_penalty).c_str());
+  PetscCheck(damping >= 0.0 && std::isfinite(damping), comm, PETSC_ERR_USER_INPUT,
+             "-contact_damping = %s must be non-negative and finite", FormatReal(damping).c_str());
+  law = lawIndex == 0 ? ContactLawType::Halo : ContactLawType::Linear;
+  self = selfFlag;
+  PetscCheck(muAll >= 0.0 && std::isfinite(muAll), comm, PETSC_ERR_USER_INPUT,
+             "-contact_friction = %g must be non-negative", (double)muAll);
+  PetscCall(readPairFriction(comm, materials, muAll));
+  PetscCall(check(comm));
+  PetscFunctionReturn(0);
+}
+
+// Friction per material pair overrides the common value: -contact_friction_<a>_<b>.
+PetscErrorCode ContactSettings::readPairFriction(MPI_Comm comm, const std::vector<std::string> &materials,
+                                                 double muAll)
+{
+  const size_t nm = materials.size();
+  PetscFunctionBeginUser;
+  particleFriction.assign(nm * nm, muAll);
+  PetscOptionsBegin(comm, "contact_friction_", "Friction between particle materials", "contact");
+  for (size_t a = 0; a < nm; ++a)
+    for (size_t b = a; b < nm; ++b) {
+      const std::string opt = "-" + materials[a] + "_" + materials[b];
+      PetscReal mu = muAll;
+      PetscBool set = PETSC_FALSE;
+      PetscCall(PetscOptionsReal(opt.c_str(), "Coulomb friction coefficient between the two materials",
+                                 nullptr, mu, &mu, &set));
+      PetscCheck(mu >= 0.0 && std::isfinite(mu), comm, PETSC_ERR_USER_INPUT,
+                 "-contact_friction%s = %g must be non-negative", opt.c_str(), (double)mu);
+      particleFriction[a * nm + b] = particleFriction[b * nm + a] = mu;
+    }
+  PetscOptionsEnd();
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ContactSettings::check(MPI_Comm comm) const
+{
+  PetscFunctionBeginUser;
+  PetscCheck(penalty > 0.0 && std::isfinite(penalty), comm, PETSC_ERR_USER_INPUT,
+             "-contact_penalty = %s must be positive and finite", FormatReal(penalty).c_str());
+  PetscCheck(halo > 0.0 && std::isfinite(halo), comm, PETSC_ERR_USER_INPUT,
+             "-contact_halo = %s must be positive and finite", FormatReal(halo).c_str());
+  // Gauss-Legendre rules exist for 1..6 points (solver/fem/ReferenceElement.cc).
+  PetscCheck(quadrature >= 0 && quadrature <= 6, comm, PETSC_ERR_USER_INPUT,
+             "-contact_quadrature = %d must be 0 (automatic) or 1..6", quadrature);
+  PetscFunctionReturn(0);
+}
+
+}  // namespace compax

@@ -1,0 +1,31 @@
+// The program's side of the options database: the command line and scene files checked before
+// PETSc reads them, the materials table as lowest-precedence defaults, one-line error messages, and
+// the options nobody read.
+#pragma once
+
+#include <petscsys.h>
+
+#include <string>
+#include <vector>
+
+namespace compax {
+
+// Before PetscInitialize: every -options_file_yaml file on the command line must exist and be a
+// YAML mapping PETSc can read. On failure returns false with a one-line reason in msg.
+bool PrevalidateArgs(int argc, char **argv, std::string &msg);
+
+// Replace PETSc's multi-line traceback with one line "compax: error: <message>" (the full trace is
+// still available with -compax_traceback).
+PetscErrorCode PushCompaxErrorHandler();
+
+// Lowest-precedence defaults: insert every option of a YAML file that is not already set (used for
+// inputs/materials.yaml, so scenes and the command line override the shipped material table).
+PetscErrorCode InsertDefaultsFromYAML(MPI_Comm comm, const std::string &file);
+
+// After the run is fully set up: an option nobody asked for is a typo or a wrong name, so it is an
+// error. Options PETSc only reads later (viewers, factorization packages) are deferred to
+// ReportUnusedOptions at the end of the run.
+PetscErrorCode CheckUnknownOptions(MPI_Comm comm, const std::vector<std::string> &materialNames);
+PetscErrorCode ReportUnusedOptions(MPI_Comm comm);
+
+}  // namespace compax
