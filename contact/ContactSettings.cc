@@ -77,7 +77,7 @@ PetscErrorCode ContactSettings::readPairFriction(MPI_Comm comm, const std::vecto
       PetscCall(PetscOptionsReal(opt.c_str(), "Coulomb friction coefficient between the two materials",
                                  nullptr, mu, &mu, &set));
       PetscCheck(mu >= 0.0 && std::isfinite(mu), comm, PETSC_ERR_USER_INPUT,
-                 "-contact_friction%s = %g must be non-negative", opt.c_str(), (double)mu);
+                 "-contact_friction_%s = %g must be non-negative", opt.c_str() + 1, (double)mu);
       particleFriction[a * nm + b] = particleFriction[b * nm + a] = mu;
     }
   PetscOptionsEnd();
