@@ -7,12 +7,14 @@
 #include <map>
 
 #include "contact/RigidBody.hh"
+#include "solver/CommandLine.hh"
+#include "solver/RunSettings.hh"
 #include "solver/model/DieMeasures.hh"
 #include "solver/model/Model.hh"
-#include "utils/Options.hh"
 #include "solver/stages/StageController.hh"
 #include "solver/output/Recorder.hh"
 #include "solver/scene/Scene.hh"
+#include "utils/Format.hh"
 
 namespace compax {
 
@@ -22,10 +24,10 @@ namespace {
 // (the contact law's barrier), or behind its face, is a placement error; name the particle and the
 // body. (Model::setup checks the meshed surface again, at every node.)
 template <int dim>
-PetscErrorCode CheckInitialPlacement(MPI_Comm comm, const Scene &scene)
+PetscErrorCode CheckInitialPlacement(MPI_Comm comm, const Scene &scene, const RunSettings &settings)
 {
   PetscFunctionBeginUser;
-  const double halo = scene.contact.halo * scene.mesh.contactSize();
+  const double halo = settings.contact.halo * settings.mesh.contactSize();
   for (const std::string &name : scene.rigidBodies) {
     RigidBody<dim> body;
     PetscCall(body.setFromOptions(comm, name));
@@ -68,16 +70,16 @@ PetscErrorCode InitialVelocity(const Model<dim> &model, const Scene &scene, Vec 
   PetscFunctionReturn(0);
 }
 
-// Before meshing: the die walls must bound a finite region (the names were checked with the scene).
+// Before meshing: the die walls must bound a finite region (DieSettings has checked the names).
 template <int dim>
-PetscErrorCode CheckDie(MPI_Comm comm, const Scene &scene)
+PetscErrorCode CheckDie(MPI_Comm comm, const Scene &scene, const DieSettings &dieSettings)
 {
   PetscFunctionBeginUser;
-  if (scene.die.walls.empty()) PetscFunctionReturn(0);
+  if (dieSettings.walls.empty()) PetscFunctionReturn(0);
   std::vector<RigidBody<dim>> bodies(scene.rigidBodies.size());
   for (size_t b = 0; b < bodies.size(); ++b) PetscCall(bodies[b].setFromOptions(comm, scene.rigidBodies[b]));
   DieMeasures<dim> die;
-  PetscCall(die.setup(comm, scene.die.walls, bodies, 0.0));
+  PetscCall(die.setup(comm, dieSettings.walls, bodies, 0.0));
   PetscFunctionReturn(0);
 }
 
@@ -118,17 +120,17 @@ std::map<std::string, double> TimeSplit(const Model<dim> &model, const SolverSta
 }
 
 template <int dim>
-PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
+PetscErrorCode Run(MPI_Comm comm, const Scene &scene, RunSettings &settings, PetscLogDouble start)
 {
   Model<dim> model;
   StageController<dim> solver;
   Recorder<dim> recorder;
   PetscBool help = PETSC_FALSE;
   PetscFunctionBeginUser;
-  PetscCall(CheckInitialPlacement<dim>(comm, scene));
-  PetscCall(CheckDie<dim>(comm, scene));
-  PetscCall(model.setup(comm, scene));
-  LoadSettings &ld = scene.load;
+  PetscCall(CheckInitialPlacement<dim>(comm, scene, settings));
+  PetscCall(CheckDie<dim>(comm, scene, settings.die));
+  PetscCall(model.setup(comm, scene, settings.model()));
+  LoadSettings &ld = settings.load;
   PetscCall(CompleteLoad(comm, model, ld));
   double E = 0.0, L = 0.0;
   for (int c = 0; c < model.disc().numCells(); ++c) E = std::max(E, model.cells().material(c).youngsModulus());
@@ -136,7 +138,7 @@ PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
   PetscCall(solver.setFromOptions(comm));
   Vec V0;
   PetscCall(InitialVelocity(model, scene, V0));
-  const StopSettings stop{scene.die.stop_relative_density, scene.die.walls, start};
+  const StopSettings stop{settings.die.stop_relative_density, settings.die.walls, start};
   PetscErrorCode verr = solver.setup(&model, ld, stop, E * L, V0);
   PetscCall(VecDestroy(&V0));
   PetscCall(verr);
@@ -145,10 +147,10 @@ PetscErrorCode Run(MPI_Comm comm, Scene &scene, PetscLogDouble start)
   PetscCall(PetscOptionsHasName(nullptr, nullptr, "-help", &help));
   if (help) PetscFunctionReturn(0);
 
-  PetscCall(recorder.setup(scene, &model, solver.measures().hasDie()));
+  PetscCall(recorder.setup(scene, settings.output, solver.measures().hasDie(), ld.t_end, &model));
   PetscCall(PetscPrintf(comm, "compax: scene %s: %d particles, %d cells, %d dofs (P%d), output %s\n",
                         scene.name.c_str(), model.disc().numParticles(), model.disc().numCells(),
-                        model.disc().numDofs(), model.disc().order(), scene.output.dir.c_str()));
+                        model.disc().numDofs(), model.disc().order(), settings.output.dir.c_str()));
   // A failed run still writes its summary and the fields of its last accepted step.
   PetscErrorCode ierr = solver.run(recorder);
   PetscLogDouble end;
@@ -187,8 +189,10 @@ PetscErrorCode RunSimulation(MPI_Comm comm, const std::string &sceneName)
   Scene scene;
   scene.name = sceneName;
   PetscCall(scene.setFromOptions(comm));
-  if (scene.dim == 2) PetscCall(Run<2>(comm, scene, start));
-  else PetscCall(Run<3>(comm, scene, start));
+  RunSettings settings;
+  PetscCall(settings.setFromOptions(comm, scene));
+  if (scene.dim == 2) PetscCall(Run<2>(comm, scene, settings, start));
+  else PetscCall(Run<3>(comm, scene, settings, start));
   PetscFunctionReturn(0);
 }
 

@@ -32,11 +32,11 @@ Model<dim>::~Model()
 }
 
 template <int dim>
-PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene)
+PetscErrorCode Model<dim>::setup(MPI_Comm comm, const Scene &scene, const ModelSettings &settings)
 {
   PetscFunctionBeginUser;
   PetscCall(RegisterEvents());
-  PetscCall(ModelBuilder<dim>::Build(comm, scene, *this));
+  PetscCall(ModelBuilder<dim>::Build(comm, scene, settings, *this));
   PetscFunctionReturn(0);
 }
 

@@ -20,6 +20,7 @@
 #include "solver/model/EnergyLedger.hh"
 #include "solver/model/NodeSprings.hh"
 #include "solver/model/Sparsity.hh"
+#include "solver/model/ModelSettings.hh"
 #include "solver/scene/Scene.hh"
 
 namespace compax {
@@ -39,7 +40,7 @@ class Model : private SurfaceListener {
   using BodyVec = typename RigidBody<dim>::Vec;
 
   // Builds the model of a scene (ModelBuilder).
-  PetscErrorCode setup(MPI_Comm comm, const Scene &scene);
+  PetscErrorCode setup(MPI_Comm comm, const Scene &scene, const ModelSettings &settings);
   ~Model();
 
   // Residual and tangent at the trial time. A state past a halo barrier is flagged (not

@@ -12,15 +12,15 @@
 namespace compax {
 
 template <int dim>
-PetscErrorCode ModelBuilder<dim>::Build(MPI_Comm comm, const Scene &scene, Model<dim> &m)
+PetscErrorCode ModelBuilder<dim>::Build(MPI_Comm comm, const Scene &scene, const ModelSettings &settings, Model<dim> &m)
 {
   bool brittle = false;
   PetscFunctionBeginUser;
   PetscCall(Materials(comm, scene, m));
-  PetscCall(Particles(comm, scene, m, brittle));
-  Springs(scene, m);
+  PetscCall(Particles(comm, scene, settings, m, brittle));
+  Springs(scene, settings, m);
   Terms(m);
-  PetscCall(InitialState(comm, scene, m));
+  PetscCall(InitialState(comm, scene, settings, m));
   PetscFunctionReturn(0);
 }
 
@@ -48,7 +48,8 @@ PetscErrorCode ModelBuilder<dim>::Materials(MPI_Comm comm, const Scene &scene, M
 // The discretization of the particles (brittle ones split at their interior edges into cohesive
 // links), their cells' point state, and contact.
 template <int dim>
-PetscErrorCode ModelBuilder<dim>::Particles(MPI_Comm comm, const Scene &scene, Model<dim> &m, bool &anyBrittle)
+PetscErrorCode ModelBuilder<dim>::Particles(MPI_Comm comm, const Scene &scene, const ModelSettings &settings,
+                                            Model<dim> &m, bool &anyBrittle)
 {
   PetscBool cached = PETSC_TRUE;
   PetscFunctionBeginUser;
@@ -64,7 +65,8 @@ PetscErrorCode ModelBuilder<dim>::Particles(MPI_Comm comm, const Scene &scene, M
     brittle[k] = fracturing(*m.materials_[m.particleMaterial_[k]]) != nullptr;
     anyBrittle = anyBrittle || brittle[k];
   }
-  PetscCall(m.disc_.create(comm, scene, anyBrittle ? brittle : std::vector<char>()));
+  PetscCall(m.disc_.create(comm, scene, settings.mesh, settings.contact.quadrature,
+                           anyBrittle ? brittle : std::vector<char>()));
   if (anyBrittle) {
     std::vector<CohesiveLaw> laws(brittle.size());
     std::vector<double> E(brittle.size());
@@ -76,14 +78,14 @@ PetscErrorCode ModelBuilder<dim>::Particles(MPI_Comm comm, const Scene &scene, M
       }
       E[k] = mat.youngsModulus();
     }
-    PetscCall(m.cohesive_.setup(comm, &m.disc_, laws, E, scene.fracture.stiffness, &m));
+    PetscCall(m.cohesive_.setup(comm, &m.disc_, laws, E, settings.fracture.stiffness, &m));
   }
   std::vector<const Material<dim> *> cellMaterial(m.disc_.numCells());
   for (int c = 0; c < m.disc_.numCells(); ++c)
     cellMaterial[c] = m.materials_[m.particleMaterial_[m.disc_.cellParticle()[c]]].get();
-  m.cells_.setup(&m.disc_, std::move(cellMaterial), scene.load.kinematics, cached);
+  m.cells_.setup(&m.disc_, std::move(cellMaterial), settings.kinematics, cached);
   double pairMargin = 0.0;
-  Contact(scene, anyBrittle, brittle, m, pairMargin);
+  Contact(scene, settings, anyBrittle, brittle, m, pairMargin);
   m.symmetric_ = SymmetricTangent(m);
   m.sparsity_.setup(&m.disc_, m.particles_.active() ? &m.particles_ : nullptr, pairMargin, m.symmetric_);
   PetscFunctionReturn(0);
@@ -92,41 +94,42 @@ PetscErrorCode ModelBuilder<dim>::Particles(MPI_Comm comm, const Scene &scene, M
 // Contact laws: k proportional to the particle's Young's modulus, halo a fraction of the surface
 // element size (the paper's stable settings).
 template <int dim>
-void ModelBuilder<dim>::Contact(const Scene &scene, bool anyBrittle, const std::vector<char> &brittle, Model<dim> &m,
-                                double &pairMargin)
+void ModelBuilder<dim>::Contact(const Scene &scene, const ModelSettings &settings, bool anyBrittle,
+                                const std::vector<char> &brittle, Model<dim> &m, double &pairMargin)
 {
+  const ContactSettings &contact = settings.contact;
   std::vector<ContactLaw> laws(scene.particles.size());
   for (size_t k = 0; k < laws.size(); ++k) {
-    laws[k].type = scene.contact.law;
-    laws[k].k = scene.contact.penalty * m.materials_[m.particleMaterial_[k]]->youngsModulus();
-    laws[k].t = scene.contact.halo * scene.mesh.contactSize();
+    laws[k].type = contact.law;
+    laws[k].k = contact.penalty * m.materials_[m.particleMaterial_[k]]->youngsModulus();
+    laws[k].t = contact.halo * settings.mesh.contactSize();
   }
-  m.rigid_.setup(&m.disc_.surface(), &m.bodies_, laws, scene.contact.friction_penalty, scene.contact.damping);
+  m.rigid_.setup(&m.disc_.surface(), &m.bodies_, laws, contact.friction_penalty, contact.damping);
   // Particle–particle contact, when particles can meet: several particles, or self-contact (of
   // the fragments of a brittle particle, or asked for).
-  if (!(scene.particles.size() > 1 || scene.contact.self || anyBrittle)) return;
+  if (!(scene.particles.size() > 1 || contact.self || anyBrittle)) return;
   typename ParticleContact<dim>::Settings ps;
-  ps.law = scene.contact.law;
-  ps.penalty = scene.contact.penalty;
-  ps.halo = scene.contact.halo * scene.mesh.contactSize();
-  ps.frictionPenalty = scene.contact.friction_penalty;
-  ps.selfContact = scene.contact.self;
+  ps.law = contact.law;
+  ps.penalty = contact.penalty;
+  ps.halo = contact.halo * settings.mesh.contactSize();
+  ps.frictionPenalty = contact.friction_penalty;
+  ps.selfContact = contact.self;
   if (anyBrittle) ps.selfParticle = brittle;
-  ps.unbiased = scene.contact.unbiased;
-  ps.tangentRegularization = scene.contact.tangent_regularization;
-  ps.damping = scene.contact.damping;
+  ps.unbiased = contact.unbiased;
+  ps.tangentRegularization = contact.tangent_regularization;
+  ps.damping = contact.damping;
   std::vector<double> pE(scene.particles.size());
   for (size_t k = 0; k < pE.size(); ++k) pE[k] = m.materials_[m.particleMaterial_[k]]->youngsModulus();
-  m.particles_.setup(&m.disc_.surface(), ps, pE, m.particleMaterial_, scene.contact.particleFriction,
+  m.particles_.setup(&m.disc_.surface(), ps, pE, m.particleMaterial_, contact.particleFriction,
                      (int)m.materials_.size());
   // Pairs within one surface element of each other may touch within a step.
-  pairMargin = scene.mesh.h_surface + ps.halo;
+  pairMargin = settings.mesh.h_surface + ps.halo;
 }
 
 // The node springs and dashpots act per node with the weight E/L²·V (V the node's volume, L the
 // particle diameter); see solver/model/NodeSprings.hh for why each.
 template <int dim>
-void ModelBuilder<dim>::Springs(const Scene &scene, Model<dim> &m)
+void ModelBuilder<dim>::Springs(const Scene &scene, const ModelSettings &settings, Model<dim> &m)
 {
   const Discretization<dim> &disc = m.disc_;
   std::vector<double> weight(disc.numNodes()), spring(disc.numNodes());
@@ -134,14 +137,14 @@ void ModelBuilder<dim>::Springs(const Scene &scene, Model<dim> &m)
     const int k = disc.nodeParticle()[n];
     const double L = 2.0 * scene.particles[k].radius, E = m.materials_[m.particleMaterial_[k]]->youngsModulus();
     weight[n] = E / (L * L) * disc.nodeVolume()[n];
-    spring[n] = scene.load.regularization * E / (L * L) * disc.nodeVolume()[n];
+    spring[n] = settings.regularization * E / (L * L) * disc.nodeVolume()[n];
   }
-  double T = scene.load.t_end;
+  double T = settings.t_end;
   for (const auto &b : m.bodies_)
-    if (scene.load.t_end <= 0.0) T = std::max(T, b.endTime());
+    if (settings.t_end <= 0.0) T = std::max(T, b.endTime());
   m.springs_.setup(std::move(weight), std::move(spring), T);
-  m.springs_.setStabilization(scene.load.stabilization);
-  m.springs_.setStabilized(scene.load.stabilization > 0.0);
+  m.springs_.setStabilization(settings.stabilization);
+  m.springs_.setStabilized(settings.stabilization > 0.0);
 }
 
 // The residual's terms, in the order of evaluation: a scene pays only for the ones it has.
@@ -163,7 +166,8 @@ void ModelBuilder<dim>::Terms(Model<dim> &m)
 
 // The initial configuration must be admissible: nothing may start past a halo barrier.
 template <int dim>
-PetscErrorCode ModelBuilder<dim>::InitialState(MPI_Comm comm, const Scene &scene, Model<dim> &m)
+PetscErrorCode ModelBuilder<dim>::InitialState(MPI_Comm comm, const Scene &scene, const ModelSettings &settings,
+                                               Model<dim> &m)
 {
   PetscFunctionBeginUser;
   PetscCall(m.createVector(&m.Un_));
@@ -183,7 +187,7 @@ PetscErrorCode ModelBuilder<dim>::InitialState(MPI_Comm comm, const Scene &scene
                "initial state: two particles overlap by more than the halo thickness");
     // Damping measures rates from the initial state (a particle placed inside a halo has not
     // moved into it); friction's history is left alone, as before.
-    if (scene.contact.damping > 0.0) m.particles_.commit();
+    if (settings.contact.damping > 0.0) m.particles_.commit();
   }
   PetscCall(m.rigid_.commitDamping(m.x_.data(), 0.0));
   PetscCheck(r.admissible, comm, PETSC_ERR_USER_INPUT,

@@ -8,6 +8,7 @@
 
 #include <vector>
 
+#include "solver/model/ModelSettings.hh"
 #include "solver/scene/Scene.hh"
 
 namespace compax {
@@ -18,16 +19,17 @@ class Model;
 template <int dim>
 class ModelBuilder {
  public:
-  static PetscErrorCode Build(MPI_Comm comm, const Scene &scene, Model<dim> &model);
+  static PetscErrorCode Build(MPI_Comm comm, const Scene &scene, const ModelSettings &settings, Model<dim> &model);
 
  private:
   static PetscErrorCode Materials(MPI_Comm comm, const Scene &scene, Model<dim> &m);
-  static PetscErrorCode Particles(MPI_Comm comm, const Scene &scene, Model<dim> &m, bool &brittle);
-  static void Contact(const Scene &scene, bool brittle, const std::vector<char> &split, Model<dim> &m,
-                      double &pairMargin);
-  static void Springs(const Scene &scene, Model<dim> &m);
+  static PetscErrorCode Particles(MPI_Comm comm, const Scene &scene, const ModelSettings &settings, Model<dim> &m,
+                                  bool &brittle);
+  static void Contact(const Scene &scene, const ModelSettings &settings, bool brittle, const std::vector<char> &split,
+                      Model<dim> &m, double &pairMargin);
+  static void Springs(const Scene &scene, const ModelSettings &settings, Model<dim> &m);
   static void Terms(Model<dim> &m);
-  static PetscErrorCode InitialState(MPI_Comm comm, const Scene &scene, Model<dim> &m);
+  static PetscErrorCode InitialState(MPI_Comm comm, const Scene &scene, const ModelSettings &settings, Model<dim> &m);
   static bool SymmetricTangent(const Model<dim> &m);
 };
 

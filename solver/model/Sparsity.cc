@@ -1,5 +1,6 @@
 #include "solver/model/Sparsity.hh"
 
+#include <Eigen/Core>
 #include <algorithm>
 
 namespace compax {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "solver/model/Model.hh"
+#include "solver/output/OutputSettings.hh"
 #include "solver/output/XdmfWriter.hh"
 #include "solver/stages/StepObserver.hh"
 
@@ -19,8 +20,10 @@ namespace compax {
 template <int dim>
 class Recorder : public StepObserver<dim> {
  public:
-  // hasDie: the scene has a die (-die_walls): its columns are written.
-  PetscErrorCode setup(const Scene &scene, const Model<dim> *model, bool hasDie);
+  // hasDie: the scene has a die (-die_walls): its columns are written. tEnd: the end of the load
+  // (the progress line's percentage).
+  PetscErrorCode setup(const Scene &scene, const OutputSettings &output, bool hasDie, double tEnd,
+                       const Model<dim> *model);
   // A recorded state: the model's committed one.
   PetscErrorCode record(const SolverStats &st, const typename StateMeasures<dim>::Values &v, bool last) override;
   // Summary of the run; timings in seconds.
@@ -36,6 +39,8 @@ class Recorder : public StepObserver<dim> {
 
   const Scene *scene_ = nullptr;
   const Model<dim> *model_ = nullptr;
+  OutputSettings output_;
+  double tEnd_ = 0.0;
   std::string dir_;
   std::vector<std::string> columns_;
   std::string csv_;

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "solver/model/Model.hh"
+#include "solver/stages/LoadSettings.hh"
 #include "solver/stages/SolverStats.hh"
 
 namespace compax {

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "utils/Options.hh"
+#include "utils/Format.hh"
 
 namespace compax {
 
