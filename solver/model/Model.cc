@@ -119,7 +119,7 @@ PetscErrorCode Model<dim>::objective(Vec U, double &f)
   // With damping, its incremental potential (0 without) keeps R the gradient of f.
   f = admissible() ? cells_.totals().incrementalEnergy + contact_.energy + pcontact_.energy + springs_.energy() +
                        springs_.stabilizationEnergy() + contact_.dampingPotential + pcontact_.dampingPotential +
-                       (cohesive_.active() ? cres_.potential : 0.0)
+                       (cohesive_.active() ? cres_.potential : 0.0) + inertia_.energy()
                    : PETSC_INFINITY;
   PetscFunctionReturn(0);
 }
@@ -209,6 +209,20 @@ void Model<dim>::lumpedMass(std::vector<double> &m) const
   m.resize(disc_.numNodes());
   for (int n = 0; n < disc_.numNodes(); ++n)
     m[n] = materials_[particleMaterial_[disc_.nodeParticle()[n]]]->density() * disc_.nodeVolume()[n];
+}
+
+template <int dim>
+double Model<dim>::energyScale() const
+{
+  const std::vector<double> &X = disc_.X();
+  double L = 0.0, E = 0.0;
+  for (int i = 0; i < dim; ++i) {
+    double lo = X[i], hi = X[i];
+    for (size_t k = i; k < X.size(); k += dim) lo = std::min(lo, X[k]), hi = std::max(hi, X[k]);
+    L = std::max(L, hi - lo);
+  }
+  for (int c = 0; c < disc_.numCells(); ++c) E = std::max(E, cells_.material(c).youngsModulus());
+  return E * L * L;
 }
 
 template class Model<2>;

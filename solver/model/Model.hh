@@ -18,6 +18,7 @@
 #include "solver/fracture/CohesiveZone.hh"
 #include "solver/model/CellTerm.hh"
 #include "solver/model/EnergyLedger.hh"
+#include "solver/model/InertiaTerm.hh"
 #include "solver/model/NodeSprings.hh"
 #include "solver/model/Sparsity.hh"
 #include "solver/model/ModelSettings.hh"
@@ -119,6 +120,8 @@ class Model : private SurfaceListener {
   const Discretization<dim> &disc() const { return disc_; }
   const std::vector<RigidBody<dim>> &bodies() const { return bodies_; }
   const CellTerm<dim> &cells() const { return cells_; }
+  // The inertia of implicit dynamic steps (off in other stages).
+  InertiaTerm &inertia() { return inertia_; }
   // The node springs (regularisation) and dashpots (stabilisation).
   NodeSprings<dim> &springs() { return springs_; }
   const NodeSprings<dim> &springs() const { return springs_; }
@@ -132,6 +135,9 @@ class Model : private SurfaceListener {
   // Lumped (HRZ, positive) nodal mass per unit thickness: ρ times the node's lumped volume (t/mm).
   void lumpedMass(std::vector<double> &m) const;
   const ModelTimings &timings() const { return timings_; }
+  // E·L² with E the stiffest material's modulus and L the extent of all particles (N·mm/mm): the
+  // scale of energy round-off.
+  double energyScale() const;
 
  private:
   friend class ModelBuilder<dim>;
@@ -150,6 +156,7 @@ class Model : private SurfaceListener {
   CohesiveZone<dim> cohesive_;
   CellTerm<dim> cells_;
   NodeSprings<dim> springs_;
+  InertiaTerm inertia_;
   // The terms evaluate() runs, in order (the ones the scene has); the adaptors among them.
   std::vector<ResidualTerm *> terms_;
   std::vector<std::unique_ptr<ResidualTerm>> ownedTerms_;

@@ -162,6 +162,11 @@ void ModelBuilder<dim>::Terms(Model<dim> &m)
   own(std::make_unique<RigidContactTerm<dim>>(m.rigid_, m.contact_));
   if (m.particles_.active()) own(std::make_unique<ParticleContactTerm<dim>>(m.particles_, m.pcontact_));
   m.terms_.push_back(&m.springs_);
+  std::vector<double> nodal, mass(m.disc_.numDofs());
+  m.lumpedMass(nodal);
+  for (size_t i = 0; i < mass.size(); ++i) mass[i] = nodal[i / dim];
+  m.inertia_.setup(std::move(mass));
+  m.terms_.push_back(&m.inertia_);
 }
 
 // The initial configuration must be admissible: nothing may start past a halo barrier.

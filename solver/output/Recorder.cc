@@ -29,6 +29,8 @@ std::string StageText(const SolverStats &st)
 {
   char b[64];
   if (st.stage == Stage::Explicit) std::snprintf(b, sizeof(b), "explicit E_kin %.3g", st.kineticEnergy);
+  else if (st.stage == Stage::Dynamic)
+    std::snprintf(b, sizeof(b), "dynamic newton %2d E_kin %.3g", st.lastNewtonIts, st.kineticEnergy);
   else std::snprintf(b, sizeof(b), "newton %2d", st.lastNewtonIts);
   return b;
 }
@@ -57,7 +59,8 @@ PetscErrorCode Recorder<dim>::setup(const Scene &scene, const OutputSettings &ou
   }
   columns_.push_back("max_penetration_ratio");
   for (const char *s : {"load_dt", "linear_its", "wall_time", "E_strain", "E_contact", "W_ext",
-                        "D_plastic", "yielded_points", "E_kin", "D_contact", "D_damping", "energy_error"})
+                        "D_plastic", "yielded_points", "E_kin", "D_contact", "D_damping", "energy_error",
+                        "force_imbalance", "quasi_static", "kinetic_ratio"})
     columns_.push_back(s);
   for (int d = 0; d < dim; ++d) columns_.push_back(std::string("momentum_") + xyz[d]);
   columns_.push_back("stage");
@@ -127,6 +130,11 @@ PetscErrorCode Recorder<dim>::record(const SolverStats &st, const typename State
   row.push_back(Num(v.energy.contactDissipation));
   row.push_back(Num(v.energy.damping));
   row.push_back(Num(v.energy.error));
+  row.push_back(Num(v.forceImbalance));
+  row.push_back(v.quasiStatic ? "1" : "0");
+  row.push_back(Num(v.kineticRatio));
+  rows_++;
+  quasiStaticRows_ += v.quasiStatic;
   for (int d = 0; d < dim; ++d) row.push_back(Num(st.stage == Stage::Explicit ? st.momentum[d] : 0.0));
   row.push_back(StageName(st.stage));  // the one text column
   for (size_t i = 0; i < particleWidth.size(); ++i) {
@@ -296,7 +304,21 @@ PetscErrorCode Recorder<dim>::finish(const SolverStats &st, Vec U,
   j << "  \"dofs\": " << m.disc().numDofs() << ",\n  \"nodes\": " << m.disc().numNodes() << ",\n";
   j << "  \"cells\": " << m.disc().numCells() << ",\n  \"particles\": " << m.disc().numParticles() << ",\n";
   j << "  \"element_order\": " << m.disc().order() << ",\n";
-  j << "  \"explicit_steps\": " << st.explicitSteps << ",\n  \"stage_switches\": " << st.stageSwitches << ",\n";
+  j << "  \"explicit_steps\": " << st.explicitSteps << ",\n  \"dynamic_steps\": " << st.dynamicSteps << ",\n";
+  j << "  \"stage_switches\": " << st.stageSwitches << ",\n";
+  // Every change of stage by transition, so that history.csv's stage column and the log agree.
+  j << "  \"stage_changes\": {";
+  bool firstChange = true;
+  for (int a = 0; a < kNumStages; ++a)
+    for (int b = 0; b < kNumStages; ++b) {
+      if (!st.stageChanges[a][b]) continue;
+      j << (firstChange ? "" : ", ") << "\"" << StageName((Stage)a) << "_to_" << StageName((Stage)b)
+        << "\": " << st.stageChanges[a][b];
+      firstChange = false;
+    }
+  j << "},\n";
+  j << "  \"rows\": " << rows_ << ",\n  \"quasi_static_rows\": " << quasiStaticRows_ << ",\n";
+  j << "  \"max_kinetic_ratio\": " << Num(st.maxKineticRatio) << ",\n";
   j << "  \"explicit_rejections\": " << st.explicitRejections << ",\n";
   j << "  \"added_mass_percent\": " << Num(st.addedMassPercent) << ",\n";
   j << "  \"explicit_time\": " << Num(st.explicitTime) << ",\n";

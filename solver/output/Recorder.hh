@@ -51,6 +51,7 @@ class Recorder : public StepObserver<dim> {
   int stepsSinceFields_ = 0;
   double outputTime_ = 0.0, start_ = 0.0, lastHistoryWrite_ = 0.0;
   double lastDensity_ = 0.0;  // relative density of the last row (the progress line)
+  int rows_ = 0, quasiStaticRows_ = 0;  // history rows written, and those of quasi-static states
   bool historyPending_ = false;
 };
 

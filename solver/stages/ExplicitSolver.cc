@@ -93,15 +93,7 @@ PetscErrorCode ExplicitSolver<dim>::setup(Model<dim> *model, const ExplicitSetti
     for (int i = 0; i < dim; ++i) m0_[n * dim + i] = mn[n];
   m_ = m0_;
   // Energy floor of the divergence test: 1e-12 of E·L², L the extent of the particles.
-  const std::vector<double> &X = model_->disc().X();
-  double L = 0.0, E = 0.0;
-  for (int i = 0; i < dim; ++i) {
-    double lo = X[i], hi = X[i];
-    for (size_t k = i; k < X.size(); k += dim) lo = std::min(lo, X[k]), hi = std::max(hi, X[k]);
-    L = std::max(L, hi - lo);
-  }
-  for (int c = 0; c < model_->disc().numCells(); ++c) E = std::max(E, model_->cells().material(c).youngsModulus());
-  tiny_ = 1e-12 * E * L * L;
+  tiny_ = 1e-12 * model_->energyScale();
   PetscFunctionReturn(0);
 }
 
@@ -298,12 +290,16 @@ PetscErrorCode ExplicitSolver<dim>::step(double tEnd, StepResult &result)
     PetscCall(VecGetArrayRead(V_, &vo));
     PetscCall(VecGetArrayRead(A_, &a));
     kinetic_ = 0.0;
-    double P[dim] = {};
+    double P[dim] = {}, inertia = 0.0;
     for (size_t i = 0; i < m_.size(); ++i) {
       const double vf = vo[i] + 0.5 * dt * a[i];
       kinetic_ += 0.5 * m_[i] * vf * vf;
       P[i % dim] += m_[i] * vf;
+      inertia += m_[i] * std::abs(a[i]);
     }
+    // What holds the static problem out of balance: the inertia forces M a (the unbalanced
+    // static force and the damping forces together).
+    stats_->unbalancedForce = inertia;
     for (int d = 0; d < dim; ++d) stats_->momentum[d] = P[d];
     PetscCall(VecRestoreArrayRead(A_, &a));
     PetscCall(VecRestoreArrayRead(V_, &vo));

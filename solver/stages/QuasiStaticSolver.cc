@@ -3,6 +3,7 @@
 #include <petsctime.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -15,6 +16,7 @@ QuasiStaticSolver<dim>::~QuasiStaticSolver()
   if (K_) MatDestroy(&K_);
   if (U_) VecDestroy(&U_);
   if (dUprev_) VecDestroy(&dUprev_);
+  if (diag_) VecDestroy(&diag_);
 }
 
 template <int dim>
@@ -33,6 +35,10 @@ PetscErrorCode QuasiStaticSolver<dim>::FormJacobian(SNES snes, Vec U, Mat J, Mat
   auto *self = static_cast<QuasiStaticSolver<dim> *>(ctx);
   PetscFunctionBeginUser;
   PetscCall(self->model_->jacobian(U, P));
+  // The largest stiffness of the tangent: the round-off floor's scale (Converged).
+  if (!self->diag_) PetscCall(MatCreateVecs(P, &self->diag_, nullptr));
+  PetscCall(MatGetDiagonal(P, self->diag_));
+  PetscCall(VecNorm(self->diag_, NORM_INFINITY, &self->kmax_));
   PetscFunctionReturn(0);
 }
 
@@ -79,9 +85,15 @@ PetscErrorCode QuasiStaticSolver<dim>::Converged(SNES snes, PetscInt it, PetscRe
   *reason = SNES_CONVERGED_ITERATING;
   const std::uint64_t sig = self->model_->activeSignature();
   if (it == 0) self->fnorm0_ = fnorm;
+  Vec u;
+  PetscCall(SNESGetSolution(snes, &u));
+  PetscCall(self->roundOffFloor(u));
   if (PetscIsInfOrNanReal(fnorm)) {
     *reason = SNES_DIVERGED_FNORM_NAN;
-  } else if (fnorm <= atol) {
+  } else if (fnorm <= std::max(atol, self->floor_)) {
+    if (fnorm > atol)
+      PetscCall(PetscInfo(snes, "converged to the round-off floor %g (|R| %g, -snes_atol %g)\n", self->floor_,
+                          (double)fnorm, (double)atol));
     // Balanced to the absolute tolerance: converged whatever the active set did in the last
     // iteration. Asking for an unchanged set here too made Newton reject balanced iterates whose
     // last correction had moved a contact point in or out, and the next correction, undoing it,
@@ -94,6 +106,27 @@ PetscErrorCode QuasiStaticSolver<dim>::Converged(SNES snes, PetscInt it, PetscRe
     if (it == 0 || sig == self->lastSignature_) *reason = SNES_CONVERGED_FNORM_RELATIVE;
   }
   self->lastSignature_ = sig;
+  PetscFunctionReturn(0);
+}
+
+// The residual below which Newton cannot go in floating point. A residual component sums the forces
+// of the few cells and contact points at a node; the contact forces come from gaps, differences of
+// coordinates of size L (the extent of the particles plus the displacements), which carry an error
+// of ε·L, and a force error of k·ε·L at a stiffness k. With k_max the largest diagonal entry of the
+// tangent, each component is then uncertain by up to C·k_max·ε·L (C = 10 bounds the contact points
+// and cells sharing a node; -solver_roundoff_floor), and the n independent components by √n times
+// that in the 2-norm:
+// floor = C·ε·√n·k_max·L. It grows with the model where today's absolute tolerance (1e-11·E·L)
+// does not: the 256-particle lattice stalled at |R| = 1.17e-6 against a tolerance of 9.8e-7 with
+// a last correction of 3e-13 mm, converged as far as floating point allows; its floor is ~1e-5.
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::roundOffFloor(Vec u)
+{
+  PetscReal umax;
+  PetscFunctionBeginUser;
+  PetscCall(VecNorm(u, NORM_INFINITY, &umax));
+  const double n = (double)model_->disc().numDofs(), eps = std::numeric_limits<double>::epsilon();
+  floor_ = floorFactor_ * eps * std::sqrt(n) * kmax_ * (xmax_ + umax);
   PetscFunctionReturn(0);
 }
 
@@ -156,14 +189,23 @@ PetscErrorCode QuasiStaticSolver<dim>::setup(Model<dim> *model, const LoadSettin
   PetscCall(PetscOptionsInt("-solver_iterative_min_dofs",
                             "-solver_linear auto: smallest 3D scene (dofs) solved iteratively", nullptr, minDofs,
                             &minDofs, nullptr));
+  PetscCall(PetscOptionsReal("-solver_roundoff_floor",
+                             "Newton converges where |R| is at most this factor C times the round-off floor "
+                             "eps sqrt(n) k_max L (n dofs, k_max the tangent's largest diagonal entry, L the "
+                             "coordinate extent), whatever -snes_atol (0: no floor)",
+                             nullptr, floorFactor_, &floorFactor_, nullptr));
   PetscOptionsEnd();
   PetscCheck(minDofs >= 0, ocomm, PETSC_ERR_USER_INPUT, "-solver_iterative_min_dofs = %d must be non-negative",
              (int)minDofs);
+  PetscCheck(floorFactor_ >= 0.0 && std::isfinite(floorFactor_), ocomm, PETSC_ERR_USER_INPUT,
+             "-solver_roundoff_floor = %g must be non-negative and finite", (double)floorFactor_);
   // auto: only symmetric tangents go to CG + GAMG. The unsymmetric ones (particle-particle contact,
   // friction) need GMRES, and on them it lost: on the two spheres of case 4 at 33846 dofs, 2.4 s per
   // Newton iteration (1.65 s of it GAMG set-up) against 1.0 s per MUMPS LU, and at 5838 dofs its
   // inexact solves broke Newton's convergence so often that 68 of 87 steps needed stabilisation
   // (bench/case4_spheres.py).
+  xmax_ = 0.0;
+  for (double x : model_->disc().X()) xmax_ = std::max(xmax_, std::abs(x));
   iterative_ = mode == 2 || (mode == 0 && dim == 3 && model_->disc().numDofs() >= minDofs && model_->symmetricTangent());
   model_->sparsity().setNearNullSpace(iterative_);
   PetscCall(model_->createMatrix(&K_));
@@ -293,7 +335,7 @@ PetscErrorCode QuasiStaticSolver<dim>::trySolve(double t, double dt, bool &ok, d
     std::ostringstream s;
     s.precision(3);
     s << SNESConvergedReasons[reason] << ": |R| " << fnorm << " N/mm after " << its
-      << " iterations (tolerance " << std::max(atol, rtol * fnorm0_) << "), last Newton correction "
+      << " iterations (tolerance " << std::max({atol, floor_, rtol * fnorm0_}) << "), last Newton correction "
       << dnorm << " mm";
     singular_ = mnorm > 0.0 && dnorm > 100.0 * mnorm;
     if (singular_)
@@ -321,7 +363,11 @@ PetscErrorCode QuasiStaticSolver<dim>::solveAtCommittedTime(int itFactor, bool &
   ok = true;
   reason = SNES_CONVERGED_FNORM_ABS;
   PetscCall(SNESGetTolerances(snes_, &atol, &rtol, &stol, &maxit, &maxf));
-  if (norm <= atol) PetscFunctionReturn(0);
+  PetscCall(roundOffFloor(U_));
+  if (norm <= std::max(atol, floor_)) {
+    residualSum_ = std::sqrt((double)model_->disc().numDofs()) * norm;
+    PetscFunctionReturn(0);
+  }
   PetscCall(SNESSetTolerances(snes_, atol, rtol, stol, itFactor * maxit, maxf));
   PetscCall(SNESSetInitialFunction(snes_, R));
   PetscCall(SNESSolve(snes_, nullptr, U_));
@@ -334,6 +380,7 @@ PetscErrorCode QuasiStaticSolver<dim>::solveAtCommittedTime(int itFactor, bool &
   if (ok) {
     PetscCall(model_->commit(U_));
     committedRatio_ = model_->maxPenetrationRatio();
+    PetscCall(noteResidual());
   }
   PetscFunctionReturn(0);
 }
@@ -362,6 +409,16 @@ PetscErrorCode QuasiStaticSolver<dim>::resume(bool &ok)
   SNESConvergedReason reason;
   PetscFunctionBeginUser;
   PetscCall(solveAtCommittedTime(2, ok, norm, reason));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::noteResidual()
+{
+  PetscReal fnorm;
+  PetscFunctionBeginUser;
+  PetscCall(SNESGetFunctionNorm(snes_, &fnorm));
+  residualSum_ = std::sqrt((double)model_->disc().numDofs()) * fnorm;
   PetscFunctionReturn(0);
 }
 
@@ -397,6 +454,7 @@ PetscErrorCode QuasiStaticSolver<dim>::step(double t, double dt, StepResult &res
   PetscCall(model_->commit(U_));
   committedRatio_ = model_->maxPenetrationRatio();
   dtPrev_ = dt;
+  PetscCall(noteResidual());
   result.converged = true;
   PetscFunctionReturn(0);
 }

@@ -40,6 +40,11 @@ class QuasiStaticSolver {
   // After another stage moved the model: the next predictor starts from its state, without an
   // increment to extrapolate.
   PetscErrorCode restartPredictor();
+  // A bound of the 1-norm of the residual Newton left at the last committed state: √n ‖R‖₂.
+  double residualSumBound() const { return residualSum_; }
+  // The last accepted increment and its step (0: none): the velocity a dynamic stage starts with.
+  Vec lastIncrement() const { return dUprev_; }
+  double lastStep() const { return dtPrev_; }
   SNES snes() const { return snes_; }
   Vec solution() const { return U_; }
 
@@ -52,6 +57,8 @@ class QuasiStaticSolver {
                                   SNESConvergedReason *, void *);
   PetscErrorCode solveAtCommittedTime(int itFactor, bool &ok, double &norm, SNESConvergedReason &reason);
   PetscErrorCode trySolve(double t, double dt, bool &ok, double &shrink, std::string &why);
+  PetscErrorCode noteResidual();
+  PetscErrorCode roundOffFloor(Vec u);
 
   Model<dim> *model_ = nullptr;
   LoadSettings load_;
@@ -63,6 +70,12 @@ class QuasiStaticSolver {
   double fnorm0_ = 0.0;
   double committedRatio_ = 0.0;  // max penetration ratio of the last accepted state
   double dtPrev_ = 0.0;          // the last accepted step (0: none to extrapolate)
+  double residualSum_ = 0.0;     // residualSumBound()
+  PetscReal floorFactor_ = 10.0;  // C of the round-off floor (roundOffFloor; -solver_roundoff_floor)
+  Vec diag_ = nullptr;           // the tangent's diagonal (work)
+  PetscReal kmax_ = 0.0;         // its largest entry, at the last tangent
+  double xmax_ = 0.0;            // the largest reference coordinate
+  double floor_ = 0.0;           // the round-off floor of the current iterate
   bool singular_ = false;  // the last failed solve's correction dwarfed the step's motion
   bool iterative_ = false;  // Krylov + algebraic multigrid instead of a direct factorization
 };

@@ -6,7 +6,8 @@
 namespace compax {
 
 // The states of the stage machine (solver/stages/StageController.hh).
-enum class Stage { Implicit, Stabilized, Explicit };
+enum class Stage { Implicit, Stabilized, Explicit, Dynamic };
+constexpr int kNumStages = 4;
 
 // history.csv's `stage` column.
 inline const char *StageName(Stage s)
@@ -15,6 +16,7 @@ inline const char *StageName(Stage s)
     case Stage::Implicit: return "implicit";
     case Stage::Stabilized: return "stabilized";
     case Stage::Explicit: return "explicit";
+    case Stage::Dynamic: return "dynamic";
   }
   return "unknown";
 }
@@ -59,12 +61,20 @@ struct SolverStats {
   StopReason stop;
   Stage stage = Stage::Implicit;
   int explicitSteps = 0, stageSwitches = 0, explicitRejections = 0;
-  double kineticEnergy = 0.0;        // ½ vᵀMv of the last recorded state (0 in implicit stages)
+  int dynamicSteps = 0;  // accepted steps of implicit dynamic stages
+  double kineticEnergy = 0.0;        // ½ vᵀMv of the last recorded state (0 in static stages)
   double initialKinetic = 0.0;       // ½ vᵀMv of the initial velocities (explicit runs)
   double momentum[3] = {0.0, 0.0, 0.0};  // Σ m v of the particles (explicit stages; t·mm/s per mm)
-  double dampingDissipation = 0.0;   // energy removed by explicit-stage damping so far (N·mm/mm)
+  double dampingDissipation = 0.0;   // energy removed by explicit-stage damping and backward Euler so far (N·mm/mm)
   double addedMassPercent = 0.0;     // mass scaling: added mass over the physical mass, in %
   double explicitTime = 0.0;         // seconds in explicit stages
+  // Every change of stage, by transition: stageChanges[from][to] (Stage as index).
+  int stageChanges[kNumStages][kNumStages] = {};
+  // The forces on the particles beyond those of the static problem at the last step, as a 1-norm
+  // over the dofs (N/mm): Newton's residual (implicit), the dashpots' forces (stabilized), inertia
+  // and damping (explicit). The measure of whether a state is quasi-static (StateMeasures).
+  double unbalancedForce = 0.0;
+  double maxKineticRatio = 0.0;      // largest E_kin / (E_strain + E_contact) of the explicit rows
 };
 
 }  // namespace compax

@@ -63,6 +63,18 @@ PetscErrorCode StageController<dim>::setFromOptions(MPI_Comm comm)
                              "before an explicit stage (as -solver_stabilization; 0: straight to explicit; "
                              "in scenes with brittle particles only when given)",
                              nullptr, hy_.stabilization, &hy_.stabilization, &hy_.stabilizationGiven));
+  const char *remedies[] = {"dynamic", "stabilized", "explicit"};
+  PetscInt remedy = (PetscInt)hy_.lostPath;
+  PetscCall(PetscOptionsEList("-hybrid_lost_path",
+                              "Stage that takes over where the static path is lost: dynamic (backward Euler with "
+                              "inertia), stabilized (Newton with dashpots, then explicit) or explicit",
+                              nullptr, remedies, 3, remedies[remedy], &remedy, nullptr));
+  hy_.lostPath = (LostPathStage)remedy;
+  PetscCall(PetscOptionsReal("-hybrid_kinetic_ratio_max",
+                             "An explicit stage's advance holds the load while its kinetic energy exceeds this "
+                             "fraction of the stored energy (Abaqus' bound for quasi-static explicit analyses: a few "
+                             "per cent; 0: off)",
+                             nullptr, hy_.kineticRatioMax, &hy_.kineticRatioMax, nullptr));
   PetscCall(PetscOptionsBool("-hybrid_stabilized_handback",
                               "An explicit stage whose settled state plain Newton cannot balance hands it to a "
                               "stabilized stage (with stabilized stages; false: it goes on explicitly)",
@@ -71,6 +83,8 @@ PetscErrorCode StageController<dim>::setFromOptions(MPI_Comm comm)
   mode_ = (SolverMode)mode;
   PetscCheck(hy_.stabilization >= 0.0 && std::isfinite(hy_.stabilization), comm, PETSC_ERR_USER_INPUT,
              "-hybrid_stabilization = %s must be non-negative and finite", FormatReals({hy_.stabilization}).c_str());
+  PetscCheck(hy_.kineticRatioMax >= 0.0 && std::isfinite(hy_.kineticRatioMax), comm, PETSC_ERR_USER_INPUT,
+             "-hybrid_kinetic_ratio_max = %s must be non-negative and finite", FormatReals({hy_.kineticRatioMax}).c_str());
   PetscCheck(hy_.recurrenceSteps >= 0, comm, PETSC_ERR_USER_INPUT,
              "-hybrid_recurrence_steps = %d must be non-negative", hy_.recurrenceSteps);
   PetscCheck(hy_.spanGrowth >= 1.0 && std::isfinite(hy_.spanGrowth), comm, PETSC_ERR_USER_INPUT,
@@ -107,8 +121,8 @@ PetscErrorCode StageController<dim>::setup(Model<dim> *model, const LoadSettings
   // would absorb instead. A scene whose lost paths are mechanisms rather than cracks (a triaxial
   // cell whose frictionless packing rearranges; its brittle particles' failed links still request
   // explicit stages) asks for them.
-  if (mode_ == SolverMode::Hybrid && hy_.stabilization > 0.0 && !model->springs().stabilized() &&
-      (!model->fracture().active() || hy_.stabilizationGiven)) {
+  if (mode_ == SolverMode::Hybrid && hy_.lostPath == LostPathStage::Stabilized && hy_.stabilization > 0.0 &&
+      !model->springs().stabilized() && (!model->fracture().active() || hy_.stabilizationGiven)) {
     model->springs().setStabilization(hy_.stabilization);
     model->springs().setStabilized(false);
     stabStages_ = true;
@@ -116,11 +130,13 @@ PetscErrorCode StageController<dim>::setup(Model<dim> *model, const LoadSettings
   // Hybrid stages are there to find the next static state: damped unless asked otherwise (local
   // damping 0.3 removes about half the kinetic energy of a free oscillation per cycle).
   PetscCall(ex_.setup(model, exSet_, mode_ == SolverMode::Hybrid ? 0.3 : 0.0, &stats_));
+  PetscCall(dyn_.setup(model));
   if (V0) {
     PetscCall(VecDuplicate(V0, &V0_));
     PetscCall(VecCopy(V0, V0_));
   }
-  PetscCall(measures_.setup(PetscObjectComm((PetscObject)model->committed()), stop.dieWalls, *model));
+  PetscCall(measures_.setup(PetscObjectComm((PetscObject)model->committed()), stop.dieWalls, *model,
+                            model->energyScale()));
   PetscFunctionReturn(0);
 }
 
@@ -194,7 +210,13 @@ PetscErrorCode StageController<dim>::failedStep(const StepResult &r)
     s << "load step at t = " << ls_.t << " failed " << ls_.fails << " times (" << r.reason << ")";
     if (model_->springs().stabilized()) s << " with the dashpots on";
     model_->springs().setStabilized(false);
-    stats_.stage = Stage::Implicit;
+    ls_.fails = 0;
+    if (hy_.lostPath == LostPathStage::Dynamic) {
+      bool carried;
+      PetscCall(dynamicStage(s.str(), ls_.dtGood, carried));
+      if (stats_.stop.set() || carried) PetscFunctionReturn(0);
+      s << ", and the dynamic stage could not carry it";
+    }
     PetscCall(explicitStage(s.str(), ls_.dtGood));
     if (stats_.stop.set()) PetscFunctionReturn(0);
     ls_.t = model_->committedTime();
@@ -224,6 +246,7 @@ PetscErrorCode StageController<dim>::acceptedStep()
   ls_.t += ls_.dt;
   stats_.steps++;
   stats_.lastDt = ls_.dt;
+  noteStaticUnbalance();
   PetscCall(record());
   if (stats_.stop.set()) PetscFunctionReturn(0);
   if (stats_.stage == Stage::Implicit) implicitSteps_++;
@@ -241,20 +264,34 @@ PetscErrorCode StageController<dim>::acceptedStep()
     PetscCall(qs_.restartPredictor());
     PetscFunctionReturn(0);
   }
-  growStep();
+  growStep(ls_.dt);
   PetscFunctionReturn(0);
 }
 
 // Grow fast after trivial steps, moderately after easy ones; shrink after hard ones, so the
 // iteration count stays near the easy target instead of drifting up to failures.
 template <int dim>
-void StageController<dim>::growStep()
+void StageController<dim>::growStep(double &dt)
 {
   const int its = stats_.lastNewtonIts;
-  double &dt = ls_.dt;
   if (its <= load_.easy_its / 2) dt = std::min(dt * load_.grow * load_.grow, load_.dt_max);
   else if (its <= load_.easy_its) dt = std::min(dt * load_.grow, load_.dt_max);
   else if (its > load_.easy_its + 1) dt = std::max(dt / load_.grow, load_.dt_min);
+}
+
+// A static state is out of balance by what Newton left, and by the dashpots' forces when they act.
+template <int dim>
+void StageController<dim>::noteStaticUnbalance()
+{
+  const NodeSprings<dim> &springs = model_->springs();
+  stats_.unbalancedForce = qs_.residualSumBound() + (springs.stabilized() ? springs.stabilizationForceSum() : 0.0);
+}
+
+template <int dim>
+void StageController<dim>::setStage(Stage s)
+{
+  if (s != stats_.stage) stats_.stageChanges[(int)stats_.stage][(int)s]++;
+  stats_.stage = s;
 }
 
 // The next load steps are taken with the dashpots on (a lost path, or an explicit stage handing
@@ -263,7 +300,7 @@ template <int dim>
 void StageController<dim>::enterStabilizedStage()
 {
   stats_.stageSwitches++;
-  stats_.stage = Stage::Stabilized;
+  setStage(Stage::Stabilized);
   model_->springs().setStabilized(true);
   stabMin_ = plainSince_ >= 0 && plainSince_ < kStabMinSteps ? 4 * stabMin_ : kStabMinSteps;
   stabSteps_ = 0;
@@ -279,11 +316,107 @@ PetscErrorCode StageController<dim>::leaveStabilizedStage()
   if (model_->springs().stabilizationForce() > hy_.residualTol * fsum) PetscFunctionReturn(0);
   plainSince_ = 0;
   model_->springs().setStabilized(false);
-  stats_.stage = Stage::Implicit;
+  setStage(Stage::Implicit);
   stats_.stageSwitches++;
   PetscCall(PetscPrintf(PetscObjectComm((PetscObject)model_->committed()),
                         "compax: t = %.6g: dashpot forces %.3g of the rigid-body forces, back to Newton\n", ls_.t,
                         model_->springs().stabilizationForce() / std::max(fsum, 1e-300)));
+  PetscFunctionReturn(0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The dynamic stage: backward-Euler steps with inertia (solver/stages/ImplicitDynamics.hh).
+
+// One dynamic step from the committed state, of size dt or shorter (the contact entry control);
+// not converged: dt is cut.
+template <int dim>
+PetscErrorCode StageController<dim>::dynamicStep(double &dt, bool &converged)
+{
+  PetscFunctionBeginUser;
+  converged = false;
+  for (;;) {
+    dt = std::min(dt, load_.t_end - ls_.t);
+    StepResult r;
+    PetscCall(dyn_.prepare(dt));
+    PetscCall(qs_.step(ls_.t, dt, r));
+    if (r.shrink > 0.0) {
+      stats_.entryReductions++;
+      dt *= r.shrink;
+      continue;
+    }
+    converged = r.converged;
+    if (!converged) stats_.cutbacks++;
+    PetscFunctionReturn(0);
+  }
+}
+
+// Where the static path is lost, the particles move: inertia makes every step's Newton problem
+// well posed (M/Δt² outweighs a negative stiffness once Δt is small enough), so the stage cuts its
+// step until Newton converges, follows the snap-through at the steps its accuracy needs, and grows
+// them again as backward Euler damps the motion out. It ends when the state is quasi-static again
+// (inertia forces below -hybrid_residual_tol of the rigid-body forces and E_kin below
+// -hybrid_kinetic_tol of the stored energy, twice in a row, at steps as long as the one that was
+// lost). carried: false when even a step of
+// 1e-3 -load_dt_min does not converge (the explicit stage takes over).
+template <int dim>
+PetscErrorCode StageController<dim>::dynamicStage(const std::string &why, double dt, bool &carried)
+{
+  MPI_Comm comm = PetscObjectComm((PetscObject)model_->committed());
+  const double tEnd = load_.t_end, dtMin = 1e-3 * load_.dt_min, dtEntry = dt;
+  int calm = 0, steps = 0;
+  PetscFunctionBeginUser;
+  carried = false;
+  stats_.stageSwitches++;
+  PetscCall(PetscPrintf(comm, "compax: t = %.6g: %s: the static path is lost, switching to the dynamic stage\n",
+                        ls_.t, why.c_str()));
+  setStage(Stage::Dynamic);
+  PetscCall(dyn_.begin(qs_.lastIncrement(), qs_.lastStep()));
+  while (ls_.t < tEnd * (1.0 - 1e-12)) {
+    bool ok;
+    PetscCall(dynamicStep(dt, ok));
+    if (!ok) {
+      dt *= 0.25;
+      if (dt >= dtMin) continue;
+      dyn_.end();
+      setStage(Stage::Implicit);
+      PetscFunctionReturn(0);
+    }
+    PetscCall(dyn_.accepted(dt));
+    ls_.t += dt;
+    stats_.steps++;
+    stats_.dynamicSteps++;
+    stats_.lastDt = dt;
+    stats_.kineticEnergy = dyn_.kineticEnergy();
+    stats_.dampingDissipation += dyn_.stepDissipation();
+    noteStaticUnbalance();
+    stats_.unbalancedForce += dyn_.inertiaForce();
+    PetscCall(record());
+    if (stats_.stop.set()) break;
+    ++steps;
+    double loads = 0.0;
+    for (const auto &f : model_->bodyForce()) loads += f.template lpNorm<1>();
+    const double stored = model_->energy().strainEnergy() + model_->energy().contactEnergy();
+    const bool quiet = dyn_.inertiaForce() <= hy_.residualTol * loads && dyn_.kineticEnergy() <= hy_.kineticTol * stored;
+    // Quiet at a step as long as the one the static path was lost on: inertia no longer changes
+    // that step's problem, so the static stage can take it again.
+    calm = quiet && dt >= dtEntry * (1.0 - 1e-12) ? calm + 1 : 0;
+    if (calm >= 2) break;
+    // As the static stage grows its steps, but without its floor: a snap-through may need steps
+    // far below -load_dt_min.
+    const int its = stats_.lastNewtonIts;
+    if (its <= load_.easy_its / 2) dt *= load_.grow * load_.grow;
+    else if (its <= load_.easy_its) dt *= load_.grow;
+    else if (its > load_.easy_its + 1) dt /= load_.grow;
+    dt = std::min(dt, load_.dt_max);
+  }
+  dyn_.end();
+  stats_.kineticEnergy = 0.0;
+  carried = true;
+  ls_.dt = dt;
+  setStage(Stage::Implicit);
+  if (!stats_.stop.set())
+    PetscCall(PetscPrintf(comm, "compax: t = %.6g: quasi-static again after %d dynamic steps, back to Newton\n", ls_.t,
+                          steps));
   PetscFunctionReturn(0);
 }
 
@@ -303,11 +436,14 @@ PetscErrorCode StageController<dim>::explicitStep(double tEnd)
 template <int dim>
 PetscErrorCode StageController<dim>::settled(bool &yes)
 {
-  double rnorm = 0.0;
   PetscFunctionBeginUser;
   const double stored = model_->energy().strainEnergy() + model_->energy().contactEnergy();
-  PetscCall(ex_.residualNorm(rnorm));
-  yes = ex_.kineticEnergy() <= hy_.kineticTol * stored && rnorm <= hy_.residualTol * model_->bodyForceSum();
+  // The inertia forces against the loads, both as sums of magnitudes: a 2-norm of the unbalanced
+  // force spread over many nodes passed while the rigid-body forces were out of balance by 2%
+  // (the Brazilian disc, whose rigid motion on its bearing strips is far slower than the stage).
+  double loads = 0.0;
+  for (const auto &f : model_->bodyForce()) loads += f.template lpNorm<1>();
+  yes = ex_.kineticEnergy() <= hy_.kineticTol * stored && stats_.unbalancedForce <= hy_.residualTol * loads;
   PetscFunctionReturn(0);
 }
 
@@ -343,8 +479,19 @@ PetscErrorCode StageController<dim>::explicitStage(const std::string &why, doubl
   for (;;) {
     const double t0 = model_->committedTime(), tTarget = std::min(t0 + span, tEnd);
     PetscCall(ex_.begin(nullptr, dtStage));
-    stats_.stage = Stage::Explicit;
+    setStage(Stage::Explicit);
+    int held = 0;
     while (model_->committedTime() < tTarget * (1.0 - 1e-12)) {
+      // Mass scaling keeps a stage quasi-static only while the kinetic energy stays a few per cent
+      // of the stored energy (Abaqus' guidance): above that the load waits, damped, for it to decay.
+      const double stored = model_->energy().strainEnergy() + model_->energy().contactEnergy();
+      const bool hold = hy_.kineticRatioMax > 0.0 && ex_.kineticEnergy() > hy_.kineticRatioMax * stored;
+      ex_.holdLoad(hold);
+      held += hold;
+      PetscCheck(held <= hy_.maxSteps, PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED,
+                 "explicit stage at t = %g: the kinetic energy %g stayed above -hybrid_kinetic_ratio_max = %g of the "
+                 "stored energy for -hybrid_max_explicit_steps = %d steps", model_->committedTime(), ex_.kineticEnergy(),
+                 hy_.kineticRatioMax, hy_.maxSteps);
       PetscCall(explicitStep(tTarget));
       ++total;
       PetscCall(recordEvery(false));
@@ -379,6 +526,11 @@ PetscErrorCode StageController<dim>::explicitStage(const std::string &why, doubl
       handbackAt_ = implicitSteps_;
       PetscCall(PetscPrintf(comm, "compax: t = %.6g: settled after %d explicit steps, back to Newton\n",
                             model_->committedTime(), total));
+      // The balanced state Newton handed back is a row of its own: history.csv shows every change
+      // of stage, also when the next load step loses the path again at once.
+      setStage(Stage::Implicit);
+      noteStaticUnbalance();
+      PetscCall(record());
       break;
     }
     // Newton cannot balance the settled state. With stabilised stages, hand it to one: the next
@@ -399,7 +551,7 @@ PetscErrorCode StageController<dim>::explicitStage(const std::string &why, doubl
                         model_->committedTime()));
     span *= 2.0;
   }
-  stats_.stage = Stage::Implicit;
+  setStage(Stage::Implicit);
   PetscFunctionReturn(0);
 }
 
@@ -410,7 +562,7 @@ PetscErrorCode StageController<dim>::runExplicit()
   const double tEnd = load_.t_end;
   PetscFunctionBeginUser;
   PetscCall(ex_.begin(V0_));
-  stats_.stage = Stage::Explicit;
+  stats_.stage = Stage::Explicit;  // the run's only stage, not a change
   stats_.initialKinetic = ex_.kineticEnergy();
   while (model_->committedTime() < tEnd * (1.0 - 1e-12)) {
     PetscCall(explicitStep(tEnd));
@@ -431,8 +583,10 @@ template <int dim>
 PetscErrorCode StageController<dim>::record()
 {
   PetscFunctionBeginUser;
-  const StageEnergies energies{stats_.kineticEnergy, stats_.initialKinetic, stats_.dampingDissipation};
+  const StageEnergies energies{stats_.kineticEnergy, stats_.initialKinetic, stats_.dampingDissipation,
+                               stats_.unbalancedForce};
   PetscCall(measures_.compute(*model_, energies, values_));
+  if (stats_.stage == Stage::Explicit) stats_.maxKineticRatio = std::max(stats_.maxKineticRatio, values_.kineticRatio);
   PetscCall(observer_->record(stats_, values_, model_->committedTime() >= load_.t_end * (1 - 1e-12)));
   PetscCall(applyStopRules());
   PetscFunctionReturn(0);

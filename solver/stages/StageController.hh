@@ -53,12 +53,15 @@
 #include "solver/model/StateMeasures.hh"
 #include "solver/stages/EnergyGuard.hh"
 #include "solver/stages/ExplicitSolver.hh"
+#include "solver/stages/ImplicitDynamics.hh"
 #include "solver/stages/QuasiStaticSolver.hh"
 #include "solver/stages/StepObserver.hh"
 
 namespace compax {
 
 enum class SolverMode { Implicit, Explicit, Hybrid };
+// What the hybrid does where the static path is lost (-hybrid_lost_path).
+enum class LostPathStage { Dynamic, Stabilized, Explicit };
 
 struct HybridSettings {
   int maxCutbacks = 3;        // failed attempts of one step before switching
@@ -72,6 +75,8 @@ struct HybridSettings {
   int recurrenceSteps = 5;    // implicit steps after a hand-back within which a lost path recurs
   double spanGrowth = 4.0;    // span of a recurring stage over the previous stage's
   double stabilization = 1e-6; // η of the stabilised stages (0: none, a lost path goes explicit)
+  double kineticRatioMax = 0.05;  // E_kin / (E_strain + E_contact) above which an advance holds the load
+  LostPathStage lostPath = LostPathStage::Dynamic;
   PetscBool stabilizationGiven = PETSC_FALSE; // -hybrid_stabilization set (brittle scenes need it)
   PetscBool stabilizedHandback = PETSC_TRUE;  // a settled state plain Newton cannot balance goes to a stabilised stage
 };
@@ -122,10 +127,14 @@ class StageController {
   PetscErrorCode runExplicit();
   PetscErrorCode failedStep(const StepResult &r);
   PetscErrorCode acceptedStep();
-  void growStep();
+  void growStep(double &dt);
+  void setStage(Stage s);
+  void noteStaticUnbalance();
   void enterStabilizedStage();
   PetscErrorCode leaveStabilizedStage();
   PetscErrorCode explicitStage(const std::string &why, double span);
+  PetscErrorCode dynamicStage(const std::string &why, double dt, bool &carried);
+  PetscErrorCode dynamicStep(double &dt, bool &converged);
   PetscErrorCode explicitStep(double tEnd);
   PetscErrorCode settled(bool &yes);
   PetscErrorCode record();
@@ -135,6 +144,7 @@ class StageController {
   StepObserver<dim> *observer_ = nullptr;
   QuasiStaticSolver<dim> qs_;
   ExplicitSolver<dim> ex_;
+  ImplicitDynamics<dim> dyn_;
   ExplicitSettings exSet_;
   HybridSettings hy_;
   EnergyGuard guard_;
