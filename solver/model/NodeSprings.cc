@@ -17,7 +17,7 @@ PetscErrorCode NodeSprings<dim>::evaluate(const TermInput &in, double *R, Mat K)
 {
   PetscFunctionBeginUser;
   springEnergy_ = stabEnergy_ = 0.0;
-  double stabForce2 = 0.0, stabForce1 = 0.0;
+  double stabForce2 = 0.0, force1 = 0.0;
   const double stepTime = in.t - in.tn;
   const bool stab = regularize_ && stabilized_ && !coef_.empty() && stepTime > 0.0;
   const int nn = (int)spring_.size();
@@ -29,13 +29,13 @@ PetscErrorCode NodeSprings<dim>::evaluate(const TermInput &in, double *R, Mat K)
       springEnergy_ += 0.5 * spring_[n] * d * d;
       stabEnergy_ += 0.5 * ks * d * d;
       stabForce2 += ks * d * ks * d;
-      stabForce1 += std::abs(ks * d);
+      force1 += std::abs(k * d);
       if (R) R[row] += k * d;
       if (K && k > 0.0) PetscCall(MatSetValue(K, row, row, k, ADD_VALUES));
     }
   }
   stabForce_ = std::sqrt(stabForce2);
-  stabForce1_ = stabForce1;
+  force1_ = force1;
   PetscFunctionReturn(0);
 }
 

@@ -47,7 +47,9 @@ class NodeSprings : public ResidualTerm {
   // At the last evaluation: |dashpot forces| (2-norm, N/mm), the springs' energy, and ½ Σ (c/Δt)
   // Δu², half the dashpots' work over the step.
   double stabilizationForce() const { return stabForce_; }
-  double stabilizationForceSum() const { return stabForce1_; }  // Σ |dashpot force| over the dofs
+  // Σ over the dofs of |spring + dashpot force|: what the springs and dashpots hold the particles
+  // with, which is not part of the physical static problem.
+  double forceSum() const { return force1_; }
   double energy() const { return springEnergy_; }
   double stabilizationEnergy() const { return stabEnergy_; }
 
@@ -55,7 +57,7 @@ class NodeSprings : public ResidualTerm {
   std::vector<double> weight_, spring_, coef_;  // per node: E/L²·V, α·E/L²·V, the dashpot c (empty: off)
   double T_ = 0.0;
   bool regularize_ = true, stabilized_ = false;
-  double stabForce_ = 0.0, stabForce1_ = 0.0, springEnergy_ = 0.0, stabEnergy_ = 0.0;
+  double stabForce_ = 0.0, force1_ = 0.0, springEnergy_ = 0.0, stabEnergy_ = 0.0;
 };
 
 }  // namespace compax

@@ -44,14 +44,15 @@ PetscErrorCode StateMeasures<dim>::compute(const Model<dim> &model, const StageE
   maxWork_ = std::max(maxWork_, std::abs(stage.initialKinetic + model.energy().externalWork()));
   v.energy = Balance(model, stage, std::max(1e-6 * maxWork_, 1e-12 * energyScale_));
   typename Model<dim>::BodyVec sum = Model<dim>::BodyVec::Zero();
-  double largest = 0.0, total = 0.0;
+  double largest = 0.0;
   for (const auto &f : model.bodyForce()) {
     sum += f;
     largest = std::max(largest, f.norm());
-    total += f.template lpNorm<1>();
   }
   v.forceImbalance = largest > 0.0 ? sum.norm() / largest : 0.0;
-  v.quasiStatic = stage.unbalancedForce <= kQuasiStaticTol * total;
+  // Against the largest rigid-body force, as force_imbalance is: the resultant of the unbalanced
+  // forces, which is what unbalances the rigid-body forces, is at most their sum of magnitudes.
+  v.quasiStatic = stage.unbalancedForce <= kQuasiStaticTol * largest;
   const double stored = model.energy().strainEnergy() + model.energy().contactEnergy();
   v.kineticRatio = stored > 0.0 ? stage.kinetic / stored : 0.0;
   if (hasDie_) PetscCall(die_.compute(model, model.committed(), v.die));

@@ -38,8 +38,8 @@ struct EnergyBalance {
 template <int dim>
 class StateMeasures {
  public:
-  // A state is quasi-static when the forces beyond the static problem's are at most this fraction
-  // of the rigid-body forces (both as sums of magnitudes over the components).
+  // A state is quasi-static when the forces beyond the static problem's (as a sum of magnitudes
+  // over the dofs) are at most this fraction of the largest rigid-body force.
   static constexpr double kQuasiStaticTol = 0.01;
   struct Values {
     EnergyBalance energy;

@@ -90,10 +90,10 @@ PetscErrorCode QuasiStaticSolver<dim>::Converged(SNES snes, PetscInt it, PetscRe
   PetscCall(self->roundOffFloor(u));
   if (PetscIsInfOrNanReal(fnorm)) {
     *reason = SNES_DIVERGED_FNORM_NAN;
-  } else if (fnorm <= std::max(atol, self->floor_)) {
+  } else if (fnorm <= std::max(atol, self->floor_) || (it > 0 && self->stagnant(snes, fnorm, atol))) {
     if (fnorm > atol)
-      PetscCall(PetscInfo(snes, "converged to the round-off floor %g (|R| %g, -snes_atol %g)\n", self->floor_,
-                          (double)fnorm, (double)atol));
+      PetscCall(PetscInfo(snes, "converged to the round-off floor %g (|R| %g, -snes_atol %g, last correction %g)\n",
+                          self->floor_, (double)fnorm, (double)atol, (double)snorm));
     // Balanced to the absolute tolerance: converged whatever the active set did in the last
     // iteration. Asking for an unchanged set here too made Newton reject balanced iterates whose
     // last correction had moved a contact point in or out, and the next correction, undoing it,
@@ -125,8 +125,40 @@ PetscErrorCode QuasiStaticSolver<dim>::roundOffFloor(Vec u)
   PetscReal umax;
   PetscFunctionBeginUser;
   PetscCall(VecNorm(u, NORM_INFINITY, &umax));
+  umax_ = umax;
   const double n = (double)model_->disc().numDofs(), eps = std::numeric_limits<double>::epsilon();
   floor_ = floorFactor_ * eps * std::sqrt(n) * kmax_ * (xmax_ + umax);
+  PetscFunctionReturn(0);
+}
+
+// Newton has stagnated at the floor: its last correction moved no coordinate by more than a hundred
+// units in the last place (‖du‖∞ ≤ 100·ε·L), with the residual within ten times the floor estimate.
+// Measured on the 256-particle lattice: |R| stalled at 8.5e-6 N/mm against a floor estimate of
+// 7.8e-6 with corrections of 2e-14 mm (ε·L = 1.8e-15 mm): the estimate's C bounds the stencil, not
+// the conditioning of the penalty contact, which the stagnation shows.
+template <int dim>
+bool QuasiStaticSolver<dim>::stagnant(SNES snes, double fnorm, double atol) const
+{
+  Vec du;
+  PetscReal dmax;
+  if (floorFactor_ <= 0.0 || fnorm > 10.0 * std::max(atol, floor_)) return false;
+  if (SNESGetSolutionUpdate(snes, &du) || VecNorm(du, NORM_INFINITY, &dmax)) return false;
+  return dmax <= 100.0 * std::numeric_limits<double>::epsilon() * (xmax_ + umax_);
+}
+
+// A line search that cannot decrease |R| at the floor has found the floor: the 256-particle lattice
+// failed a step with DIVERGED_LINE_SEARCH at |R| 8.0e-6 N/mm against a floor estimate of 7.8e-6.
+// Accepted within ten times the estimate, as a stagnant Newton iteration is.
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::acceptAtFloor(bool &ok)
+{
+  PetscReal fnorm, atol, rtol, stol;
+  PetscInt maxit, maxf;
+  PetscFunctionBeginUser;
+  PetscCall(SNESGetFunctionNorm(snes_, &fnorm));
+  PetscCall(SNESGetTolerances(snes_, &atol, &rtol, &stol, &maxit, &maxf));
+  ok = floorFactor_ > 0.0 && fnorm <= 10.0 * std::max(atol, floor_);
+  if (ok) PetscCall(PetscInfo(snes_, "line search at the round-off floor %g (|R| %g): converged\n", floor_, (double)fnorm));
   PetscFunctionReturn(0);
 }
 
@@ -318,6 +350,7 @@ PetscErrorCode QuasiStaticSolver<dim>::trySolve(double t, double dt, bool &ok, d
   stats_->newtonIts += (int)its;
   stats_->linearIts += (int)lits;
   ok = reason > 0;
+  if (reason == SNES_DIVERGED_LINE_SEARCH) PetscCall(acceptAtFloor(ok));
   if (!ok) {
     // The diagnosis: how far Newton got, and how its last correction compares with the motion the
     // step prescribes. A correction far beyond it, which the line search cannot use, means the

@@ -59,6 +59,8 @@ class QuasiStaticSolver {
   PetscErrorCode trySolve(double t, double dt, bool &ok, double &shrink, std::string &why);
   PetscErrorCode noteResidual();
   PetscErrorCode roundOffFloor(Vec u);
+  bool stagnant(SNES snes, double fnorm, double atol) const;
+  PetscErrorCode acceptAtFloor(bool &ok);
 
   Model<dim> *model_ = nullptr;
   LoadSettings load_;
@@ -76,6 +78,7 @@ class QuasiStaticSolver {
   PetscReal kmax_ = 0.0;         // its largest entry, at the last tangent
   double xmax_ = 0.0;            // the largest reference coordinate
   double floor_ = 0.0;           // the round-off floor of the current iterate
+  double umax_ = 0.0;            // its largest displacement
   bool singular_ = false;  // the last failed solve's correction dwarfed the step's motion
   bool iterative_ = false;  // Krylov + algebraic multigrid instead of a direct factorization
 };

@@ -279,12 +279,14 @@ void StageController<dim>::growStep(double &dt)
   else if (its > load_.easy_its + 1) dt = std::max(dt / load_.grow, load_.dt_min);
 }
 
-// A static state is out of balance by what Newton left, and by the dashpots' forces when they act.
+// A static state is out of balance by what Newton left, and by the forces of the node springs and
+// dashpots (the regularising springs carry the load of a particle the punch pushes before it
+// touches anything else: its rigid-body forces then do not balance, measured at density 0.79 of
+// case1_mesh_very_coarse).
 template <int dim>
 void StageController<dim>::noteStaticUnbalance()
 {
-  const NodeSprings<dim> &springs = model_->springs();
-  stats_.unbalancedForce = qs_.residualSumBound() + (springs.stabilized() ? springs.stabilizationForceSum() : 0.0);
+  stats_.unbalancedForce = qs_.residualSumBound() + model_->springs().forceSum();
 }
 
 template <int dim>
