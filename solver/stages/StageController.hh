@@ -76,7 +76,7 @@ struct HybridSettings {
   double spanGrowth = 4.0;    // span of a recurring stage over the previous stage's
   double stabilization = 1e-6; // η of the stabilised stages (0: none, a lost path goes explicit)
   double kineticRatioMax = 0.05;  // E_kin / (E_strain + E_contact) above which an advance holds the load
-  LostPathStage lostPath = LostPathStage::Dynamic;
+  LostPathStage lostPath = LostPathStage::Stabilized;
   PetscBool stabilizationGiven = PETSC_FALSE; // -hybrid_stabilization set (brittle scenes need it)
   PetscBool stabilizedHandback = PETSC_TRUE;  // a settled state plain Newton cannot balance goes to a stabilised stage
 };

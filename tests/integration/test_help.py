@@ -104,6 +104,14 @@ OPTIONS = [
      "only when given)", "1e-06"),
     ("assembly_cached_positions", "Add cell tangents straight into the matrix's value array at places found once "
      "per nonzero pattern (sequential AIJ; false: MatSetValuesBlocked)", "true"),
+    ("hybrid_lost_path", "Stage that takes over where the static path is lost: dynamic (backward Euler with "
+     "inertia), stabilized (Newton with dashpots, then explicit) or explicit", "stabilized"),
+    ("hybrid_kinetic_ratio_max", "An explicit stage's advance holds the load while its kinetic energy exceeds "
+     "this fraction of the stored energy (Abaqus' bound for quasi-static explicit analyses: a few per cent; 0: off)",
+     "0.05"),
+    ("solver_roundoff_floor", "Newton converges where |R| is at most this factor C times the round-off floor "
+     "eps sqrt(n) k_max L (n dofs, k_max the tangent's largest diagonal entry, L the coordinate extent), whatever "
+     "-snes_atol (0: no floor)", "10."),
     ("hybrid_stabilized_handback", "An explicit stage whose settled state plain Newton cannot balance hands it "
      "to a stabilized stage (with stabilized stages; false: it goes on explicitly)", "true"),
     ("explicit_dt_safety", "Time step as a fraction of the stable 2/omega_max", "0.8"),
