@@ -182,6 +182,22 @@ PetscErrorCode StageController<dim>::runStatic()
   PetscFunctionReturn(0);
 }
 
+// The load span an explicit stage carries where the path is lost: the step before the failures
+// began, or the longest of the last steps accepted after cut-backs, in a row, where that is longer
+// (a step accepted without a cut-back ends such a row). Past a softening peak
+// (the Brazilian disc as its links fail) Newton can still converge, after cut-backs, at steps each
+// shorter than the last (measured: 9.8e-4, 5.5e-4, 1.8e-4, 5.2e-5, 1.5e-5, 8.2e-6 of the load),
+// and the step it finally cannot take is then 100 times shorter than the interval the path was
+// lost over; the stage's mass scaling, set by that span, made its increment 100 times shorter
+// too (1.4e5 explicit steps for the last 1% of the load, against 2800).
+template <int dim>
+double StageController<dim>::lostSpan() const
+{
+  double span = ls_.dtGood;
+  for (double dt : ls_.recent) span = std::max(span, dt);
+  return span;
+}
+
 // A step Newton could not take: cut it, or (hybrid) change stage where the path is lost.
 template <int dim>
 PetscErrorCode StageController<dim>::failedStep(const StepResult &r)
@@ -217,7 +233,7 @@ PetscErrorCode StageController<dim>::failedStep(const StepResult &r)
       if (stats_.stop.set() || carried) PetscFunctionReturn(0);
       s << ", and the dynamic stage could not carry it";
     }
-    PetscCall(explicitStage(s.str(), ls_.dtGood));
+    PetscCall(explicitStage(s.str(), lostSpan()));
     if (stats_.stop.set()) PetscFunctionReturn(0);
     ls_.t = model_->committedTime();
     PetscCall(qs_.restartPredictor());
@@ -242,6 +258,10 @@ template <int dim>
 PetscErrorCode StageController<dim>::acceptedStep()
 {
   PetscFunctionBeginUser;
+  if (ls_.fails > 0) {
+    ls_.recent[ls_.next] = ls_.dt;
+    ls_.next = (ls_.next + 1) % (int)ls_.recent.size();
+  } else ls_.recent.fill(0.0);
   ls_.fails = 0;
   ls_.t += ls_.dt;
   stats_.steps++;

@@ -47,6 +47,7 @@
 #include <petsctime.h>
 #include <petscvec.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -120,6 +121,11 @@ class StageController {
     double t = 0.0, dt = 0.0;
     double dtGood = 0.0;  // the step before the failures began (the interval the path was lost on)
     int fails = 0;        // consecutive failed attempts of the current step
+    // The last steps accepted after cut-backs, in a row (a ring; zero: none): a path can be lost
+    // over several steps, each converging only after cut-backs and shorter than the one before
+    // (see lostSpan).
+    std::array<double, 5> recent{};
+    int next = 0;
   };
   static constexpr int kStabMinSteps = 10;
 
@@ -133,6 +139,7 @@ class StageController {
   void enterStabilizedStage();
   PetscErrorCode leaveStabilizedStage();
   PetscErrorCode explicitStage(const std::string &why, double span);
+  double lostSpan() const;
   PetscErrorCode dynamicStage(const std::string &why, double dt, bool &carried);
   PetscErrorCode dynamicStep(double &dt, bool &converged);
   PetscErrorCode explicitStep(double tEnd);

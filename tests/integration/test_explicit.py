@@ -300,3 +300,21 @@ def test_local_mass_scaling_adds_less_mass(mixed_collision):
     px = hl["momentum_x"]
     assert max(abs(p - px[0]) for p in px) <= 1e-9 * max(abs(p) for p in px) + 1e-15
     assert max(hl["energy_error"]) < 0.01
+
+
+def test_bouncing_disc_rows_are_not_quasi_static(bounce):
+    """An elastic disc bouncing between fixed platens is the opposite of a quasi-static state: its
+    rows say so. kinetic_ratio is E_kin / (E_strain + E_contact), recomputed from the columns; in
+    free flight the disc touches nothing, and at an impact's deepest point the platen force is
+    balanced by inertia, not by the other platen, so no row is marked quasi-static."""
+    h = bounce
+    stored = np.asarray(h["E_strain"]) + np.asarray(h["E_contact"])
+    ek = np.asarray(h["E_kin"])
+    has = stored > 1e-12 * ek.max()
+    ratio = np.asarray(h["kinetic_ratio"])
+    # 10 significant digits in the file; the ratio is recomputed to 1e-8 relative where it is defined.
+    assert np.allclose(ratio[has], ek[has] / stored[has], rtol=1e-8, atol=0)
+    assert max(h["quasi_static"]) == 0
+    # One platen at a time is touched: the force sum equals the force, imbalance 1 in every loaded row.
+    loaded = (np.abs(h["top_fy"]) + np.abs(h["bottom_fy"])) > 0
+    assert loaded.any() and np.allclose(np.asarray(h["force_imbalance"])[loaded], 1.0, atol=1e-9)

@@ -36,6 +36,7 @@ def expected_columns(bodies):
     cols += [f"{b}_{s}" for b in bodies for s in ("ux", "uy", "fx", "fy", "contact_width")]
     cols += ["max_penetration_ratio", "load_dt", "linear_its", "wall_time", "E_strain", "E_contact",
              "W_ext", "D_plastic", "yielded_points", "E_kin", "D_contact", "D_damping", "energy_error",
+             "force_imbalance", "quasi_static", "kinetic_ratio",
              "momentum_x", "momentum_y", "stage"]
     cols += [f"{b}_{s}" for b in bodies for s in ("penetration", "peak_pressure")]
     return cols
@@ -219,3 +220,29 @@ def test_plot_scripts_on_real_output(run, script, png):
     assert path.is_file() and path.stat().st_size > 10_000
     assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     path.unlink()  # the module's other tests expect the run's own files only
+
+
+def test_force_balance_columns(run, history):
+    """force_imbalance is |sum of the rigid-body forces| over the largest of them, recomputed here from
+    the force columns; every row of this converged static run in which both platens carry force is
+    quasi-static with the forces in balance, and summary.json counts the rows and the quasi-static ones."""
+    _, h = history
+    F = np.array([[h[f"{b}_fx"], h[f"{b}_fy"]] for b in BODIES])  # body, component, row
+    largest = np.linalg.norm(F, axis=1).max(axis=0)
+    mine = np.where(largest > 0, np.linalg.norm(F.sum(axis=0), axis=0) / np.where(largest > 0, largest, 1), 0.0)
+    # The columns are written with 10 significant digits: a ratio of forces that cancel to a part in
+    # 1e-9 or less is recomputed to that accuracy, absolutely.
+    assert np.abs(mine - h["force_imbalance"]).max() < 1e-8
+    # Two platens on one disc at Newton's tolerance (|R| < 1e-6 of the force scale): balanced far
+    # below the 1% of the quasi-static criterion (measured: below 1e-6). In the first rows the top
+    # platen's halo touches the disc before the bottom one's: its force is held by the regularisation
+    # springs alone, imbalance 1, and such a row is not quasi-static.
+    norms = np.linalg.norm(F, axis=1)
+    both, one = (norms > 0).all(axis=0), (norms > 0).sum(axis=0) == 1
+    assert both.sum() >= 10
+    assert h["force_imbalance"][both].max() < 1e-6 and (h["quasi_static"][both] == 1).all()
+    assert (h["force_imbalance"][one] == 1).all() and (h["quasi_static"][one] == 0).all()
+    assert (h["kinetic_ratio"] == 0).all()
+    s = json.loads((run / "summary.json").read_text())
+    assert s["rows"] == len(h["step"]) and s["quasi_static_rows"] == int(h["quasi_static"].sum())
+    assert s["stage_changes"] == {} and s["dynamic_steps"] == 0 and s["max_kinetic_ratio"] == 0
