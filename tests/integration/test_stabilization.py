@@ -82,28 +82,3 @@ def test_hybrid_tries_a_stabilized_stage_first(tmp_path):
     print(f"{s['wall_time']:.1f} s, {s['stage_switches']} stage switches, {s['explicit_steps']} explicit "
           f"steps, energy_error max {worst:.2e}")
     assert worst < 0.02
-
-
-def test_explicit_stage_hands_an_unbalanced_state_to_a_stabilized_stage(tmp_path):
-    """Case 1 very coarse to density 0.803: its path is lost with the dashpots on at t = 0.0737, and
-    plain Newton cannot balance the explicit stage's settled state. By default the stage hands that
-    state to a stabilized stage (logged), and the run needs fewer than half the explicit steps of
-    -hybrid_stabilized_handback false, which goes on explicitly until plain Newton converges
-    (measured: 1272 against 3097 explicit steps, 13 s against 30 s; the fine mesh crawled for more
-    than 33000 steps without the hand-back, bench/waste.py)."""
-    scene = compax_run.scene("case1_mesh_very_coarse.yaml")
-    # k = E, not the scene's 0.1 E: the stiffer contacts are what make this mixture lose its static
-    # path (at 0.1 E case 1 runs without an explicit stage), and the hand-back needs a lost path.
-    opts = ["-contact_penalty", "1", "-stop_relative_density", "0.803", *FAST]
-    runs = {}
-    for handback in ("true", "false"):
-        out = tmp_path / handback
-        proc = compax_run.run(scene, out, *opts, "-hybrid_stabilized_handback", handback)
-        runs[handback] = (proc.stdout, compax_run.summary(out))
-    (log_on, on), (log_off, off) = runs["true"], runs["false"]
-    print(f"explicit steps {on['explicit_steps']} against {off['explicit_steps']}, "
-          f"{on['wall_time']:.1f} s against {off['wall_time']:.1f} s")
-    assert on["status"] == off["status"] == "completed"
-    assert "explicit steps, back to the stabilized stage" in log_on
-    assert "back to the stabilized stage" not in log_off
-    assert 0 < on["explicit_steps"] < 0.5 * off["explicit_steps"]

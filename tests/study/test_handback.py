@@ -1,0 +1,32 @@
+"""The hand-back of an explicit stage to a stabilized stage (-hybrid_stabilized_handback), a study
+(ctest label `study`, about 6 minutes): requirement "an explicit stage whose settled state plain
+Newton cannot balance hands it to a stabilized stage, and the run then needs fewer explicit steps
+than one that goes on explicitly".
+
+Scene: case1_mesh_very_coarse.yaml to relative density 0.846. Since Newton's convergence test has a
+round-off floor (issue 24), plain Newton balances every settled state of the scene this test used
+before (contact modulus E, density 0.803: no explicit stage at all now), so the hand-back needs the
+denser state: the path is lost with the dashpots on at t = 0.269 and 0.273, and the second explicit
+stage's settled state at t = 0.2822 is handed to a stabilized stage. Measured: 5200 against 6539
+explicit steps, 155 s against 182 s, on a shared 2-core machine (before the floor, on the old
+scene: 1272 against 3097).
+"""
+import compax_run
+
+SCENE = compax_run.scene("case1_mesh_very_coarse.yaml")
+OPTS = ["-stop_relative_density", "0.846", "-output_fields_every", "100000"]
+
+
+def test_explicit_stage_hands_an_unbalanced_state_to_a_stabilized_stage(tmp_path):
+    runs = {}
+    for handback in ("true", "false"):
+        out = tmp_path / handback
+        proc = compax_run.run(SCENE, out, *OPTS, "-hybrid_stabilized_handback", handback, timeout=3600)
+        runs[handback] = (proc.stdout, compax_run.summary(out))
+    (log_on, on), (log_off, off) = runs["true"], runs["false"]
+    print(f"explicit steps {on['explicit_steps']} against {off['explicit_steps']}, "
+          f"{on['wall_time']:.1f} s against {off['wall_time']:.1f} s")
+    assert on["status"] == off["status"] == "completed"
+    assert "explicit steps, back to the stabilized stage" in log_on
+    assert "back to the stabilized stage" not in log_off
+    assert 0 < on["explicit_steps"] < off["explicit_steps"]
