@@ -1,5 +1,5 @@
 """The hand-back of an explicit stage to a stabilized stage (-hybrid_stabilized_handback), a study
-(ctest label `study`, about 6 minutes): requirement "an explicit stage whose settled state plain
+(ctest label `study`, about 2 minutes): requirement "an explicit stage whose settled state plain
 Newton cannot balance hands it to a stabilized stage, and the run then needs fewer explicit steps
 than one that goes on explicitly".
 
@@ -8,10 +8,14 @@ round-off floor (issue 24), plain Newton balances every settled state of the sce
 before (contact modulus E, density 0.803: no explicit stage at all now), so the hand-back needs the
 denser state: the path is lost with the dashpots on at t = 0.269 and 0.273, and the second explicit
 stage's settled state at t = 0.2822 is handed to a stabilized stage. Measured: 5200 against 6539
-explicit steps, 155 s against 182 s, on a shared 2-core machine (before the floor, on the old
+explicit steps, 46.2 s against 48.4 s (before the floor, on the old
 scene: 1272 against 3097).
 """
-import compax_run
+import pathlib
+import sys
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "integration"))
+import compax_run  # noqa: E402
 
 SCENE = compax_run.scene("case1_mesh_very_coarse.yaml")
 OPTS = ["-stop_relative_density", "0.846", "-output_fields_every", "100000"]
