@@ -10,11 +10,13 @@ the factorisation (MatLUFactorNum + MatCholFctrNum, the numeric part) and in the
 factorisation. Each run is capped at --max-wall seconds (-load_max_wall_time: the run stops at the
 end of a step with its output written, and the table says so with the density reached).
 
-Writes bench/results/scaling.{csv,md,png} (the png: wall time against particles, log-log, with the
-slope-1 line through the smallest run) and the section of docs/benchmarks.md.
-  /usr/bin/python3 bench/scaling.py [--sizes 4,8,12,16] [--max-wall 900]
+Writes bench/results/scaling.{json,csv,md,png} (the png: wall time against particles, log-log, with
+the slope-1 line through the smallest run) and the section of docs/benchmarks.md; --from-json
+rewrites the table, notes and plot from scaling.json without running anything.
+  /usr/bin/python3 bench/scaling.py [--sizes 4,8,12,16] [--max-wall 900] [--from-json]
 """
 import argparse
+import json
 import pathlib
 import re
 import sys
@@ -66,7 +68,9 @@ def run(n, max_wall):
            "density": h["relative_density"][-1], "wall": m["wall"], "wall_per_particle": m["wall"] / (n * n),
            "steps": s["steps"], "explicit_steps": s["explicit_steps"], "newton": s["newton_iterations"],
            "newton_per_step": s["newton_iterations"] / max(1, s["steps"] - s["explicit_steps"]),
-           "switches": s["stage_switches"], "quasi_static_share": s["quasi_static_rows"] / max(1, s["rows"]),
+           "switches": s["stage_switches"],
+           # summary.json counts quasi-static rows once the robust-paths work lands (issue 24)
+           "quasi_static_share": f"{s['quasi_static_rows'] / max(1, s['rows']):.0%}" if "quasi_static_rows" in s else "n/a",
            "factor_num": sum(ev.get(e, 0.0) for e in FACTOR_NUM),
            "factor_sym": sum(ev.get(e, 0.0) for e in FACTOR_SYM),
            "assembly": split.get("assembly", 0.0), "contact": split.get("contact", 0.0) +
@@ -87,8 +91,10 @@ def plot(rows, path):
     fig, ax = plt.subplots(figsize=(5, 4))
     ax.loglog(p, w, "o-", label="compax (default settings)")
     for r in rows:
-        if r["status"] != "completed":
-            ax.annotate(f"stopped at {r['density']:.3f}", (r["particles"], r["wall"]), fontsize=8)
+        if r["status"] != "completed":  # stopped by the wall-time cap: a lower bound
+            ax.plot(r["particles"], r["wall"], "v", color="C3", ms=9)
+            ax.annotate(f"capped at\ndensity {r['density']:.3f}", (r["particles"], r["wall"]), fontsize=7,
+                        textcoords="offset points", xytext=(-20, -28))
     ax.loglog(p, [w[0] * x / p[0] for x in p], "k--", lw=0.8, label="linear in particles")
     ax.set_xlabel("particles")
     ax.set_ylabel("wall time (s)")
@@ -98,31 +104,51 @@ def plot(rows, path):
     fig.savefig(path, dpi=120)
 
 
+def notes(rows, max_wall):
+    per = [r["wall_per_particle"] for r in rows]
+    capped = [r for r in rows if r["status"] != "completed"]
+    big = max(rows, key=lambda r: r["particles"])
+    text = f"""Runs one after another, default solver settings, each capped at {max_wall:g} s
+(`-load_max_wall_time`). Wall per particle varies by {max(per) / min(per):.1f}x across the sizes (the
+requirement: within 3x){'; a run the cap stopped did not reach 0.85, so its wall per particle is a lower bound' if capped else ''}.
+Stage times are the wall_time increments of history.csv's rows by their stage; the factorisation
+times are -log_view's. Where the time of the largest run ({big['particles']} particles) goes:
+{big['steps']} steps against {rows[0]['steps']} for {rows[0]['particles']} particles ({big['explicit_steps']} of them explicit),
+{big['t_stabilized']:.0f} s of {big['wall']:.0f} in stabilized stages, {big['t_explicit']:.0f} s in explicit ones; of the whole
+run {big['linear_solve']:.0f} s in linear solves, {big['factor_num']:.0f} s of them numeric factorisation, and
+{big['assembly']:.0f} s in assembly. Stop reasons: {'; '.join(f"{r['particles']}: {r['stop']}" for r in rows)}.
+Plot: bench/results/scaling.png."""
+    return text
+
+
+COLUMNS = [("particles", "particles", ""), ("dofs", "dofs", ""), ("status", "outcome", ""),
+           ("density", "density", ".3f"), ("wall", "wall (s)", ".1f"), ("wall_per_particle", "wall/particle (s)", ".2f"),
+           ("steps", "steps", ""), ("explicit_steps", "explicit steps", ""), ("newton", "Newton its", ""),
+           ("newton_per_step", "Newton/step", ".1f"), ("switches", "stage switches", ""),
+           ("quasi_static_share", "quasi-static rows", ""),
+           ("t_implicit", "implicit (s)", ".1f"), ("t_stabilized", "stabilized (s)", ".1f"),
+           ("t_dynamic", "dynamic (s)", ".1f"), ("t_explicit", "explicit (s)", ".1f"),
+           ("assembly", "assembly (s)", ".1f"), ("contact", "contact (s)", ".1f"),
+           ("linear_solve", "linear solve (s)", ".1f"), ("factor_num", "numeric factor. (s)", ".1f"),
+           ("factor_sym", "symbolic factor. (s)", ".1f")]
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--sizes", default="4,8,12,16", help="lattice sizes N (N x N discs)")
     ap.add_argument("--max-wall", type=float, default=900.0, help="wall-time cap of each run (s)")
+    ap.add_argument("--from-json", action="store_true", help="rewrite the outputs from bench/results/scaling.json")
     a = ap.parse_args(argv)
-    rows = [run(int(n), a.max_wall) for n in a.sizes.split(",")]
+    store = benchlib.RESULTS / "scaling.json"
+    if a.from_json:
+        saved = json.loads(store.read_text())
+        rows, max_wall = saved["rows"], saved["max_wall"]
+    else:
+        rows, max_wall = [run(int(n), a.max_wall) for n in a.sizes.split(",")], a.max_wall
+        store.write_text(json.dumps({"max_wall": max_wall, "rows": rows}, indent=1) + "\n")
     plot(rows, benchlib.RESULTS / "scaling.png")
-    cols = [("particles", "particles", ""), ("dofs", "dofs", ""), ("status", "outcome", ""),
-            ("density", "density", ".3f"), ("wall", "wall (s)", ".1f"), ("wall_per_particle", "wall/particle (s)", ".2f"),
-            ("steps", "steps", ""), ("explicit_steps", "explicit steps", ""), ("newton", "Newton its", ""),
-            ("newton_per_step", "Newton/step", ".1f"), ("switches", "stage switches", ""),
-            ("quasi_static_share", "quasi-static rows", ".0%"),
-            ("t_implicit", "implicit (s)", ".1f"), ("t_stabilized", "stabilized (s)", ".1f"),
-            ("t_dynamic", "dynamic (s)", ".1f"), ("t_explicit", "explicit (s)", ".1f"),
-            ("assembly", "assembly (s)", ".1f"), ("contact", "contact (s)", ".1f"),
-            ("linear_solve", "linear solve (s)", ".1f"), ("factor_num", "numeric factor. (s)", ".1f"),
-            ("factor_sym", "symbolic factor. (s)", ".1f")]
-    per = [r["wall_per_particle"] for r in rows]
-    notes = f"""Runs one after another, default solver settings, each capped at {a.max_wall:g} s
-(`-load_max_wall_time`). Wall per particle varies by {max(per) / min(per):.1f}x across the sizes
-(the requirement: within 3x). Stage times are the wall_time increments of history.csv's rows by their
-stage; the factorisation times are -log_view's. Stop reasons: {'; '.join(f"{r['particles']}: {r['stop']}" for r in rows)}.
-Plot: bench/results/scaling.png."""
     benchlib.write_study("scaling", "Cost against the number of particles: lattice dies to density 0.85 (issue 24)",
-                         rows, cols, notes)
+                         rows, COLUMNS, notes(rows, max_wall))
     return rows
 
 
