@@ -126,7 +126,7 @@ PetscErrorCode ExplicitSolver<dim>::estimateDt()
   double omega;
   PetscFunctionBeginUser;
   model_->setTrialTime(model_->committedTime());
-  PetscCall(stable_.estimate(*model_, U_, m_, omega, set_.gershgorin));
+  PetscCall(stable_.estimate(*model_, U_, m_, omega, set_.gershgorin || bounded_));
   // Shrink at once, grow only after -explicit_dt_every steps without shrinking: a point that left
   // contact in this step may be back in the next (measured on a bouncing disc: estimates taken
   // between contacts allowed 1.7x the stable step of the next one, and the contact diverged).
@@ -153,6 +153,12 @@ PetscErrorCode ExplicitSolver<dim>::begin(Vec V0, double massScalingDt)
   else PetscCall(VecZeroEntries(V_));
   dtPrev_ = 0.0;
   dtStable_ = 0.0;
+  // A hybrid stage (massScalingDt > 0) scales the mass so that the stable increment is its own
+  // increment: a power iteration approaches omega_max from below, and any shortfall is then an
+  // instability (measured: the fine Brazilian disc's stage diverged at t = 0.8039 after 46000
+  // steps at an estimate of 1.0022e-7 s; with the Gershgorin bound, which is never below omega_max,
+  // it completes, 54453 steps in 198 s).
+  bounded_ = massScalingDt > 0.0;
   PetscCall(estimateDt());
   // Mass scaling is decided at the start of a stage and held through it: changing the mass of a
   // moving system would change its kinetic energy without any work being done.

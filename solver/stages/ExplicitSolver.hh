@@ -97,6 +97,9 @@ class ExplicitSolver {
   double scale_ = 1.0;          // mass scaling factor
   Vec U_ = nullptr, V_ = nullptr, A_ = nullptr, R_ = nullptr, Usave_ = nullptr, Fd_ = nullptr;  // Fd: local damping force
   double dtPrev_ = 0.0, dtStable_ = 0.0, kinetic_ = 0.0, budget_ = 0.0, tiny_ = 0.0;
+  // A hybrid stage's mass is scaled to put its increment at the stable limit itself: it estimates
+  // that limit from the Gershgorin bound (see begin).
+  bool bounded_ = false;
   double lastRatio_ = 0.0;
   int sinceEstimate_ = 0, sinceShrink_ = 0;
   bool hold_ = false;
