@@ -2,6 +2,8 @@
 
 #include <petsctime.h>
 
+#include "utils/Options.hh"
+
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -229,8 +231,7 @@ PetscErrorCode QuasiStaticSolver<dim>::setup(Model<dim> *model, const LoadSettin
   PetscOptionsEnd();
   PetscCheck(minDofs >= 0, ocomm, PETSC_ERR_USER_INPUT, "-solver_iterative_min_dofs = %d must be non-negative",
              (int)minDofs);
-  PetscCheck(floorFactor_ >= 0.0 && std::isfinite(floorFactor_), ocomm, PETSC_ERR_USER_INPUT,
-             "-solver_roundoff_floor = %g must be non-negative and finite", (double)floorFactor_);
+  PetscCall(CheckNonNegative(ocomm, "-solver_roundoff_floor", floorFactor_));
   // auto: only symmetric tangents go to CG + GAMG. The unsymmetric ones (particle-particle contact,
   // friction) need GMRES, and on them it lost: on the two spheres of case 4 at 33846 dofs, 2.4 s per
   // Newton iteration (1.65 s of it GAMG set-up) against 1.0 s per MUMPS LU, and at 5838 dofs its
