@@ -501,17 +501,25 @@ PetscErrorCode StageController<dim>::explicitStage(const std::string &why, doubl
     PetscCall(ex_.begin(nullptr, dtStage));
     setStage(Stage::Explicit);
     int held = 0;
+    bool holding = true;
     while (model_->committedTime() < tTarget * (1.0 - 1e-12)) {
       // Mass scaling keeps a stage quasi-static only while the kinetic energy stays a few per cent
-      // of the stored energy (Abaqus' guidance): above that the load waits, damped, for it to decay.
+      // of the stored energy (Abaqus' guidance): above that the load waits for it to decay. A
+      // motion that does not decay with the load held (a loose bed rearranging stores next to
+      // nothing: the jittered 5 x 5 bed at density 0.71 held E_kin at 6 times the bound for 200000
+      // steps) gains nothing from waiting: after -hybrid_retry_every held steps in a row the
+      // stage's load goes on, its rows marked not quasi-static as they are.
       const double stored = model_->energy().strainEnergy() + model_->energy().contactEnergy();
-      const bool hold = hy_.kineticRatioMax > 0.0 && ex_.kineticEnergy() > hy_.kineticRatioMax * stored;
-      ex_.holdLoad(hold);
-      held += hold;
-      PetscCheck(held <= hy_.maxSteps, PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED,
-                 "explicit stage at t = %g: the kinetic energy %g stayed above -hybrid_kinetic_ratio_max = %g of the "
-                 "stored energy for -hybrid_max_explicit_steps = %d steps", model_->committedTime(), ex_.kineticEnergy(),
-                 hy_.kineticRatioMax, hy_.maxSteps);
+      const bool fast = hy_.kineticRatioMax > 0.0 && ex_.kineticEnergy() > hy_.kineticRatioMax * stored;
+      held = fast && holding ? held + 1 : 0;
+      if (held > hy_.retryEvery) {
+        holding = false;
+        held = 0;
+        PetscCall(PetscInfo(nullptr, "hybrid: E_kin %g stayed above %g of the stored energy for %d held steps at t = %g: "
+                            "the load goes on\n", ex_.kineticEnergy(), hy_.kineticRatioMax, hy_.retryEvery,
+                            model_->committedTime()));
+      }
+      ex_.holdLoad(held > 0);
       PetscCall(explicitStep(tTarget));
       ++total;
       PetscCall(recordEvery(false));

@@ -45,3 +45,36 @@ def test_two_disc_stack_reaches_30_percent_in_balance(tmp_path):
     # near zero. Compressed by 30%, the soft disc yields across its whole middle section, at least
     # 2R wide, so it carries at least σ_y·2R = 25 N/mm (Table 1: σ_y = 50 MPa); measured 164.
     assert abs(h["top_fy"][-1]) > 50.0 * 2 * 0.25
+
+
+def die_bed(kind, n):
+    """The options of python/die_beds.py's bed `kind` of size n."""
+    import sys
+    sys.path.insert(0, str(compax_run.SOURCE_DIR / "python"))
+    import die_beds
+    return die_beds.bed(kind, n)
+
+
+DIE = ("left", "right", "bottom", "punch")
+
+
+def test_hexagonal_bed_reaches_097_in_balance(tmp_path):
+    """Requirement: the 4 x 4 hexagonal bed of soft ductile discs (python/die_beds.py hex 4, in
+    inputs/lattice_die.yaml's die) is pressed from relative density 0.776 to 0.97, and in every
+    quasi-static row the die's forces balance within 1% of the largest (recomputed from the force
+    columns).
+
+    Measured: 45 s, 352 rows, 268 quasi-static (76%), the largest imbalance among them 4.5e-7; two
+    stabilized stages (t = 0.0015..0.018, while the bed first settles into its die), no explicit
+    step. The issue measured 123 s and 27 stage switches before the round-off floor."""
+    compax_run.run(compax_run.scene("lattice_die.yaml"), tmp_path, *die_bed("hex", 4),
+                   "-stop_relative_density", "0.97")
+    h, s = compax_run.history(tmp_path), compax_run.summary(tmp_path)
+    assert s["status"] == "completed" and "relative density" in s["stop_reason"], s["stop_reason"]
+    assert h["relative_density"][-1] >= 0.97
+    imb = imbalance(h, DIE)
+    assert np.allclose(imb, h["force_imbalance"], rtol=1e-6, atol=1e-9)  # as in the stack test
+    qs = np.asarray(h["quasi_static"]) == 1
+    print(f"{s['steps']} steps, {s['wall_time']:.1f} s; {qs.sum()} of {len(qs)} rows quasi-static "
+          f"({qs.mean():.0%}), largest imbalance among them {imb[qs].max():.2e}; stage changes {s['stage_changes']}")
+    assert imb[qs].max() < 0.01
