@@ -14,6 +14,8 @@ scene: 1272 against 3097).
 import pathlib
 import sys
 
+import pytest
+
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "integration"))
 import compax_run  # noqa: E402
 
@@ -21,6 +23,10 @@ SCENE = compax_run.scene("case1_mesh_very_coarse.yaml")
 OPTS = ["-stop_relative_density", "0.846", "-output_fields_every", "100000"]
 
 
+@pytest.mark.xfail(strict=True, reason="since the hybrid explicit stage scales its mass to the Gershgorin bound "
+                   "(53eb56c) the scene's only explicit stage (t = 0.2689) settles after 1777 steps into a state "
+                   "plain Newton balances, so no hand-back happens and the requirement is not exercised (measured "
+                   "at densities 0.846, 0.855 and 0.87); a scene that needs the hand-back is still to be found")
 def test_explicit_stage_hands_an_unbalanced_state_to_a_stabilized_stage(tmp_path):
     runs = {}
     for handback in ("true", "false"):
