@@ -94,10 +94,14 @@ inline bool AddDamping(double a, double dx, double &p, double &dp)
 // out receives the penetration, the law's pressure p (for output), the energy w·φ and, with
 // damping, the damping work, the potential beyond w·φ and whether the clamp acted (ContactPair.hh's
 // and TriangleContactPair.hh's results). Returns false, out.admissible false, past the barrier.
+//
+// A point that started its contact already overlapping by prm.penOffset (a crack face released
+// inside another, ParticleContact::startOverlap) feels the law of its overlap beyond that.
 template <class T, class Params, class Out>
-bool NormalTraction(const T &pen, const Params &prm, double &pv, T &pT, Out &out)
+bool NormalTraction(const T &overlap, const Params &prm, double &pv, T &pT, Out &out)
 {
   const ContactLaw &law = *prm.law;
+  const T pen = overlap - prm.penOffset;
   out.pen = pen.value();
   double dpv;
   if (!law.pressure(out.pen, pv, dpv)) {

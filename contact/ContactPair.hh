@@ -217,6 +217,7 @@ struct PairParams {
   double damp = 0.0;    // damping stiffness a = c/Δt (0: no damping terms at all)
   double epsReg = 0.0;  // tangential regularisation stiffness (MPa/mm; 0: no such term)
   double penOld = 0.0;  // committed penetration of the point (0 if it was not in contact)
+  double penOffset = 0.0;  // overlap the point started its contact with (ParticleContact::startOverlap)
 };
 
 // xs, xm: current node coordinates of slave and master faces; xe: the master's neighbour nodes

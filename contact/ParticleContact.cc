@@ -46,6 +46,18 @@ void ParticleContact<dim>::setup(const SurfaceMesh *surface, const Settings &s,
   activeOld_ = surf_->active;
   bodyOld_.assign(npts, -1);
   bodyNew_.assign(npts, -1);
+  offOld_.assign(npts, 0.0);
+  offNew_.assign(npts, 0.0);
+  offBodyOld_.assign(npts, -1);
+  offBodyNew_.assign(npts, -1);
+  commitFaceBodies();
+}
+
+template <int dim>
+void ParticleContact<dim>::commitFaceBodies()
+{
+  faceBodyOld_.resize((size_t)surf_->numFaces());
+  for (int f = 0; f < surf_->numFaces(); ++f) faceBodyOld_[(size_t)f] = surf_->body(f);
 }
 
 template <int dim>
@@ -174,6 +186,12 @@ PetscErrorCode ParticleContact<dim>::evaluateFaces(const double *x, const double
       c0 = Clock::now();
       const int best = findMaster<Face>(f, xq, ns, x, bp, memory);
       search += Clock::now() - c0;
+      double offset = 0.0;
+      if constexpr (Face::kFragments)
+        if (best >= 0) offset = startOverlap<Face>(gq, f, best, bp, memory);
+      offNew_[gq] = offset;
+      offBodyNew_[gq] = offset > 0.0 ? surf_->body(best) : -1;
+      bp.gap += offset;  // the gap the law sees
       const bool in = best >= 0 && bp.gap < 0.0;
       bodyNew_[gq] = in ? surf_->body(best) : -1;
       if (R && !lastIn_.empty()) {
@@ -192,7 +210,8 @@ PetscErrorCode ParticleContact<dim>::evaluateFaces(const double *x, const double
       const int *fm = &surf_->faceNodes[(size_t)best * nfn];
       for (int b = 0; b < nfn; ++b) xm[b] = &x[(size_t)fm[b] * dim], xmn[b] = xn ? &xn[(size_t)fm[b] * dim] : xm[b];
       const ContactLaw law = pairLaw(ps, pm);
-      const typename Face::Params prm = pairParams<Face>(gq, ps, pm, law, dampRate, held);
+      typename Face::Params prm = pairParams<Face>(gq, ps, pm, law, dampRate, held);
+      prm.penOffset = offset;
       Face::stencil(*surf_, fs, best, idx);
       Face::evaluate(x, idx, xs, xm, xsn, xmn, N, bp, prm, K != nullptr, pr);
       if (!pr.admissible) {
@@ -302,7 +321,7 @@ template <class Face>
 bool ParticleContact<dim>::fragmentRulesSkip(int f, int g, const typename Face::Projection &p,
                                              const PointMemory &memory, int &nIgnored) const
 {
-  const int bg = surf_->body(g);
+  const int bg = surf_->body(g), bgOld = faceBodyOld_[(size_t)g];
   const bool fragments = surf_->faceParticle[f] == surf_->faceParticle[g];
   const int *before = memory.gi >= 0 ? &ignOld_[(size_t)memory.gi * kIgnoredSlots] : nullptr;
   // Skips g, recording its body as ignored.
@@ -317,7 +336,10 @@ bool ParticleContact<dim>::fragmentRulesSkip(int f, int g, const typename Face::
   // f_t = 20 MPa: a point at 1.0014 halos, ignored, came up to 0.99994 halos in one explicit step
   // and the kinetic energy rose by six orders). Between particles the barrier keeps points out:
   // only the released-face rule below ignores points there.
-  if (before && p.gap < 0.0 && std::find(before, before + kIgnoredSlots, bg) != before + kIgnoredSlots)
+  // (Measured on the Brazilian disc in dynamic steps: when it split in two, the points ignored
+  // inside the piece that was renumbered became contacts deep in the halo, and the contact energy
+  // rose from 9e-5 to 0.015 N mm/mm in one step.)
+  if (before && p.gap < 0.0 && std::find(before, before + kIgnoredSlots, bgOld) != before + kIgnoredSlots)
     return ignore();
   // A crack face released since the committed state (its link failed and opened) was inside its
   // particle until then: a point already deeper than half a halo behind it, or behind another
@@ -359,7 +381,7 @@ bool ParticleContact<dim>::fragmentRulesSkip(int f, int g, const typename Face::
   // energy into single steps between t = 0.534 and 0.556 s, and energy_error reached 9.9%.
   // Self-contact of one body (a slot closing) is left out: its faces close in steps of any
   // size, also implicit ones (unit.solver_particle_contact, SelfContact).
-  if (fragments && surf_->body(f) != bg && memory.gi >= 0 && bodyOld_[(size_t)memory.gi] != bg &&
+  if (fragments && surf_->body(f) != bg && memory.gi >= 0 && bodyOld_[(size_t)memory.gi] != bgOld &&
       p.gap <= -kNewContactDepth * set_.halo)
     return ignore();
   if (p.gap <= -entry && memory.xqn) {
@@ -367,6 +389,33 @@ bool ParticleContact<dim>::fragmentRulesSkip(int f, int g, const typename Face::
     if (!pn.valid || pn.gap <= -set_.halo) return fragments ? ignore() : true;
   }
   return false;
+}
+
+template <int dim>
+template <class Face>
+double ParticleContact<dim>::startOverlap(size_t gq, int f, int g, const typename Face::Projection &p,
+                                          const PointMemory &memory) const
+{
+  if (p.gap >= 0.0 || memory.gi < 0) return 0.0;
+  // A point keeps the overlap it started with while it stays inside the same body (as the memories
+  // above), in contact or not, and the overlap shrinks with it as it rises.
+  if (offBodyOld_[gq] >= 0 && offBodyOld_[gq] == faceBodyOld_[(size_t)g]) return std::min(offOld_[gq], -p.gap);
+  // A new contact of a crack face released since the committed state (its link just failed), or
+  // on one, may start inside the master: the released face was inside its particle, and next to
+  // a kink of the crack it overlaps the other side's neighbouring face. Its law acts on the overlap
+  // beyond the one it had at the committed state (or, not over the face then, beyond the one it
+  // starts with), so its contact energy starts at zero, as LS-DYNA's IGNORE option tracks initial
+  // penetrations. fragmentRulesSkip ignores the deeper such points (past half a halo). Measured
+  // on the Brazilian disc in dynamic steps at the physical mass: released faces entered contact
+  // 0.09 halos deep, 1.1e-5 N mm/mm each, and the energy error reached 18% within 430 rows.
+  // New contacts between fragments (not released faces) keep their start: see docs/design.md
+  // ("Crack faces entering contact") for what the same offset did there.
+  const bool released = !activeOld_.empty() && (!activeOld_[f] || !activeOld_[g]);
+  if (!released) return 0.0;
+  if (!memory.xqn) return -p.gap;
+  const typename Face::Projection pn = Face::project(*surf_, g, memory.xn, memory.xqn);
+  if (!pn.valid) return -p.gap;
+  return std::min(std::max(-pn.gap, 0.0), -p.gap);
 }
 
 template <int dim>
@@ -409,6 +458,9 @@ void ParticleContact<dim>::commit()
   ignOld_ = ignNew_;
   activeOld_ = surf_->active;
   bodyOld_ = bodyNew_;
+  offOld_ = offNew_;
+  offBodyOld_ = offBodyNew_;
+  commitFaceBodies();
   if (!hasFriction_ && set_.damping <= 0.0) return;
   if (hasFriction_) tOld_ = tNew_;
   mOld_ = mNew_;
@@ -460,6 +512,8 @@ double ParticleContact<dim>::stepLimitFaces(const double *x, const double *du, d
       typename Face::Projection p;
       const int g = findMaster<Face>(f, xq, ns, x, p, memory);
       if (g < 0) continue;
+      const size_t gq = (size_t)f * nqp + q;
+      if (offBodyNew_[gq] == surf_->body(g)) p.gap += offNew_[gq];  // the barrier of the point's law
       // Linearised gap change along the step: n·(Δx_s − Δx_m(ξ)).
       const double dg = Face::gapChange(&surf_->faceNodes[(size_t)g * nfn], p, dq, du);
       if (dg >= 0.0 || p.gap + dg >= 0.0) continue;

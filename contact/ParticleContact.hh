@@ -117,6 +117,7 @@ class ParticleContact {
   double searchTime() const { return searchTime_; }
 
  private:
+  void commitFaceBodies();  // faceBodyOld_ from the surface's current bodies
   // What findMaster's rules between fragments (LineFace::kFragments) read and write for one slave
   // point: the point and all nodes at the committed state (null: the barrier rule is off); its
   // index (face × Gauss point; -1: none), whose committed ignored bodies (ignOld_) stay ignored
@@ -131,6 +132,9 @@ class ParticleContact {
   // slave points' contact (evaluate), the step limit, the contact measure (contactWidth).
   template <class Face>
   PetscErrorCode evaluateFaces(const double *x, const double *xn, double *R, Mat K, Result &res);
+  // The overlap a slave point's contact with face g (projection p) does not feel.
+  template <class Face>
+  double startOverlap(size_t gq, int f, int g, const typename Face::Projection &p, const PointMemory &memory) const;
   template <class Face>
   double stepLimitFaces(const double *x, const double *du, double tau);
   template <class Face>
@@ -193,6 +197,14 @@ class ParticleContact {
   std::vector<int> ignOld_, ignNew_;  // kIgnoredSlots per slave point
   std::vector<char> activeOld_;       // faces active at the committed state (empty: all)
   std::vector<int> bodyOld_, bodyNew_;  // per slave point: the body it is in contact with (-1: none)
+  // Per face: its body at the committed state. The memories above hold committed body numbers,
+  // and a release at the commit renumbers the piece that splits off (CohesiveZone::updateBodies),
+  // so they are compared with a master face's committed body, not its current one.
+  std::vector<int> faceBodyOld_;
+  // Per slave point: the overlap it does not feel (startOverlap) and the body it is inside of
+  // (-1: none), committed and trial.
+  std::vector<double> offOld_, offNew_;
+  std::vector<int> offBodyOld_, offBodyNew_;
   double stepTime_ = 0.0;
   bool probe_ = false;
   std::vector<double> gpPressure_;  // trial pressure per slave point (output)

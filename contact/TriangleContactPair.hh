@@ -156,6 +156,7 @@ struct TrianglePairParams {
   double damp = 0.0;    // damping stiffness a = c/Δt (0: no damping terms)
   double epsReg = 0.0;  // tangential regularisation stiffness (MPa/mm; 0: no such term)
   double penOld = 0.0;  // committed penetration of the point (0 if it was not in contact)
+  double penOffset = 0.0;  // overlap the point started its contact with (0 in 3D today)
 };
 
 // xs, xm: current slave and master face nodes; xsn, xmn: committed ones (read with friction or

@@ -138,7 +138,9 @@ PetscErrorCode Run(MPI_Comm comm, const Scene &scene, RunSettings &settings, Pet
   PetscCall(solver.setFromOptions(comm));
   Vec V0;
   PetscCall(InitialVelocity(model, scene, V0));
-  const StopSettings stop{settings.die.stop_relative_density, settings.die.walls, start};
+  PetscCheck(settings.fracture.stop_fragments == 0 || model.fracture().active(), comm, PETSC_ERR_USER_INPUT,
+             "-stop_fragments needs brittle particles (a material with model rankine)");
+  const StopSettings stop{settings.die.stop_relative_density, settings.fracture.stop_fragments, settings.die.walls, start};
   PetscErrorCode verr = solver.setup(&model, ld, stop, E * L, V0);
   PetscCall(VecDestroy(&V0));
   PetscCall(verr);

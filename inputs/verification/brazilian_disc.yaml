@@ -44,7 +44,14 @@ rigid_bottom_segment: -0.3,-0.25,0.3,-0.25
 rigid_bottom_normal: 0,1
 
 # The splitting load is reached at t = 0.99 (top travel 1.58e-3 mm). Newton then loses the static
-# path and the explicit stage takes over for the rest of the travel and settles, damped.
+# path, and the crack runs in a dynamic stage (backward Euler) at the physical mass: its steps
+# follow the crack, about 1e-9 s against the disc's wave transit D/c = 3e-8 s, so the step floor
+# is below that. The run ends when the disc is in two pieces, as the laboratory test ends at the
+# split. (A mass-scaled explicit stage lags its load here and never splits the disc:
+# docs/design.md, "When a mass-scaled explicit stage is not quasi-static".)
+hybrid_lost_path: dynamic
+load_dt_min: 1.0e-9
+stop_fragments: 2
 hybrid_settle_damping: 0.05
 explicit_output_every: 100
 

@@ -16,7 +16,15 @@ PetscErrorCode FractureSettings::setFromOptions(MPI_Comm comm)
                              "(their compliance is about 1/alpha of the elements')",
                              nullptr, stiffness, &stiffness, nullptr));
   PetscOptionsEnd();
+  PetscOptionsBegin(comm, "", "Fracture: stop rule", "solver");
+  PetscCall(PetscOptionsInt("-stop_fragments",
+                            "End the run after the first step whose brittle particles are in at least "
+                            "this many pieces (0: off; needs brittle particles)",
+                            nullptr, stop_fragments, &stop_fragments, nullptr));
+  PetscOptionsEnd();
   PetscCall(CheckPositive(comm, "-fracture_stiffness", stiffness));
+  PetscCheck(stop_fragments >= 0, comm, PETSC_ERR_USER_INPUT, "-stop_fragments = %" PetscInt_FMT " must be >= 0 (0: off)",
+             stop_fragments);
   PetscFunctionReturn(0);
 }
 

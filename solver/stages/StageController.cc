@@ -640,6 +640,10 @@ PetscErrorCode StageController<dim>::applyStopRules()
                   values_.die.relativeDensity, FormatReals({target}).c_str());
     stop = {StopReason::Kind::Completed, why};
   }
+  const PetscInt pieces = model_->fracture().numFragments();
+  if (!stop.set() && stopSet_.targetFragments > 0 && model_->fracture().active() && pieces >= stopSet_.targetFragments)
+    stop = {StopReason::Kind::Completed, "brittle particles in " + std::to_string(pieces) +
+                                             " pieces reached -stop_fragments " + std::to_string(stopSet_.targetFragments)};
   // User limits: a clean stop at the end of this step, everything written (status "stopped").
   PetscLogDouble now;
   PetscCall(PetscTime(&now));

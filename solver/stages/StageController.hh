@@ -40,7 +40,7 @@
 // times as far as the previous one. Every stage change is logged.
 //
 // Stop rules, checked after every recorded state: the energy guard (explicit stages), the target
-// relative density (-stop_relative_density), the wall time (-load_max_wall_time) and the step
+// relative density (-stop_relative_density), the fragment count (-stop_fragments), the wall time (-load_max_wall_time) and the step
 // count (-load_max_steps).
 #pragma once
 
@@ -85,6 +85,7 @@ struct HybridSettings {
 // What the stop rules need beyond the load settings.
 struct StopSettings {
   double targetDensity = 0.0;        // -stop_relative_density (0: off)
+  PetscInt targetFragments = 0;      // -stop_fragments (0: off)
   std::vector<std::string> dieWalls;  // -die_walls (the density's die)
   PetscLogDouble start = 0.0;        // when the run started (the wall-time limit counts from it)
 };

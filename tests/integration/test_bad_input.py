@@ -255,6 +255,8 @@ def test_sub_solver_options_are_accepted(tmp_path, materials):
     (["-solver_stabilization", "-1e-6"], "-solver_stabilization = -1e-06 must be non-negative and finite"),
     (["-hybrid_stabilization", "nan"], "-hybrid_stabilization = nan must be non-negative and finite"),
     (["-hybrid_settle_damping", "-1"], "-hybrid_settle_damping = -1 must be non-negative and finite"),
+    (["-stop_fragments", "-1"], "-stop_fragments = -1 must be >= 0 (0: off)"),
+    (["-stop_fragments", "2"], "-stop_fragments needs brittle particles (a material with model rankine)"),
     (["-particles_velocity", "1,2,3"],
      "-particles_velocity has 3 numbers for 1 particles (give 2, or 2 per particle)"),
 ], ids=["not_a_number", "not_an_integer", "not_a_boolean", "array_item", "nan_in_array", "infinite_time",
@@ -262,7 +264,7 @@ def test_sub_solver_options_are_accepted(tmp_path, materials):
         "elist", "empty_output_dir",
         "negative_damping", "infinite_damping", "negative_tangent_regularization", "solver_mode",
         "explicit_safety", "explicit_dt", "local_damping", "energy_tolerance_one", "energy_tolerance_negative", "dt_estimate", "advance_steps", "span_growth", "recurrence_steps",
-        "solver_stabilization", "hybrid_stabilization", "settle_damping", "velocity_count"])
+        "solver_stabilization", "hybrid_stabilization", "settle_damping", "stop_fragments", "stop_fragments_ductile", "velocity_count"])
 def test_bad_values(outdir, materials, args, message):
     """A value that does not parse or is out of range is refused with the option named, never run
     (an infinite -load_t_end used to hang, nan displacements to run to a garbage result)."""

@@ -15,6 +15,9 @@ import compax_run
 SCENE = compax_run.scene("verification/brazilian_disc.yaml")
 D, FT, H = 0.5, 0.2, 0.01
 P_REF = math.pi * D * FT / 2
+# The disc of D = 1 mm (f_t = 10 MPa, mesh and strips scaled with D).
+SCENE_D1 = compax_run.scene("verification/brazilian_disc_d1.yaml")
+D1, FT1 = 1.0, 10.0
 
 
 FINE = ["-mesh_h_surface", "0.0075", "-mesh_h_interior", "0.015"]
@@ -38,12 +41,19 @@ def fine_run(tmp_path_factory):
     return out, compax_run.history(out), compax_run.summary(out), proc.stdout
 
 
-def strip_load_factor(width):
+@pytest.fixture(scope="module")
+def d1_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("brazilian_d1")
+    proc = compax_run.run(SCENE_D1, out)
+    return out, compax_run.history(out), compax_run.summary(out), proc.stdout
+
+
+def strip_load_factor(width, diameter=D):
     """sigma_xx(0) / (2P/(pi D)) for the load P spread uniformly over the arcs of half-angle alpha
     whose chord is the contact width (Hondros 1959, ../shared/reference/closed-forms.md):
     sigma_xx(0) = (2p/pi)(sin 2 alpha - alpha) with p = P/(2 alpha R), so the factor is
     (sin 2 alpha - alpha)/alpha = 1 - (4/3) alpha^2 + O(alpha^4)."""
-    alpha = math.asin(width / D)
+    alpha = math.asin(width / diameter)
     return (math.sin(2 * alpha) - alpha) / alpha
 
 
@@ -60,15 +70,16 @@ def test_peak_load_is_the_splitting_load(which, request):
     smaller correction; the rest is the discretisation of the stress the cohesive links on the
     diameter see (h = 0.01, D/50). A 5% error of the strength fails it."""
     out, h, s, stdout = request.getfixturevalue(which)
+    diameter, p_ref = (D1, math.pi * D1 * FT1 / 2) if which == "d1_run" else (D, P_REF)
     i = max(range(len(h["bottom_fy"])), key=lambda k: h["bottom_fy"][k])
     peak = h["bottom_fy"][i]
-    k = strip_load_factor(h["bottom_contact_width"][i])
-    ref = P_REF / k
+    k = strip_load_factor(h["bottom_contact_width"][i], diameter)
+    ref = p_ref / k
     print(f"peak {peak:.5g} N/mm at contact width {h['bottom_contact_width'][i]:.4g} mm: strip factor {k:.4f}; "
-          f"reference {ref:.5g} ({peak / ref - 1:+.2%}; {peak / P_REF - 1:+.2%} of pi D f_t / 2)")
+          f"reference {ref:.5g} ({peak / ref - 1:+.2%}; {peak / p_ref - 1:+.2%} of pi D f_t / 2)")
     assert abs(peak - ref) <= 0.02 * ref
-    assert "the static path is lost, switching to the explicit stage" in stdout
-    assert "explicit" in h["stage"]
+    assert "the static path is lost, switching to the dynamic stage" in stdout
+    assert "dynamic" in h["stage"]
     assert s["status"] == "completed"
 
 
@@ -154,19 +165,26 @@ def test_the_diameter_fails_first_then_cracks_start_at_the_bearing_strips(run):
             assert np.allclose(np.sort(c), np.sort(-c), atol=1e-9)
 
 
-@pytest.mark.xfail(strict=True, reason="the disc does not split today: 28 of the 30 links on the loaded "
-                   "diameter fail and the two under the bearing strips hold, so the run ends with one "
-                   "fragment (and the mass-scaled explicit stage lags its load past the peak: docs/design.md)")
-def test_disc_splits_into_two_halves_along_the_loaded_diameter(run):
+@pytest.mark.parametrize("which", ["run", "d1_run"])
+def test_disc_splits_into_two_halves_along_the_loaded_diameter(which, request):
     """Requirement: the disc splits along the loaded diameter into two fragments, the cells left of
-    it (x < 0) one fragment, those right of it the other, each of half the disc's area (to 1%)."""
-    out, h, s, _ = run
+    it (x < 0) one fragment, those right of it the other, each of half the disc's area (to 1%), and
+    the run ends there (-stop_fragments 2), past the peak in the dynamic stage at the physical mass.
+    Measured: D = 0.5 mm in 225 steps, 60 s; D = 1 mm in 140 steps, 37 s; halves of equal area
+    (the mesh is mirror-symmetric). The D = 1 mm peak (16.23 N/mm, +3.3% of pi D f_t / 2) is not
+    judged here: its strips penetrate to 0.64 of the halo and the strip-load correction of
+    test_peak_load_is_the_splitting_load (k = 0.93 at its contact width) puts the reference at
+    16.86, 3.7% above it; which is the right reference at that strip width is not settled."""
+    out, h, s, _ = request.getfixturevalue(which)
+    radius = (D1 if which == "d1_run" else D) / 2
     x, _, _, _, frag = final_cells(out)
+    assert s["status"] == "completed" and "-stop_fragments 2" in s["stop_reason"]
     assert s["n_fragments"] == 2
     left, right = set(frag[x < 0]), set(frag[x > 0])
     assert len(left) == 1 and len(right) == 1 and left != right
+    # The P1 polygon of the disc has 0.02% less area than the circle.
     for f in s["fragments"]:
-        assert abs(f["area"] / (math.pi * (D / 2) ** 2 / 2) - 1.0) < 0.01
+        assert abs(f["area"] / (math.pi * radius ** 2 / 2) - 1.0) < 0.01
 
 
 def test_fracture_bookkeeping(run):

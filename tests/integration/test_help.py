@@ -148,6 +148,8 @@ OPTIONS = [
      "density and die stresses to history.csv", "none"),
     ("stop_relative_density", "End the run after the first step whose relative density reaches this "
      "(0: off; needs -die_walls)", "0"),
+    ("stop_fragments", "End the run after the first step whose brittle particles are in at least this many "
+     "pieces (0: off; needs brittle particles)", "0"),
     ("rigid_{body}_segment", "Face of the body in the reference configuration: x0,y0,x1,y1 (mm)", "none"),
     ("rigid_{body}_normal", "Unit normal of the face, pointing towards the particles", "none"),
     ("rigid_{body}_times", "Load times of the displacement history (increasing)", "0,1"),

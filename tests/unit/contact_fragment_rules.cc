@@ -13,7 +13,12 @@
 //     committed state (a crack face whose link just failed) is ignored, for any pair, and the
 //     memory (a) keeps it ignored while inside;
 // (e) new contacts: between fragments, a contact deeper than a tenth of the halo needs the point
-//     to have been in contact with the same body at the committed state.
+//     to have been in contact with the same body at the committed state;
+// (f) renumbering: the memories hold committed body numbers, so a point ignored inside a body
+//     stays ignored when a release renumbers that body (a piece split off);
+// (g) released overlap: a point of (or on) a face released since the committed state that starts
+//     inside its master within half a halo feels only the overlap beyond its start, which shrinks
+//     with it as it rises and ends when it is out.
 //
 // The geometry is exact, so the checks are exact: which points are active, and whether any force
 // is applied.
@@ -58,6 +63,14 @@ struct TwoFaces {
     s.halo = kHalo;
     s.selfParticle = {1, 1};  // fragments of a brittle particle may touch
     contact.setup(&surf, s, {1e5, 1e5}, {0, 0}, {0.0}, 1);
+  }
+  // The master face was inside its particle at the committed state and is released now (its link
+  // just failed).
+  void ReleaseMaster()
+  {
+    surf.active = {0, 1};
+    contact.commit();
+    surf.active[0] = 1;
   }
   // Node coordinates with the slave face at height y.
   static std::vector<double> At(double y) { return {1.0, 0.0, -1.0, 0.0, -0.1, y, 0.1, y}; }
@@ -155,9 +168,7 @@ TEST(FragmentContact, PointBehindAReleasedFaceIsIgnored)
   for (bool same : {true, false}) {
     TwoFaces t(same);
     double rmax;
-    t.surf.active = {0, 1};  // the master face still inside its particle at the committed state
-    t.contact.commit();
-    t.surf.active[0] = 1;    // released
+    t.ReleaseMaster();
     ParticleContact<2>::Result r = t.Evaluate(-0.7 * kHalo, -0.7 * kHalo, rmax);
     EXPECT_TRUE(r.admissible);
     EXPECT_EQ(r.active, 0) << (same ? "fragments" : "particles");
@@ -202,6 +213,67 @@ TEST(FragmentContact, NewContactBetweenFragmentsStartsAtTheHaloEdge)
       EXPECT_TRUE(r.admissible);
       EXPECT_EQ(r.active, same && depth > 0.1 ? 0 : kPasses) << (same ? "fragments" : "particles") << " at " << depth;
     }
+}
+
+// Requirement (f): an ignored point stays ignored when its master's body is renumbered at a commit
+// (CohesiveZone::updateBodies numbers a piece by its first cell, so the piece that splits off gets a
+// new number). Here a point 0.7 halos behind a just released face of another particle (ignored by
+// rule (d)) stays ignored at 0.6 after the master's body became body 5; without the committed
+// numbers it is a contact 0.6 halos deep from no motion. Measured before the fix on the Brazilian
+// disc in dynamic steps: at the split the contact energy rose from 9e-5 to 0.015 N mm/mm in one step.
+TEST(FragmentContact, IgnoredPointStaysIgnoredWhenItsBodyIsRenumbered)
+{
+  TwoFaces t(false);
+  double rmax;
+  t.ReleaseMaster();
+  ParticleContact<2>::Result r = t.Evaluate(-0.7 * kHalo, -0.7 * kHalo, rmax);
+  EXPECT_EQ(r.active, 0);
+  t.contact.commit();
+  t.surf.faceBody = {5, 1};  // the master's piece split off and is body 5 now
+  r = t.Evaluate(-0.6 * kHalo, -0.7 * kHalo, rmax);
+  EXPECT_TRUE(r.admissible);
+  EXPECT_EQ(r.active, 0);
+  EXPECT_EQ(rmax, 0.0);
+  t.contact.commit();
+  // And on, with the new number committed.
+  r = t.Evaluate(-0.5 * kHalo, -0.6 * kHalo, rmax);
+  EXPECT_EQ(r.active, 0);
+}
+
+// Requirement (g): a point 0.3 halos behind a face released since the committed state (shallower
+// than the 0.5 at which it is ignored) carries no force where it starts, 0.1 halos of penetration
+// when pressed 0.1 further, none when it rises back to 0.25, then 0.05 at 0.3 (its offset followed
+// it down to 0.25), and none once out; back in through the halo it is an ordinary contact. Between
+// two particles (a crack face of one released inside the other's surface): between fragments of one
+// particle rule (e) ignores a new contact deeper than a tenth of the halo before this one applies.
+TEST(FragmentContact, ReleasedOverlapIsNotFelt)
+{
+  {
+    TwoFaces t(false);
+    double rmax;
+    t.ReleaseMaster();
+    ParticleContact<2>::Result r = t.Evaluate(-0.3 * kHalo, -0.3 * kHalo, rmax);
+    EXPECT_TRUE(r.admissible);
+    EXPECT_EQ(r.active, 0);
+    EXPECT_EQ(rmax, 0.0);
+    r = t.Evaluate(-0.4 * kHalo, -0.3 * kHalo, rmax);
+    EXPECT_EQ(r.active, kPasses);
+    EXPECT_NEAR(r.maxPenetrationRatio, 0.1, 1e-12);
+    EXPECT_GT(rmax, 0.0);
+    t.contact.commit();
+    r = t.Evaluate(-0.25 * kHalo, -0.4 * kHalo, rmax);
+    EXPECT_EQ(r.active, 0);
+    t.contact.commit();
+    r = t.Evaluate(-0.3 * kHalo, -0.25 * kHalo, rmax);
+    EXPECT_NEAR(r.maxPenetrationRatio, 0.05, 1e-12);
+    t.contact.commit();
+    r = t.Evaluate(0.1 * kHalo, -0.3 * kHalo, rmax);
+    EXPECT_EQ(r.active, 0);
+    t.contact.commit();
+    r = t.Evaluate(-0.05 * kHalo, 0.1 * kHalo, rmax);
+    EXPECT_EQ(r.active, kPasses);
+    EXPECT_NEAR(r.maxPenetrationRatio, 0.05, 1e-12);
+  }
 }
 
 }  // namespace
