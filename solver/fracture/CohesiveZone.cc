@@ -329,6 +329,20 @@ void CohesiveZone<dim>::findFragments()
 }
 
 template <int dim>
+bool CohesiveZone<dim>::damageGrows() const
+{
+  const int nl = disc_->numLinks(), nqp = disc_->surface().nqp;
+  for (int l = 0; l < nl; ++l) {
+    if (released_[l]) continue;
+    for (int q = 0; q < nqp; ++q) {
+      const size_t gq = (size_t)l * nqp + q;
+      if (laws_[l].damage(kNew_[gq]) > laws_[l].damage(kOld_[gq])) return true;
+    }
+  }
+  return false;
+}
+
+template <int dim>
 void CohesiveZone<dim>::updateBodies()
 {
   // The bodies contact tells apart: pieces over the links not yet released (a failed link whose

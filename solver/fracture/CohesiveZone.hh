@@ -62,6 +62,9 @@ class CohesiveZone {
   int numFailed() const { return failedCount_; }
   const std::vector<int> &cellFragment() const { return fragment_; }
   int numFragments() const { return brittlePieces_; }  // pieces of brittle particles
+  // Whether the last evaluated (trial) state damages any link further than the committed state:
+  // a failed load step whose links soften is a crack running (StageController's lost-path choice).
+  bool damageGrows() const;
   int brokenParticles() const { return brokenParticles_; }
   // Per cell: the largest damage of its links (0 intact .. 1 failed), committed.
   void cellDamage(std::vector<double> &d) const;

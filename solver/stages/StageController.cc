@@ -64,12 +64,13 @@ PetscErrorCode StageController<dim>::setFromOptions(MPI_Comm comm)
                              "before an explicit stage (as -solver_stabilization; 0: straight to explicit; "
                              "in scenes with brittle particles only when given)",
                              nullptr, hy_.stabilization, &hy_.stabilization, &hy_.stabilizationGiven));
-  const char *remedies[] = {"dynamic", "stabilized", "explicit"};
+  const char *remedies[] = {"dynamic", "stabilized", "explicit", "auto"};
   PetscInt remedy = (PetscInt)hy_.lostPath;
   PetscCall(PetscOptionsEList("-hybrid_lost_path",
                               "Stage that takes over where the static path is lost: dynamic (backward Euler with "
-                              "inertia), stabilized (Newton with dashpots, then explicit) or explicit",
-                              nullptr, remedies, 3, remedies[remedy], &remedy, nullptr));
+                              "inertia), stabilized (Newton with dashpots, then explicit), explicit, or auto "
+                              "(dynamic where cohesive links soften in the failed step, else stabilized)",
+                              nullptr, remedies, 4, remedies[remedy], &remedy, nullptr));
   hy_.lostPath = (LostPathStage)remedy;
   PetscCall(PetscOptionsReal("-hybrid_kinetic_ratio_max",
                              "An explicit stage's advance holds the load while its kinetic energy exceeds this "
@@ -119,8 +120,12 @@ PetscErrorCode StageController<dim>::setup(Model<dim> *model, const LoadSettings
   // would absorb instead. A scene whose lost paths are mechanisms rather than cracks (a triaxial
   // cell whose frictionless packing rearranges; its brittle particles' failed links still request
   // explicit stages) asks for them.
-  if (mode_ == SolverMode::Hybrid && hy_.lostPath == LostPathStage::Stabilized && hy_.stabilization > 0.0 &&
-      !model->springs().stabilized() && (!model->fracture().active() || hy_.stabilizationGiven)) {
+  // With -hybrid_lost_path auto a crack goes to the dynamic stage, so the dashpots meet mechanisms
+  // only, in any scene.
+  const bool stabilizedPaths = (hy_.lostPath == LostPathStage::Stabilized &&
+                                (!model->fracture().active() || hy_.stabilizationGiven)) ||
+                               hy_.lostPath == LostPathStage::Auto;
+  if (mode_ == SolverMode::Hybrid && hy_.stabilization > 0.0 && !model->springs().stabilized() && stabilizedPaths) {
     model->springs().setStabilization(hy_.stabilization);
     model->springs().setStabilized(false);
     stabStages_ = true;
@@ -208,7 +213,11 @@ PetscErrorCode StageController<dim>::failedStep(const StepResult &r)
   // A nearly singular tangent on a second attempt: the path is lost, cutting on cannot help.
   const bool lost = mode_ == SolverMode::Hybrid &&
                     (ls_.fails > hy_.maxCutbacks || next < load_.dt_min || (r.singular && ls_.fails >= 2));
-  if (lost && stabStages_ && !model_->springs().stabilized()) {
+  // -hybrid_lost_path auto: a failed step whose links soften is a crack running, carried at the
+  // physical mass (the Brazilian discs split so, where the stabilized and explicit stages do not).
+  const bool crack = lost && hy_.lostPath == LostPathStage::Auto && model_->fracture().active() &&
+                     model_->fracture().damageGrows();
+  if (lost && stabStages_ && !model_->springs().stabilized() && !crack) {
     // First remedy: the same step again with the dashpots on (the cheap one: a stabilised step
     // costs what a Newton step costs, an explicit stage thousands of steps).
     PetscCall(PetscPrintf(comm,
@@ -225,7 +234,8 @@ PetscErrorCode StageController<dim>::failedStep(const StepResult &r)
     if (model_->springs().stabilized()) s << " with the dashpots on";
     model_->springs().setStabilized(false);
     ls_.fails = 0;
-    if (hy_.lostPath == LostPathStage::Dynamic) {
+    if (crack) s << ", cohesive links softening";
+    if (hy_.lostPath == LostPathStage::Dynamic || crack) {
       bool carried;
       PetscCall(dynamicStage(s.str(), ls_.dtGood, carried));
       if (stats_.stop.set() || carried) PetscFunctionReturn(0);

@@ -62,7 +62,9 @@ namespace compax {
 
 enum class SolverMode { Implicit, Explicit, Hybrid };
 // What the hybrid does where the static path is lost (-hybrid_lost_path).
-enum class LostPathStage { Dynamic, Stabilized, Explicit };
+// Auto: per lost path, dynamic where cohesive links soften in the failed step (a crack runs),
+// stabilized (then explicit) elsewhere.
+enum class LostPathStage { Dynamic, Stabilized, Explicit, Auto };
 
 struct HybridSettings {
   int maxCutbacks = 3;        // failed attempts of one step before switching

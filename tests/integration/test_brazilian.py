@@ -187,6 +187,17 @@ def test_disc_splits_into_two_halves_along_the_loaded_diameter(which, request):
         assert abs(f["area"] / (math.pi * radius ** 2 / 2) - 1.0) < 0.01
 
 
+def test_auto_lost_path_carries_the_crack_in_the_dynamic_stage(tmp_path):
+    """Requirement: with -hybrid_lost_path auto, a lost path whose failed step softens cohesive
+    links is carried in the dynamic stage (the log says why), and the D = 1 mm disc splits into two
+    halves there, as with the scene's own `dynamic` (measured: the same 140 steps)."""
+    proc = compax_run.run(SCENE_D1, tmp_path, "-hybrid_lost_path", "auto")
+    h, s = compax_run.history(tmp_path), compax_run.summary(tmp_path)
+    assert "cohesive links softening: the static path is lost, switching to the dynamic stage" in proc.stdout
+    assert "stabilized" not in h["stage"] and "explicit" not in h["stage"]
+    assert s["n_fragments"] == 2 and "-stop_fragments 2" in s["stop_reason"]
+
+
 def test_fracture_bookkeeping(run):
     """Fracture columns and fields exist and balance: D_fracture never decreases, fragments are
     counted from the failed links, the fragments' areas add up to the disc's, and from the peak on

@@ -105,7 +105,8 @@ OPTIONS = [
     ("assembly_cached_positions", "Add cell tangents straight into the matrix's value array at places found once "
      "per nonzero pattern (sequential AIJ; false: MatSetValuesBlocked)", "true"),
     ("hybrid_lost_path", "Stage that takes over where the static path is lost: dynamic (backward Euler with "
-     "inertia), stabilized (Newton with dashpots, then explicit) or explicit", "stabilized"),
+     "inertia), stabilized (Newton with dashpots, then explicit), explicit, or auto (dynamic where cohesive "
+     "links soften in the failed step, else stabilized)", "stabilized"),
     ("hybrid_kinetic_ratio_max", "An explicit stage's advance holds the load while its kinetic energy exceeds "
      "this fraction of the stored energy (Abaqus' bound for quasi-static explicit analyses: a few per cent; 0: off)",
      "0.05"),

@@ -47,6 +47,23 @@ def test_two_disc_stack_reaches_30_percent_in_balance(tmp_path):
     assert abs(h["top_fy"][-1]) > 50.0 * 2 * 0.25
 
 
+def test_auto_lost_path_takes_the_stabilized_stage_without_cracks(tmp_path):
+    """Requirement: with -hybrid_lost_path auto, a lost path where no cohesive link softens (the
+    two-disc stack, ductile) goes to the stabilized stage, as the default does: the history is the
+    default's, row for row (every column but the wall time), and the log names no dynamic stage."""
+    scene = compax_run.scene("verification/two_disc_stack.yaml")
+    auto, default = tmp_path / "auto", tmp_path / "default"
+    proc = compax_run.run(scene, auto, "-hybrid_lost_path", "auto")
+    compax_run.run(scene, default)
+    a, d = compax_run.history(auto), compax_run.history(default)
+    assert "switching to the stabilized stage" in proc.stdout
+    assert "dynamic stage" not in proc.stdout
+    assert a.keys() == d.keys()
+    for column in a:
+        if column != "wall_time":
+            assert a[column] == d[column], column
+
+
 def die_bed(kind, n):
     """The options of python/die_beds.py's bed `kind` of size n."""
     import sys
