@@ -7,6 +7,7 @@
 //   slavePoint                 a slave Gauss point and its outward normal
 //   project, facing, nearer    a master face candidate: projection, orientation, the better of two
 //   gapChange                  the linearised gap change along a step (ParticleContact::stepLimit)
+//   relativeMotion             a point's motion relative to its master over the step (startOverlap)
 //   faceNormal, negativeMeasure the contact length of a face from its nodal gaps (contactWidth)
 //   stencil, evaluate          one slave point against its master face: nodes and forces
 // Every expression is the one of the former 2D pass, in its order (bitwise-identical results).
@@ -79,6 +80,21 @@ struct LineFace {
     for (int b = 0; b < nfn; ++b)
       for (int d = 0; d < 2; ++d) dm[d] += Nm[b] * du[(size_t)fm[b] * 2 + d];
     return p.n[0] * (dq[0] - dm[0]) + p.n[1] * (dq[1] - dm[1]);
+  }
+
+  // |Δx_s − Δx_m(ξ)|: how far the point xq (committed xqn) moved relative to the point of master
+  // face g at its projection p, between the coordinates xn and x.
+  static double relativeMotion(const SurfaceMesh &s, int g, const Projection &p, const double *x, const double *xn,
+                               const double *xq, const double *xqn)
+  {
+    double Nm[nfn], dNm[nfn], d2Nm[nfn];
+    LineShape<nfn>::eval(p.xi, Nm, dNm, d2Nm);
+    double r[2] = {xq[0] - xqn[0], xq[1] - xqn[1]};
+    for (int b = 0; b < nfn; ++b) {
+      const size_t n = (size_t)s.faceNodes[(size_t)g * nfn + b] * 2;
+      for (int d = 0; d < 2; ++d) r[d] -= Nm[b] * (x[n + d] - xn[n + d]);
+    }
+    return std::hypot(r[0], r[1]);
   }
 
   // Unnormalised outward normal of the chord of the face with nodes fs.

@@ -44,7 +44,7 @@ void ParticleContact<dim>::setup(const SurfaceMesh *surface, const Settings &s,
   ignOld_.assign(npts * kIgnoredSlots, -1);
   ignNew_.assign(npts * kIgnoredSlots, -1);
   activeOld_ = surf_->active;
-  bodyOld_.assign(npts, -1);
+  bodyOld_.assign(npts, kBeforeCommit);
   bodyNew_.assign(npts, -1);
   offOld_.assign(npts, 0.0);
   offNew_.assign(npts, 0.0);
@@ -188,7 +188,7 @@ PetscErrorCode ParticleContact<dim>::evaluateFaces(const double *x, const double
       search += Clock::now() - c0;
       double offset = 0.0;
       if constexpr (Face::kFragments)
-        if (best >= 0) offset = startOverlap<Face>(gq, f, best, bp, memory);
+        if (best >= 0) offset = startOverlap<Face>(gq, f, best, bp, x, xq, memory);
       offNew_[gq] = offset;
       offBodyNew_[gq] = offset > 0.0 ? surf_->body(best) : -1;
       bp.gap += offset;  // the gap the law sees
@@ -394,7 +394,7 @@ bool ParticleContact<dim>::fragmentRulesSkip(int f, int g, const typename Face::
 template <int dim>
 template <class Face>
 double ParticleContact<dim>::startOverlap(size_t gq, int f, int g, const typename Face::Projection &p,
-                                          const PointMemory &memory) const
+                                          const double *x, const double *xq, const PointMemory &memory) const
 {
   if (p.gap >= 0.0 || memory.gi < 0) return 0.0;
   // A point keeps the overlap it started with while it stays inside the same body (as the memories
@@ -411,11 +411,27 @@ double ParticleContact<dim>::startOverlap(size_t gq, int f, int g, const typenam
   // New contacts between fragments (not released faces) keep their start: see docs/design.md
   // ("Crack faces entering contact") for what the same offset did there.
   const bool released = !activeOld_.empty() && (!activeOld_[f] || !activeOld_[g]);
-  if (!released) return 0.0;
+  // A new contact (the point was not in contact with this body at the committed state) that is
+  // deeper than it moved relative to the face did not press in through the halo: it was inside
+  // already, or the face's end came over it. It was where no projection finds the surface that
+  // holds it: in the mouth of a crack whose link is open but not yet failed (its flanks are not
+  // contact faces), below a lip's face and nearer to the face across the mouth. Measured on case 2
+  // at Table 1's f_t = 0.2 MPa, whose links open by up to 2 G_f / f_t = 0.02 mm (4 halos) before
+  // they fail: hard particles' points in such mouths became contacts 0.44 and 0.79 halos deep
+  // after 1e-7 and 4e-6 mm of motion, with 1.5 and 8.4 N mm/mm of contact energy in one explicit
+  // step, and the energy guard stopped the run at density 0.82. Such a point feels, as a
+  // released face's point does, only the overlap beyond the one it had at the committed state.
+  // The tenth of a halo keeps out contacts whose projection merely turned with the face (the
+  // halo's potential there is 4% of its value at 0.44 halos).
+  // (Not before the first commit: a scene's initial overlaps are contacts from its start.)
+  const int before = bodyOld_[gq];
+  const bool unpressed = !released && memory.xqn && before != kBeforeCommit && before != faceBodyOld_[(size_t)g] &&
+                         -p.gap > Face::relativeMotion(*surf_, g, p, x, memory.xn, xq, memory.xqn) +
+                                      kNewContactDepth * set_.halo;
+  if (!released && !unpressed) return 0.0;
   if (!memory.xqn) return -p.gap;
   const typename Face::Projection pn = Face::project(*surf_, g, memory.xn, memory.xqn);
-  if (!pn.valid) return -p.gap;
-  return std::min(std::max(-pn.gap, 0.0), -p.gap);
+  return pn.valid ? std::min(std::max(-pn.gap, 0.0), -p.gap) : -p.gap;
 }
 
 template <int dim>

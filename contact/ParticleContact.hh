@@ -132,9 +132,10 @@ class ParticleContact {
   // slave points' contact (evaluate), the step limit, the contact measure (contactWidth).
   template <class Face>
   PetscErrorCode evaluateFaces(const double *x, const double *xn, double *R, Mat K, Result &res);
-  // The overlap a slave point's contact with face g (projection p) does not feel.
+  // The overlap a slave point xq's contact with face g (projection p, coordinates x) does not feel.
   template <class Face>
-  double startOverlap(size_t gq, int f, int g, const typename Face::Projection &p, const PointMemory &memory) const;
+  double startOverlap(size_t gq, int f, int g, const typename Face::Projection &p, const double *x, const double *xq,
+                      const PointMemory &memory) const;
   template <class Face>
   double stepLimitFaces(const double *x, const double *du, double tau);
   template <class Face>
@@ -193,10 +194,11 @@ class ParticleContact {
   // a face released since the committed state), committed and trial; -1: none.
   static constexpr int kIgnoredSlots = 4;
   static constexpr double kFragmentEntry = 0.5;  // entry depth / halo of the rule between fragments
-  static constexpr double kNewContactDepth = 0.1;  // deepest new contact between fragments / halo
+  static constexpr double kNewContactDepth = 0.1;  // deepest new contact between fragments, and beyond its motion / halo
   std::vector<int> ignOld_, ignNew_;  // kIgnoredSlots per slave point
   std::vector<char> activeOld_;       // faces active at the committed state (empty: all)
   std::vector<int> bodyOld_, bodyNew_;  // per slave point: the body it is in contact with (-1: none)
+  static constexpr int kBeforeCommit = -2;  // bodyOld_ before the first commit
   // Per face: its body at the committed state. The memories above hold committed body numbers,
   // and a release at the commit renumbers the piece that splits off (CohesiveZone::updateBodies),
   // so they are compared with a master face's committed body, not its current one.

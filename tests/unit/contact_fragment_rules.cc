@@ -18,7 +18,10 @@
 //     stays ignored when a release renumbers that body (a piece split off);
 // (g) released overlap: a point of (or on) a face released since the committed state that starts
 //     inside its master within half a halo feels only the overlap beyond its start, which shrinks
-//     with it as it rises and ends when it is out.
+//     with it as it rises and ends when it is out;
+// (h) unpressed: between two particles, a new contact deeper than it moved relative to the face
+//     (plus a tenth of the halo) did not press in, and feels only the overlap beyond its start:
+//     here the face's end comes over a point in a blind spot (the mouth of an open link).
 //
 // The geometry is exact, so the checks are exact: which points are active, and whether any force
 // is applied.
@@ -273,6 +276,45 @@ TEST(FragmentContact, ReleasedOverlapIsNotFelt)
     r = t.Evaluate(-0.05 * kHalo, 0.1 * kHalo, rmax);
     EXPECT_EQ(r.active, kPasses);
     EXPECT_NEAR(r.maxPenetrationRatio, 0.05, 1e-12);
+  }
+}
+
+// Requirement (h): between two particles, a point 0.3 halos below the master's line and just
+// beyond its end at the committed state (no projection: off the face, not in contact) that is
+// under the face's end after 1e-3 mm of relative motion carries no force where it starts (0.3
+// halos of depth against 0.1 + 0.1 of motion), 0.1 halos of penetration when pressed 0.1
+// further; a point that moves in from 3.5e-3 mm off the end (more than its depth) is a contact
+// 0.3 halos deep. Without the rule, the first is a contact 0.3 halos deep from a motion of a third
+// of that (measured on case 2 at f_t = 0.2 MPa: 0.44 halos after 1e-7 mm, the energy guard's stop).
+TEST(FragmentContact, UnpressedNewContactFeelsOnlyItsFurtherOverlap)
+{
+  // The slave face's Gauss point at (x, y): its nodes 0.1 to either side.
+  auto at = [](double x, double y) { return std::vector<double>{1.0, 0.0, -1.0, 0.0, x - 0.1, y, x + 0.1, y}; };
+  for (double from : {-1.0005, -1.0035}) {
+    TwoFaces t(false);
+    std::vector<double> x = at(from, -0.3 * kHalo), xn = x, R(x.size(), 0.0);
+    ParticleContact<2>::Result r;
+    ASSERT_EQ(t.contact.evaluate(x.data(), xn.data(), R.data(), nullptr, r), 0);
+    EXPECT_EQ(r.active, 0);  // off the master's end (x = -1)
+    t.contact.commit();
+    x = at(-0.9995, -0.3 * kHalo);
+    ASSERT_EQ(t.contact.evaluate(x.data(), xn.data(), R.data(), nullptr, r), 0);
+    double rmax = 0.0;
+    for (double v : R) rmax = std::max(rmax, std::abs(v));
+    if (from > -1.001) {
+      EXPECT_EQ(r.active, 0);
+      EXPECT_EQ(rmax, 0.0);
+      t.contact.commit();
+      xn = x;
+      x = at(-0.9995, -0.4 * kHalo);
+      ASSERT_EQ(t.contact.evaluate(x.data(), xn.data(), R.data(), nullptr, r), 0);
+      EXPECT_EQ(r.active, 1);
+      EXPECT_NEAR(r.maxPenetrationRatio, 0.1, 1e-9);
+    } else {
+      EXPECT_EQ(r.active, 1);
+      EXPECT_NEAR(r.maxPenetrationRatio, 0.3, 1e-9);
+      EXPECT_GT(rmax, 0.0);
+    }
   }
 }
 
