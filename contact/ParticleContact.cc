@@ -408,8 +408,9 @@ double ParticleContact<dim>::startOverlap(size_t gq, int f, int g, const typenam
   // penetrations. fragmentRulesSkip ignores the deeper such points (past half a halo). Measured
   // on the Brazilian disc in dynamic steps at the physical mass: released faces entered contact
   // 0.09 halos deep, 1.1e-5 N mm/mm each, and the energy error reached 18% within 430 rows.
-  // New contacts between fragments (not released faces) keep their start: see docs/design.md
-  // ("Crack faces entering contact") for what the same offset did there.
+  // Other new contacts between fragments keep their start unless they did not press in (below):
+  // see docs/design.md ("Crack faces entering contact") for what the same offset for all of them
+  // did there.
   const bool released = !activeOld_.empty() && (!activeOld_[f] || !activeOld_[g]);
   // A new contact (the point was not in contact with this body at the committed state) that is
   // deeper than it moved relative to the face did not press in through the halo: it was inside

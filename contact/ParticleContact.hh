@@ -194,7 +194,9 @@ class ParticleContact {
   // a face released since the committed state), committed and trial; -1: none.
   static constexpr int kIgnoredSlots = 4;
   static constexpr double kFragmentEntry = 0.5;  // entry depth / halo of the rule between fragments
-  static constexpr double kNewContactDepth = 0.1;  // deepest new contact between fragments, and beyond its motion / halo
+  // Per halo: the deepest new contact between fragments, and how much deeper than its motion a new
+  // contact may start and still feel its whole overlap (startOverlap).
+  static constexpr double kNewContactDepth = 0.1;
   std::vector<int> ignOld_, ignNew_;  // kIgnoredSlots per slave point
   std::vector<char> activeOld_;       // faces active at the committed state (empty: all)
   std::vector<int> bodyOld_, bodyNew_;  // per slave point: the body it is in contact with (-1: none)
