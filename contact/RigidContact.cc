@@ -99,7 +99,7 @@ PetscErrorCode RigidContact<dim>::evaluate(const double *x, double t, double *R,
         Vec xq = Vec::Zero();
         for (int a = 0; a < nfn; ++a) xq += N[a] * Eigen::Map<const Vec>(&x[(size_t)fn[a] * dim]);
         double g;
-        if (!body.gap(xq, t, g)) continue;
+        if (!lawGap(b, f, q, xq, t, g)) continue;
         if (g >= 0.0) {
           // Stiffness probe (explicit time-step estimates): a point open by less than the halo
           // may close within the next steps; it contributes the law's slope at first touch, k/t,
@@ -178,6 +178,7 @@ PetscErrorCode RigidContact<dim>::commit(const double *x, double t)
 {
   const int nfn = surf_->nfn, nqp = surf_->nqp, nb = (int)bodies_->size(), nf = surf_->numFaces();
   PetscFunctionBeginUser;
+  commitOffsets(x, t);
   if (numFrictional_ == 0) {
     PetscCall(commitDamping(x, t));
     PetscFunctionReturn(0);
@@ -204,7 +205,7 @@ PetscErrorCode RigidContact<dim>::commit(const double *x, double t)
         FrictionSlot &s = next[((size_t)m * nf + f) * nqp + q];
         s.xi = body.tangentialCoords(xq, t);
         double g, p, dp;
-        if (!near || !body.gap(xq, t, g) || g >= 0.0) continue;
+        if (!near || !lawGap(b, f, q, xq, t, g) || g >= 0.0) continue;
         PetscCheck(law.pressure(-g, p, dp), PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
                    "committing a contact state past the halo barrier (face %d, Gauss point %d, body "
                    "'%s': penetration %g >= halo %g)",
@@ -225,6 +226,46 @@ PetscErrorCode RigidContact<dim>::commit(const double *x, double t)
 }
 
 template <int dim>
+void RigidContact<dim>::faceJoined(const double *x, double t, int f, bool on)
+{
+  const int nfn = surf_->nfn, nqp = surf_->nqp, nb = (int)bodies_->size(), nf = surf_->numFaces();
+  if (offset_.empty() && !on) return;
+  if (offset_.empty()) offset_.assign((size_t)nb * nf * nqp, 0.0);
+  const int *fn = &surf_->faceNodes[(size_t)f * nfn];
+  for (int b = 0; b < nb; ++b)
+    for (int q = 0; q < nqp; ++q) {
+      double &o = offset_[((size_t)b * nf + f) * nqp + q];
+      o = 0.0;
+      if (!on) continue;
+      const double *N = &surf_->N[(size_t)q * nfn];
+      Vec xq = Vec::Zero();
+      for (int a = 0; a < nfn; ++a) xq += N[a] * Eigen::Map<const Vec>(&x[(size_t)fn[a] * dim]);
+      double g;
+      if ((*bodies_)[b].gap(xq, t, g) && g < 0.0) o = -g;
+    }
+}
+
+template <int dim>
+void RigidContact<dim>::commitOffsets(const double *x, double t)
+{
+  const int nfn = surf_->nfn, nqp = surf_->nqp, nb = (int)bodies_->size(), nf = surf_->numFaces();
+  if (offset_.empty()) return;
+  for (int b = 0; b < nb; ++b)
+    for (int f = 0; f < nf; ++f) {
+      const int *fn = &surf_->faceNodes[(size_t)f * nfn];
+      for (int q = 0; q < nqp; ++q) {
+        double &o = offset_[((size_t)b * nf + f) * nqp + q];
+        if (o <= 0.0) continue;
+        const double *N = &surf_->N[(size_t)q * nfn];
+        Vec xq = Vec::Zero();
+        for (int a = 0; a < nfn; ++a) xq += N[a] * Eigen::Map<const Vec>(&x[(size_t)fn[a] * dim]);
+        double g;
+        o = (*bodies_)[b].gap(xq, t, g) ? std::min(o, std::max(-g, 0.0)) : 0.0;
+      }
+    }
+}
+
+template <int dim>
 PetscErrorCode RigidContact<dim>::commitDamping(const double *x, double t)
 {
   const int nfn = surf_->nfn, nqp = surf_->nqp, nb = (int)bodies_->size(), nf = surf_->numFaces();
@@ -234,7 +275,6 @@ PetscErrorCode RigidContact<dim>::commitDamping(const double *x, double t)
   // and has x_n = 0, so entering contact counts the whole penetration as the increment.
   std::fill(penN_.begin(), penN_.end(), 0.0);
   for (int b = 0; b < nb; ++b) {
-    const RigidBody<dim> &body = (*bodies_)[b];
     for (int f = 0; f < nf; ++f) {
       if (!nearBody(x, f, b, t)) continue;
       const int *fn = &surf_->faceNodes[(size_t)f * nfn];
@@ -243,7 +283,7 @@ PetscErrorCode RigidContact<dim>::commitDamping(const double *x, double t)
         Vec xq = Vec::Zero();
         for (int a = 0; a < nfn; ++a) xq += N[a] * Eigen::Map<const Vec>(&x[(size_t)fn[a] * dim]);
         double g;
-        if (body.gap(xq, t, g) && g < 0.0) penN_[((size_t)b * nf + f) * nqp + q] = -g;
+        if (lawGap(b, f, q, xq, t, g) && g < 0.0) penN_[((size_t)b * nf + f) * nqp + q] = -g;
       }
     }
   }
@@ -271,7 +311,7 @@ void RigidContact<dim>::frictionStates(const double *x, double t, std::vector<Fr
         for (int a = 0; a < nfn; ++a) xq += N[a] * Eigen::Map<const Vec>(&x[(size_t)fn[a] * dim]);
         double g;
         FrictionSample s;
-        if (!body.gap(xq, t, g) || g >= 0.0 || !law.pressure(-g, s.pressure, s.dpdx)) continue;
+        if (!lawGap(b, f, q, xq, t, g) || g >= 0.0 || !law.pressure(-g, s.pressure, s.dpdx)) continue;
         if (a > 0.0) AddDamping(a, -g - committedPenetration(b, f, q), s.pressure, s.dpdx);
         const FrictionPoint<dim - 1> fp = frictionTrial(m, f, q, b, xq, t, s.pressure);
         s.face = f, s.qp = q, s.body = b;
@@ -305,9 +345,9 @@ double RigidContact<dim>::stepLimit(const double *x, const double *du, double t,
         }
         double g;
         const double dg = dq.dot(body.normal());
-        if (dg >= 0.0 || !body.gap(xq + dq, t, g)) continue;  // opening, or not reaching the face
+        if (dg >= 0.0 || !lawGap(b, f, q, xq + dq, t, g)) continue;  // opening, or not reaching the face
         double g0;
-        if (!body.gap(xq, t, g0)) g0 = g - dg;
+        if (!lawGap(b, f, q, xq, t, g0)) g0 = g - dg;
         const double pen0 = std::max(-g0, 0.0);
         const double allowed = pen0 + tau * (law.t - pen0);  // largest penetration we accept
         if (g >= -allowed) continue;

@@ -89,6 +89,15 @@ class RigidContact {
   // initial state (so friction history is not started). Without damping it does nothing.
   PetscErrorCode commitDamping(const double *x, double t);
   bool damped() const { return damping_ > 0.0; }
+  // A face that joins (on) or leaves the contact surface at the committed state x, t (a crack
+  // face released by fracture, or withdrawn again). A point of a joining face that is already in
+  // a body's halo feels only the penetration beyond that one: the offset shrinks to the point's
+  // penetration at each commit and ends once the point is out. Why: such a point did not press
+  // in; with its whole penetration felt at once, the force of a point near the barrier does work
+  // no tool did (measured on case 2 at f_t = 0.2 MPa: crack faces released beside a die wall put
+  // 2.8 N mm/mm into the particles within seven explicit steps, 7% of the external work).
+  // Particle contact treats released faces the same way (contact/ParticleContact.hh).
+  void faceJoined(const double *x, double t, int f, bool on);
   // Frictional dissipation accumulated over the committed increments (N·mm per mm in 2D), and that
   // of the last committed increment.
   double frictionDissipation() const { return dissipation_; }
@@ -166,6 +175,19 @@ class RigidContact {
   {
     return penN_[((size_t)b * surf_->numFaces() + f) * surf_->nqp + q];
   }
+  // Offsets of released faces' points (faceJoined; body major, then face, then Gauss point;
+  // empty until a face joins).
+  std::vector<double> offset_;
+  // The gap of Gauss point q of face f at xq against body b, as the contact law sees it: the
+  // body's gap plus the point's offset. False if the point is not over the body.
+  bool lawGap(int b, int f, int q, const Vec &xq, double t, double &g) const
+  {
+    if (!(*bodies_)[b].gap(xq, t, g)) return false;
+    if (!offset_.empty()) g += offset_[((size_t)b * surf_->numFaces() + f) * surf_->nqp + q];
+    return true;
+  }
+  // Shrinks the offsets to the points' penetrations at the committed state x, t.
+  void commitOffsets(const double *x, double t);
   // a = c/Δt at time t, or 0 (no damping terms) without damping or rate.
   double dampingRate(double t) const { return damping_ > 0.0 && t > tN_ ? damping_ / (t - tN_) : 0.0; }
   bool probe_ = false;

@@ -35,6 +35,21 @@ void LinkOpening(const S (*xv)[2], const double *N, const double *dN, S &dn, S &
   ds = D0 * tau[0] + D1 * tau[1];
 }
 
+// Whether the two sides of a link have turned 90 degrees or more against each other at any of its
+// nqp Gauss points: their tangents x_A'(ξ) and x_B'(ξ) no longer point the same way.
+template <int nfn>
+bool SidesTurned(const double (*xv)[2], const SurfaceMesh &s)
+{
+  for (int q = 0; q < s.nqp; ++q) {
+    const double *dN = &s.dN[(size_t)q * nfn];
+    double ta[2] = {0.0, 0.0}, tb[2] = {0.0, 0.0};
+    for (int a = 0; a < nfn; ++a)
+      for (int d = 0; d < 2; ++d) ta[d] += dN[a] * xv[a][d], tb[d] += dN[a] * xv[nfn + a][d];
+    if (ta[0] * tb[0] + ta[1] * tb[1] <= 0.0) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 template <int dim>
@@ -76,6 +91,10 @@ PetscErrorCode CohesiveZone<dim>::setup(MPI_Comm comm, const Discretization<dim>
   shearNew_ = kOld_;
   failed_.assign(nl, 0);
   released_.assign(nl, 0);
+  turned_.assign(nl, 0);
+  turnedDissipation_.assign(nl, 0.0);
+  linkStoredOld_.assign(nl, 0.0);
+  linkStoredNew_.assign(nl, 0.0);
   brittleCell_.assign(disc->numCells(), 0);
   for (int l = 0; l < nl; ++l) brittleCell_[disc->linkCells()[2 * l]] = brittleCell_[disc->linkCells()[2 * l + 1]] = 1;
   // A face's cell through its first node: in a split particle every node belongs to one cell; in
@@ -126,6 +145,18 @@ PetscErrorCode CohesiveZone<dim>::evaluateT(const double *x, double *R, Mat K, R
     if (released_[l]) continue;
     const int *nodes = &LN[(size_t)l * nn];
     const CohesiveLaw &law = laws_[l];
+    if (turned_[l] || turnedAt<nfn>(l, x)) {
+      // A link whose sides turned against each other holds nothing (see turnedAt): no force, no
+      // stiffness, no stored energy; what it stored at the committed state is dissipated.
+      for (int q = 0; q < nqp; ++q) {
+        const size_t gq = (size_t)l * nqp + q;
+        kNew_[gq] = kOld_[gq], shearNew_[gq] = shearOld_[gq];
+      }
+      linkStoredNew_[l] = 0.0;
+      res.dissipation += turned_[l] ? turnedDissipation_[l] : committedLoss(l);
+      continue;
+    }
+    double linkStored = 0.0;
     fe.setZero();
     if (K) Ke.setZero();
     for (int q = 0; q < nqp; ++q) {
@@ -181,10 +212,12 @@ PetscErrorCode CohesiveZone<dim>::evaluateT(const double *x, double *R, Mat K, R
       // Damage growing under slip releases the slip's elastic energy ½ (S_old − S_new) δs²: it is
       // dissipated too (the closed form of the law counts the normal part only).
       shearNew_[gq] = shearOld_[gq] + 0.5 * (S - law.secant(nr.kNew)) * dsv * dsv;
-      res.stored += law.stored(dnv, dsv, kOld, nr.kNew) * w;
+      linkStored += law.stored(dnv, dsv, kOld, nr.kNew) * w;
       res.potential += (nr.phi + 0.5 * S * dsv * dsv) * w;
       res.dissipation += (law.dissipation(nr.kNew) + shearNew_[gq]) * w;
     }
+    res.stored += linkStored;
+    linkStoredNew_[l] = linkStored;
     if (K && probe_) {
       // K0 (n n^T + τ τ^T) = K0 I on the relative displacement of the two sides.
       Ke.setZero();
@@ -206,12 +239,37 @@ PetscErrorCode CohesiveZone<dim>::evaluateT(const double *x, double *R, Mat K, R
       PetscCall(MatSetValuesBlocked(K, nn, idx, nn, idx, Ke.data(), ADD_VALUES));
     }
   }
-  // Released links dissipated G_f in full: the total counts them too.
+  // Released links dissipated G_f in full (those that turned, what they had when they turned): the
+  // total counts them too.
   for (int l = 0; l < nl; ++l)
-    if (released_[l])
+    if (released_[l] && turned_[l]) res.dissipation += turnedDissipation_[l];
+    else if (released_[l])
       for (int q = 0; q < nqp; ++q)
         res.dissipation += (laws_[l].Gf + shearOld_[(size_t)l * nqp + q]) * w_[(size_t)l * nqp + q];
   PetscFunctionReturn(0);
+}
+
+template <int dim>
+template <int nfn>
+bool CohesiveZone<dim>::turnedAt(int l, const double *x) const
+{
+  const int *nodes = &disc_->linkNodes()[(size_t)l * 2 * nfn];
+  double xv[2 * nfn][2];
+  for (int a = 0; a < 2 * nfn; ++a)
+    for (int d = 0; d < 2; ++d) xv[a][d] = x[(size_t)nodes[a] * dim + d];
+  return SidesTurned<nfn>(xv, disc_->surface());
+}
+
+template <int dim>
+double CohesiveZone<dim>::committedLoss(int l) const
+{
+  const int nqp = disc_->surface().nqp;
+  double e = linkStoredOld_[l];
+  for (int q = 0; q < nqp; ++q) {
+    const size_t gq = (size_t)l * nqp + q;
+    e += (laws_[l].dissipation(kOld_[gq]) + shearOld_[gq]) * w_[gq];
+  }
+  return e;
 }
 
 template <int dim>
@@ -232,11 +290,25 @@ void CohesiveZone<dim>::commit(const double *x, int &newlyFailed)
 {
   const int nl = disc_->numLinks(), nqp = disc_->surface().nqp;
   newlyFailed = 0;
+  // Links that turned in this step, with the committed state's energies (before the update).
+  for (int l = 0; l < nl; ++l)
+    if (!released_[l] && !turned_[l] && (disc_->surface().nfn == 2 ? turnedAt<2>(l, x) : turnedAt<3>(l, x))) {
+      turnedDissipation_[l] = committedLoss(l);
+      turned_[l] = 1;
+      PetscInfo(nullptr, "cohesive: link %d turned (committed stored %g, dissipated %g N mm/mm)\n", l,
+                linkStoredOld_[l], turnedDissipation_[l] - linkStoredOld_[l]);
+      if (!failed_[l]) failed_[l] = 1, newlyFailed++;
+    }
   kOld_ = kNew_;
   shearOld_ = shearNew_;
+  linkStoredOld_ = linkStoredNew_;
   std::vector<double> dn(nqp);
-  std::vector<int> ready;  // failed links, open at every point: their faces may join contact
+  std::vector<int> ready;  // failed links, open at every point (or turned): their faces may join contact
   for (int l = 0; l < nl; ++l) {
+    if (turned_[l] && !released_[l]) {
+      ready.push_back(l);
+      continue;
+    }
     bool all = true;
     for (int q = 0; q < nqp; ++q) all = all && laws_[l].failed(kOld_[(size_t)l * nqp + q]);
     if (all && !failed_[l]) failed_[l] = 1, newlyFailed++;
@@ -256,22 +328,31 @@ void CohesiveZone<dim>::commit(const double *x, int &newlyFailed)
   };
   if (!ready.empty()) {
     for (int l : ready) release(l, true);
+    PetscInfo(nullptr, "cohesive: releasing %d links\n", (int)ready.size());
     updateBodies();
     if (!surface_->releaseAdmissible()) {
       for (int l : ready) release(l, false);
       for (int l : ready) {
         release(l, true);
         updateBodies();
-        if (!surface_->releaseAdmissible()) release(l, false);
+        if (!surface_->releaseAdmissible()) {
+          release(l, false);
+          PetscInfo(nullptr, "cohesive: link %d not released (a surface is deep in its faces)\n", l);
+        }
       }
       updateBodies();
     }
   }
   dissipationN_ = 0.0;
-  for (int l = 0; l < nl; ++l)
+  for (int l = 0; l < nl; ++l) {
+    if (turned_[l]) {
+      dissipationN_ += turnedDissipation_[l];
+      continue;
+    }
     for (int q = 0; q < nqp; ++q)
       dissipationN_ += ((released_[l] ? laws_[l].Gf : laws_[l].dissipation(kOld_[(size_t)l * nqp + q])) +
                         shearOld_[(size_t)l * nqp + q]) * w_[(size_t)l * nqp + q];
+  }
   failedCount_ += newlyFailed;
   storedN_ = trialStored_;
   if (newlyFailed) findFragments();
@@ -362,7 +443,7 @@ void CohesiveZone<dim>::cellDamage(std::vector<double> &d) const
   const int nl = disc_->numLinks(), nqp = disc_->surface().nqp;
   d.assign(disc_->numCells(), 0.0);
   for (int l = 0; l < nl; ++l) {
-    double m = released_[l] ? 1.0 : 0.0;
+    double m = released_[l] || turned_[l] ? 1.0 : 0.0;
     for (int q = 0; q < nqp && !released_[l]; ++q) m = std::max(m, laws_[l].damage(kOld_[(size_t)l * nqp + q]));
     for (int side = 0; side < 2; ++side) {
       const int c = disc_->linkCells()[2 * l + side];

@@ -9,6 +9,16 @@
 // frame turns with the link, so a link carried through a large rotation stays a link; the exact
 // tangent (frame derivatives included) comes from forward automatic differentiation.
 //
+// The frame is that of the mid-line, so it needs the two sides to face the same way. A link whose
+// sides have turned 90 degrees or more against each other (a fragment tumbling about a link that
+// still holds at one Gauss point: damage is driven by the normal opening only, and a hinge keeps
+// that small) has failed, whatever its openings: the mid-line's tangent shrinks to zero as the
+// turn nears 180 degrees, and with it the frame and the forces diverge (measured on case 2 at
+// f_t = 0.2 MPa: a link whose sides had turned about 180 degrees put 2.6e7 N/mm on its nodes in
+// one explicit step, and the run diverged). From the step it turns it holds nothing; its stored
+// energy at the committed state is counted as dissipated (no force does work on it), and its faces
+// join contact as an open failed link's do.
+//
 // When a link has failed (every Gauss point past δc) it only resists closing, with the elastic
 // stiffness. Once every point of it is open (δn >= 0: the contact law's pressure starts from zero
 // at touching, so the hand-over is continuous), its two faces join the contact surfaces and the
@@ -77,6 +87,13 @@ class CohesiveZone {
   PetscErrorCode evaluateT(const double *x, double *R, Mat K, Result &res);
   template <int nfn>
   void openings(int l, const double *x, double *dn) const;
+  // Whether link l's two sides, at coordinates x, have turned 90 degrees or more against each
+  // other at any Gauss point (their tangents' dot product <= 0).
+  template <int nfn>
+  bool turnedAt(int l, const double *x) const;
+  // Link l's committed stored energy plus its committed dissipation (N·mm/mm): what a link that
+  // turns has dissipated in all.
+  double committedLoss(int l) const;
   // Per cell: the root cell of its piece, the pieces joined over the links not cut.
   std::vector<int> pieceRoots(const std::vector<char> &cut) const;
   void findFragments();
@@ -88,6 +105,9 @@ class CohesiveZone {
   std::vector<double> kOld_, kNew_;      // per link Gauss point: largest normal opening
   std::vector<double> shearOld_, shearNew_;  // per link Gauss point: slip energy released by damage
   std::vector<char> failed_, released_;  // per link: failed; its faces joined contact
+  std::vector<char> turned_;             // per link: its sides turned against each other (failed)
+  std::vector<double> turnedDissipation_;            // per turned link: committedLoss when it turned
+  std::vector<double> linkStoredOld_, linkStoredNew_;  // per link: stored energy, committed and trial
   std::vector<double> w_;                // per link Gauss point: reference weight
   std::vector<char> brittleCell_;
   std::vector<int> fragment_;

@@ -143,7 +143,13 @@ class Model : private SurfaceListener {
   friend class ModelBuilder<dim>;
   PetscErrorCode evaluate(Vec U, double *R, Mat K);
   // SurfaceListener: fracture's changes of the surface mesh.
-  void setFaceActive(int face, bool on) override { disc_.setFaceActive(face, on); }
+  // At the committed state (the coordinates of the last evaluation, x_): rigid contact's offsets
+  // for the face's points (RigidContact::faceJoined).
+  void setFaceActive(int face, bool on) override
+  {
+    disc_.setFaceActive(face, on);
+    rigid_.faceJoined(x_.data(), time_, face, on);
+  }
   void setFaceBodies(std::vector<int> body) override { disc_.setFaceBodies(std::move(body)); }
   bool releaseAdmissible() override;
 

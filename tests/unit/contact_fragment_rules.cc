@@ -23,10 +23,15 @@
 //     (plus a tenth of the halo) did not press in, and feels only the overlap beyond its start:
 //     here the face's end comes over a point in a blind spot (the mouth of an open link).
 //
+// (i) rigid bodies: a point of a face that joins the surface (a released crack face) already inside
+//     a rigid body's halo feels only the penetration beyond its start, which shrinks with it as it
+//     rises and ends when it is out (contact/RigidContact.hh faceJoined).
+//
 // The geometry is exact, so the checks are exact: which points are active, and whether any force
 // is applied.
 #include "PetscTestMain.hh"
 #include "contact/ParticleContact.hh"
+#include "contact/RigidContact.hh"
 
 #include <algorithm>
 #include <cmath>
@@ -316,6 +321,80 @@ TEST(FragmentContact, UnpressedNewContactFeelsOnlyItsFurtherOverlap)
       EXPECT_GT(rmax, 0.0);
     }
   }
+}
+
+// A face from (0.1, y) to (-0.1, y), its body above (outward normal -y), one Gauss point at its
+// middle, over a rigid floor along y = 0 (normal +y): the point's gap is y.
+struct FaceOverFloor {
+  SurfaceMesh surf;
+  std::vector<RigidBody<2>> bodies{1};
+  RigidContact<2> contact;
+  test::ScopedOptions options{"-rigid_floor_segment -1,0,1,0 -rigid_floor_normal 0,1"};
+  FaceOverFloor()
+  {
+    surf.nfn = 2;
+    surf.nqp = 1;
+    surf.faceNodes = {0, 1};
+    surf.faceParticle = {0};
+    surf.faceBody = {0};
+    surf.N = {0.5, 0.5};
+    surf.dN = {-0.5, 0.5};
+    surf.dS = {0.2};
+    surf.h = {0.2};
+    surf.facePrev = {-1};
+    surf.faceNext = {-1};
+    surf.active = {1};
+    EXPECT_EQ(bodies[0].setFromOptions(PETSC_COMM_SELF, "floor"), 0);
+    ContactLaw law;
+    law.k = 1e2, law.t = kHalo;
+    contact.setup(&surf, &bodies, {law});
+  }
+  static std::vector<double> At(double y) { return {0.1, y, -0.1, y}; }
+  // The floor's push on the face (+y: the residual holds minus it) at height y, and the contact
+  // energy.
+  double Force(double y, double &energy)
+  {
+    const std::vector<double> x = At(y);
+    std::vector<double> R(x.size(), 0.0);
+    RigidContact<2>::Result res;
+    EXPECT_EQ(contact.evaluate(x.data(), 0.0, R.data(), nullptr, res), 0);
+    EXPECT_TRUE(res.admissible);
+    energy = res.energy;
+    return -(R[1] + R[3]);
+  }
+  void Commit(double y)
+  {
+    const std::vector<double> x = At(y);
+    EXPECT_EQ(contact.commit(x.data(), 0.0), 0);
+  }
+};
+
+// Requirement (i): a face that joins 0.8 halos deep in a rigid floor feels nothing there; pressed
+// 0.1 halos further it feels the law's force at 0.1 halos; risen to 0.5 halos and committed, its
+// offset is 0.5 halos; out of the floor the offset is gone, so coming back 0.3 halos deep it feels
+// the full 0.3. Without the rule it would feel 0.8 halos at once, k 0.8/0.2 = 4 k of pressure.
+TEST(FragmentContact, FaceJoiningInsideARigidHaloFeelsOnlyItsFurtherPenetration)
+{
+  FaceOverFloor c;
+  double e;
+  const double dS = 0.2;
+  auto law = [&](double pen) { return 1e2 * pen / (kHalo - pen) * dS; };  // the halo law's force
+  c.surf.active[0] = 0;
+  c.Commit(-0.8 * kHalo);
+  c.surf.active[0] = 1;
+  c.contact.faceJoined(FaceOverFloor::At(-0.8 * kHalo).data(), 0.0, 0, true);
+  EXPECT_EQ(c.Force(-0.8 * kHalo, e), 0.0);
+  EXPECT_EQ(e, 0.0);
+  EXPECT_NEAR(c.Force(-0.9 * kHalo, e), law(0.1 * kHalo), 1e-12 * law(0.1 * kHalo));
+  c.Commit(-0.5 * kHalo);
+  EXPECT_EQ(c.Force(-0.5 * kHalo, e), 0.0);
+  EXPECT_NEAR(c.Force(-0.7 * kHalo, e), law(0.2 * kHalo), 1e-12 * law(0.2 * kHalo));
+  c.Commit(0.2 * kHalo);
+  EXPECT_NEAR(c.Force(-0.3 * kHalo, e), law(0.3 * kHalo), 1e-12 * law(0.3 * kHalo));
+  // A face withdrawn from the surface takes its offsets with it.
+  c.contact.faceJoined(FaceOverFloor::At(-0.3 * kHalo).data(), 0.0, 0, false);
+  c.contact.faceJoined(FaceOverFloor::At(-0.3 * kHalo).data(), 0.0, 0, true);
+  EXPECT_EQ(c.Force(-0.3 * kHalo, e), 0.0);
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
-// Mode-I fracture of a strip and the exactness of the cohesive links' tangent (solver/fracture/CohesiveZone).
+// Mode-I fracture of a strip, the exactness of the cohesive links' tangent and links whose sides
+// turn against each other (solver/fracture/CohesiveZone).
 //
 // The strip: a brittle bar b = 1 mm high and a = 2h long (a structured mesh of h x h squares, each
 // split into two triangles), pulled apart along x by prescribed end displacements. Its only
@@ -22,7 +23,7 @@ using namespace compax::test;
 
 constexpr double kB = 1.0, kFt = 0.2, kGf = 0.002, kEb = 5e5;
 
-std::string StripOptions(double h, int order)
+std::string StripOptions(double h, int order, const char *kinematics = "small")
 {
   std::ostringstream o;
   o.precision(17);
@@ -30,13 +31,14 @@ std::string StripOptions(double h, int order)
     << " -mat_rock_model rankine -mat_rock_E " << kEb << " -mat_rock_nu 0.2 -mat_rock_density 2e-9"
     << " -mat_rock_tensile_strength " << kFt << " -mat_rock_fracture_energy " << kGf
     << " -mesh_h_surface " << h << " -mesh_h_interior " << h << " -mesh_order " << order
-    << " -kinematics small -solver_regularization 0"
+    << " -kinematics " << kinematics << " -solver_regularization 0"
     << " -rigid_bodies far -rigid_far_segment -3,100,3,100 -rigid_far_normal 0,-1";
   return o.str();
 }
 
 struct StripModel {
-  StripModel(double h, int order) : options(StripOptions(h, order).c_str())
+  StripModel(double h, int order, const char *kinematics = "small")
+      : options(StripOptions(h, order, kinematics).c_str())
   {
     std::string err;
     const TemplateMesh &T = RectangleMesher::get({2 * h, kB, h, order, true}, err);
@@ -230,6 +232,85 @@ TEST(CohesiveZoneTangent, MatchesFiniteDifferencesInARotatedOpenState)
   }
   EXPECT_GT(checked, n / 2);
   EXPECT_LT(worst, 1e-5);
+}
+
+// Per node of the strip: whether it belongs to a cell right of the crack line x = 0 (every cell has
+// its own node copies, so moving these opens the links on x = 0 and only them).
+std::vector<char> RightOfCrack(const Model<2> &m)
+{
+  const Discretization<2> &disc = m.disc();
+  const std::vector<double> &X = disc.X();
+  const int nen = disc.nodesPerCell();
+  std::vector<char> right(disc.numDofs() / 2, 0);
+  for (int e = 0; e < disc.numCells(); ++e) {
+    double xc = 0.0;
+    for (int a = 0; a < nen; ++a) xc += X[2 * disc.cellNodes()[(size_t)e * nen + a]] / nen;
+    if (xc > 0.0)
+      for (int a = 0; a < nen; ++a) right[disc.cellNodes()[(size_t)e * nen + a]] = 1;
+  }
+  return right;
+}
+
+// The strip's right half opened by `open` along x, then turned by `angle` (radians, counter-
+// clockwise) about the crack's top end (0, b/2), as a rigid body; the left half stays.
+Eigen::VectorXd HingedStrip(const Model<2> &m, double open, double angle)
+{
+  const std::vector<double> &X = m.disc().X();
+  const std::vector<char> right = RightOfCrack(m);
+  const int n = m.disc().numDofs();
+  const double c = std::cos(angle), s = std::sin(angle), yh = 0.5 * kB;
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(n);
+  for (int i = 0; i < n / 2; ++i) {
+    if (!right[i]) continue;
+    const double x = X[2 * i] + open, y = X[2 * i + 1] - yh;
+    u(2 * i) = c * x - s * y - X[2 * i];
+    u(2 * i + 1) = s * x + c * y + yh - X[2 * i + 1];
+  }
+  return u;
+}
+
+class TurnedLink : public ::testing::TestWithParam<double> {};
+
+INSTANTIATE_TEST_SUITE_P(Angles, TurnedLink, ::testing::Values(60.0, 120.0));
+
+TEST_P(TurnedLink, HoldsNothingOnceItsSidesFaceAway)
+{
+  // Requirement: a link whose two sides have turned 90 degrees or more against each other holds
+  // nothing, and once committed it has failed, its piece splits off, and what it had stored and
+  // dissipated at the committed state is its dissipation from then on; below 90 degrees it is
+  // still a link. The strip's crack is opened to half of δc and committed (softened links), then
+  // its right half turned about the crack's top end by 60 or 120 degrees. The halves move as rigid
+  // bodies (finite kinematics), so the cells' forces are round-off, ~1e-16 E h = 1e-11 N, and any
+  // force above that is the links': the bound 1e-6 N for a link that holds nothing sits between.
+  const double angle = GetParam();
+  StripModel sm(0.25, 1, "finite");
+  ASSERT_EQ(sm.ierr, 0);
+  Model<2> &m = sm.model;
+  const double dc = 2 * kGf / kFt;
+  ASSERT_EQ(Commit(m, HingedStrip(m, 0.5 * dc, 0.0), 0.0), 0);
+  const double stored = m.fracture().stored(), dissipated = m.fracture().dissipation();
+  ASSERT_GT(stored, 0.0);
+  ASSERT_GT(dissipated, 0.0);
+  ASSERT_EQ(m.fracture().numFragments(), 1);
+  const Eigen::VectorXd u = HingedStrip(m, 0.5 * dc, angle * M_PI / 180.0);
+  Eigen::VectorXd r;
+  ASSERT_EQ(Residual(m, u, r), 0);
+  const double force = r.cwiseAbs().maxCoeff();
+  const int failedBefore = m.fracture().numFailed();
+  ASSERT_EQ(Commit(m, u, 0.0), 0);
+  if (angle < 90.0) {
+    // The turn opens the crack's points past δc (it separates them by up to b), so the links fail
+    // by opening, but their slip is still resisted at the committed secant: measured 2.5e-2 N.
+    EXPECT_GT(force, 1e-3);
+    return;
+  }
+  EXPECT_LT(force, 1e-6);
+  // The crack line x = 0 has b/h = 4 links; the halves are two fragments.
+  EXPECT_EQ(m.fracture().numFailed() - failedBefore, 4);
+  EXPECT_EQ(m.fracture().numFragments(), 2);
+  EXPECT_EQ(m.fracture().stored(), 0.0);
+  // Sums of the same terms in another order: round-off only.
+  EXPECT_NEAR(m.fracture().dissipation(), stored + dissipated, 1e-12 * (stored + dissipated));
 }
 
 }  // namespace
