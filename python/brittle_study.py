@@ -7,6 +7,7 @@
       strength: the first peak and the drop after it, the re-rise, fragments, D_fracture, the
       largest E_kin/W_ext, wall time) and fracture_<strength>_<k>.png (fragment ids on the deformed
       particles before the peak, at the peak, at the trough and at the end: the paper's Fig. 5).
+      At 0.2 MPa the runs take a fixed explicit increment of 5e-6 s (STRENGTH_OPTIONS, why there).
   brittle_study.py case3 [--out out/case3] [--counts 0,3,6,9,12,25] [--jobs N] [-- options]
       runs inputs/case3_mixture.yaml at each -n_ductile, writes curves.png (all punch-force curves,
       the paper's Fig. 10), mixture.csv (per count: ductile volume fraction, broken brittle
@@ -148,12 +149,21 @@ def fracture_sequence(outdir, feat, out, stem):
             sys.exit(f"{PROG}: error: could not draw {png}")
 
 
+# Solver options per strength, before the command line's (which can override them). At Table 1's
+# 0.2 MPa the links soften at once and clap shut through δn = 0, where their stiffness jumps from
+# the secant to K0; the central-difference work of each clap misses its potential's change by an
+# amount that grows with the link nodes' ω Δt, 0.9 at the scene's increment (about 1.1e-5 s). A
+# fixed 5e-6 s (ω Δt 0.4) keeps energy_error within 5.2% to density 0.95, where the scene's
+# increment meets the energy guard at 0.851 (docs/fracture.md, strength study).
+STRENGTH_OPTIONS = {"0.2": ["-explicit_dt", "5e-6"]}
+
+
 def case2(a, extra, jobs):
     out = pathlib.Path(a.out or ROOT / "out" / "case2_brittle")
     strengths = a.strengths.split(",")
     scene = ROOT / "inputs" / "case2_brittle_hard.yaml"
     runs = [out / f"ft{s}" for s in strengths]
-    errors = run_all(a.exe, [(scene, ["-mat_brittle_tensile_strength", s] + extra, d)
+    errors = run_all(a.exe, [(scene, ["-mat_brittle_tensile_strength", s] + STRENGTH_OPTIONS.get(s, []) + extra, d)
                              for s, d in zip(strengths, runs)], jobs)
     rows = []
     for s, d, e in zip(strengths, runs, errors):

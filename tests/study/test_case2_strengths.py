@@ -1,5 +1,5 @@
 """Case 2 (8 hard ductile + 8 brittle discs, inputs/case2_brittle_hard.yaml) at the other strengths
-of the strength study, a study (ctest label `study`, about 10 minutes): requirement (issue 24) "case
+of the strength study, a study (ctest label `study`, about 20 minutes): requirement (issue 24) "case
 2 reaches density 0.92 at f_t = 0.2, 20 and 200 MPa". 200 MPa is asserted by
 integration.test_case2_brittle (density 0.93 at 0.66 s, energy_error at most 5%); this file runs 20
 and 0.2 MPa, each to the scene's stop at density 0.92.
@@ -7,11 +7,15 @@ and 0.2 MPa, each to the scene's stop at density 0.92.
 A run reaches 0.92 only if the energy guard (-explicit_energy_tolerance 0.1) lets it: every row of
 a completed run has energy_error below 0.1, so completion is the energy check too.
 
-Measured (one run at a time, 563 s for both): 20 MPa completes at density 0.921 (55000 explicit
-steps, 419 s, energy_error at most 0.069, 235 fragments); 0.2 MPa stops at density 0.851 (27000
-steps, 143 s: the energy guard at t = 0.332 s),
-so its case is a strict xfail: it fails as long as the links' and the contact's excess work
-(docs/fracture.md, strength study) stops it, and turns this test red when it no longer does.
+0.2 MPa runs with the strength study's fixed increment of 5e-6 s (python/brittle_study.py,
+STRENGTH_OPTIONS: the links' claps through δn = 0 need the link nodes' ω Δt near 0.4; with the
+scene's increment the energy guard stops it at density 0.851, t = 0.332 s).
+
+Measured (one run at a time, 563 s for both, before 7454e04): 20 MPa completes at density 0.921
+(55000 explicit steps, 419 s, energy_error at most 0.069, 235 fragments). 0.2 MPa at 5e-6 s
+diverged at t = 0.427 s (density 0.873) until 7454e04 (a link whose sides had turned by about 180
+degrees); with it, it reaches density 0.95 at t = 0.72 s with energy_error at most 0.052 (935 s,
+beside other runs).
 """
 import pathlib
 import sys
@@ -22,15 +26,16 @@ import pytest
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "integration"))
 import compax_run  # noqa: E402
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "python"))
+import brittle_study  # noqa: E402
+
 SCENE = compax_run.scene("case2_brittle_hard.yaml")
 
 
-@pytest.mark.parametrize("strength", [
-    "20",
-    pytest.param("0.2", marks=pytest.mark.xfail(strict=True, reason="energy guard at density 0.851 (docs/fracture.md)")),
-])
+@pytest.mark.parametrize("strength", ["20", "0.2"])
 def test_case2_reaches_092(tmp_path, strength):
     proc = compax_run.run(SCENE, tmp_path, "-mat_brittle_tensile_strength", strength,
+                          *brittle_study.STRENGTH_OPTIONS.get(strength, []),
                           "-output_fields_every", "100000", check=False, timeout=3600)
     h, s = compax_run.history(tmp_path), compax_run.summary(tmp_path)
     e = np.asarray(h["energy_error"])
