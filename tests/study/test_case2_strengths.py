@@ -1,5 +1,5 @@
 """Case 2 (8 hard ductile + 8 brittle discs, inputs/case2_brittle_hard.yaml) at the other strengths
-of the strength study, a study (ctest label `study`, about 20 minutes): requirement (issue 24) "case
+of the strength study, a study (ctest label `study`, about 20 minutes alone): requirement (issue 24) "case
 2 reaches density 0.92 at f_t = 0.2, 20 and 200 MPa". 200 MPa is asserted by
 integration.test_case2_brittle (density 0.93 at 0.66 s, energy_error at most 5%); this file runs 20
 and 0.2 MPa, each to the scene's stop at density 0.92.
@@ -11,11 +11,11 @@ a completed run has energy_error below 0.1, so completion is the energy check to
 STRENGTH_OPTIONS: the links' claps through δn = 0 need the link nodes' ω Δt near 0.4; with the
 scene's increment the energy guard stops it at density 0.851, t = 0.332 s).
 
-Measured (one run at a time, 563 s for both, before 7454e04): 20 MPa completes at density 0.921
-(55000 explicit steps, 419 s, energy_error at most 0.069, 235 fragments). 0.2 MPa at 5e-6 s
-diverged at t = 0.427 s (density 0.873) until 7454e04 (a link whose sides had turned by about 180
-degrees); with it, it reaches density 0.95 at t = 0.72 s with energy_error at most 0.052 (935 s,
-beside other runs).
+Measured on 43770b2 (1606 s for both, beside the two-job strength study): 20 MPa completes at
+density 0.920 (55000 explicit steps, 646 s, energy_error at most 0.042, 214 fragments); 0.2 MPa at
+density 0.921 (122500 steps, 958 s, energy_error at most 0.016, 32 fragments). Before 7454e04, 0.2
+MPa at 5e-6 s diverged at t = 0.427 s (density 0.873: a link whose sides had turned by about 180
+degrees), and 20 MPa reached 0.921 with energy_error 0.069 (419 s, one run at a time).
 """
 import pathlib
 import sys
