@@ -228,41 +228,29 @@ PetscErrorCode RigidContact<dim>::commit(const double *x, double t)
 template <int dim>
 void RigidContact<dim>::faceJoined(const double *x, double t, int f, bool on)
 {
-  const int nfn = surf_->nfn, nqp = surf_->nqp, nb = (int)bodies_->size(), nf = surf_->numFaces();
+  const int nqp = surf_->nqp, nb = (int)bodies_->size(), nf = surf_->numFaces();
   if (offset_.empty() && !on) return;
   if (offset_.empty()) offset_.assign((size_t)nb * nf * nqp, 0.0);
-  const int *fn = &surf_->faceNodes[(size_t)f * nfn];
   for (int b = 0; b < nb; ++b)
     for (int q = 0; q < nqp; ++q) {
       double &o = offset_[((size_t)b * nf + f) * nqp + q];
-      o = 0.0;
-      if (!on) continue;
-      const double *N = &surf_->N[(size_t)q * nfn];
-      Vec xq = Vec::Zero();
-      for (int a = 0; a < nfn; ++a) xq += N[a] * Eigen::Map<const Vec>(&x[(size_t)fn[a] * dim]);
       double g;
-      if ((*bodies_)[b].gap(xq, t, g) && g < 0.0) o = -g;
+      o = on && (*bodies_)[b].gap(gaussPoint(x, f, q), t, g) && g < 0.0 ? -g : 0.0;
     }
 }
 
 template <int dim>
 void RigidContact<dim>::commitOffsets(const double *x, double t)
 {
-  const int nfn = surf_->nfn, nqp = surf_->nqp, nb = (int)bodies_->size(), nf = surf_->numFaces();
+  const int nqp = surf_->nqp, nb = (int)bodies_->size(), nf = surf_->numFaces();
   if (offset_.empty()) return;
   for (int b = 0; b < nb; ++b)
-    for (int f = 0; f < nf; ++f) {
-      const int *fn = &surf_->faceNodes[(size_t)f * nfn];
+    for (int f = 0; f < nf; ++f)
       for (int q = 0; q < nqp; ++q) {
         double &o = offset_[((size_t)b * nf + f) * nqp + q];
-        if (o <= 0.0) continue;
-        const double *N = &surf_->N[(size_t)q * nfn];
-        Vec xq = Vec::Zero();
-        for (int a = 0; a < nfn; ++a) xq += N[a] * Eigen::Map<const Vec>(&x[(size_t)fn[a] * dim]);
         double g;
-        o = (*bodies_)[b].gap(xq, t, g) ? std::min(o, std::max(-g, 0.0)) : 0.0;
+        if (o > 0.0) o = (*bodies_)[b].gap(gaussPoint(x, f, q), t, g) ? std::min(o, std::max(-g, 0.0)) : 0.0;
       }
-    }
 }
 
 template <int dim>

@@ -186,6 +186,16 @@ class RigidContact {
     if (!offset_.empty()) g += offset_[((size_t)b * surf_->numFaces() + f) * surf_->nqp + q];
     return true;
   }
+  // Coordinates of Gauss point q of face f at node coordinates x.
+  Vec gaussPoint(const double *x, int f, int q) const
+  {
+    const int nfn = surf_->nfn;
+    const int *fn = &surf_->faceNodes[(size_t)f * nfn];
+    const double *N = &surf_->N[(size_t)q * nfn];
+    Vec xq = Vec::Zero();
+    for (int a = 0; a < nfn; ++a) xq += N[a] * Eigen::Map<const Vec>(&x[(size_t)fn[a] * dim]);
+    return xq;
+  }
   // Shrinks the offsets to the points' penetrations at the committed state x, t.
   void commitOffsets(const double *x, double t);
   // a = c/Δt at time t, or 0 (no damping terms) without damping or rate.
