@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "meshing/GmshSession.hh"
+#include "meshing/ShapeMeshSteps.hh"
 #include "meshing/TriangleAssembly.hh"
 
 namespace compax {
@@ -74,32 +75,10 @@ Geometry buildGeometry(double R, Domain domain) {
 }
 
 void setSizeField(const DiscMeshParams &p, const Geometry &g) {
-  namespace field = gmsh::model::mesh::field;
-  // The Distance field measures the distance to points sampled on the curves; spacing
-  // them at h_surface / 4 keeps the size error near the circle at a few percent.
-  const double arcLength = g.arcAngle * p.radius;
-  const double samples = std::min(1e6, std::ceil(arcLength / (0.25 * p.h_surface)) + 1);
-  const int dist = field::add("Distance");
-  field::setNumbers(dist, "CurvesList", std::vector<double>(g.arcs.begin(), g.arcs.end()));
-  field::setNumber(dist, "NumPointsPerCurve", samples);
-  const int thr = field::add("Threshold");
-  field::setNumber(thr, "InField", dist);
-  field::setNumber(thr, "SizeMin", p.h_surface);
-  field::setNumber(thr, "SizeMax", p.h_interior);
-  field::setNumber(thr, "DistMin", 0);
-  field::setNumber(thr, "DistMax", DiscMesher::gradingDistance(p));
-  field::setNumber(thr, "Sigmoid", 0);
-  field::setNumber(thr, "StopAtDistMax", 0);
-  field::setAsBackgroundMesh(thr);
+  SetBoundarySizeField(g.arcs, g.arcAngle * p.radius, p.h_surface, p.h_interior, DiscMesher::gradingDistance(p));
 }
 
 constexpr char kOnArc = 1, kOnXAxis = 2, kOnYAxis = 4, kOnDiagonal = 8;
-
-// Reverses a cell's orientation (swaps corners 1 and 2 and the edge nodes to match).
-void flipCell(std::int32_t *n, int nodesPerCell) {
-  std::swap(n[1], n[2]);
-  if (nodesPerCell == 6) std::swap(n[3], n[5]);  // n01 <-> n20, n12 stays
-}
 
 // Builds the quarter disc from the octant mesh by the reflection x <-> y. Nodes on the
 // diagonal (x == y exactly) are their own image and shared by both halves; swapping is
@@ -124,80 +103,10 @@ RawMesh mirrorOctant(const RawMesh &o) {
   for (int c = 0; c < o.numCells(); ++c) {
     std::int32_t n[6];
     for (int j = 0; j < npc; ++j) n[j] = image[o.cells[npc * c + j]];
-    flipCell(n, npc);  // one reflection reverses orientation
+    FlipTriangle(n, npc);  // one reflection reverses orientation
     q.cells.insert(q.cells.end(), n, n + npc);
   }
   return q;
-}
-
-// Builds the whole disc from the quarter mesh by reflections about x = 0 and y = 0.
-// A node on a mirror line is its own image, so it is created once and shared by the
-// copies on both sides; zeros are never negated, so no -0.0 appears.
-RawMesh mirrorQuarter(const RawMesh &q) {
-  // Quadrants counter-clockwise: (+,+), (-,+), (-,-), (+,-).
-  static const int sx[4] = {1, -1, -1, 1}, sy[4] = {1, 1, -1, -1};
-  auto quadrantOf = [](int x, int y) { return y > 0 ? (x > 0 ? 0 : 1) : (x < 0 ? 2 : 3); };
-  RawMesh full;
-  full.nodesPerCell = q.nodesPerCell;
-  std::vector<std::int32_t> image(4 * q.numNodes(), -1);
-  auto imageOf = [&](int node, int quadrant) {
-    const double x = q.X[2 * node], y = q.X[2 * node + 1];
-    const int fx = x == 0.0 ? 1 : sx[quadrant], fy = y == 0.0 ? 1 : sy[quadrant];
-    std::int32_t &id = image[4 * node + quadrantOf(fx, fy)];
-    if (id < 0) {
-      id = full.numNodes();
-      full.X.push_back(fx < 0 ? -x : x);
-      full.X.push_back(fy < 0 ? -y : y);
-    }
-    return id;
-  };
-  const int npc = q.nodesPerCell;
-  for (int k = 0; k < 4; ++k) {
-    for (int c = 0; c < q.numCells(); ++c) {
-      std::int32_t n[6];
-      for (int j = 0; j < npc; ++j) n[j] = imageOf(q.cells[npc * c + j], k);
-      if (sx[k] * sy[k] < 0) flipCell(n, npc);  // one reflection reverses orientation
-      full.cells.insert(full.cells.end(), n, n + npc);
-    }
-  }
-  return full;
-}
-
-// Numbers the mirrored mesh and lists its boundary as one loop.
-bool assembleLoop(RawMesh raw, const DiscMeshParams &p, TemplateMesh &out, std::string &error) {
-  if (!AssembleTriangles(p.order, raw.X, std::move(raw.cells), p.radius, out, error)) return false;
-  std::vector<std::int32_t> faces, faceFrom;
-  if (!BoundaryFaces(out, faces, faceFrom, error)) return false;
-
-  // Order the faces as one loop starting at the node of smallest polar angle in
-  // [0, 2 pi), i.e. (R, 0): a reproducible, easily described start.
-  const int nf = static_cast<int>(faces.size()) / out.nodesPerFace;
-  if (nf == 0) {
-    error = "the mesh has no boundary";
-    return false;
-  }
-  auto angle = [&](std::int32_t v) {
-    const double t = std::atan2(out.X[2 * v + 1], out.X[2 * v]);
-    return t < 0 ? t + 2 * kPi : t;
-  };
-  int start = 0;
-  for (int f = 1; f < nf; ++f) {
-    if (angle(faces[f * out.nodesPerFace]) < angle(faces[start * out.nodesPerFace])) start = f;
-  }
-  out.faces.clear();
-  out.faces.reserve(faces.size());
-  int f = start;
-  for (int k = 0; k < nf; ++k) {
-    out.faces.insert(out.faces.end(), faces.begin() + f * out.nodesPerFace,
-                     faces.begin() + (f + 1) * out.nodesPerFace);
-    const std::int32_t endVertex = faces[f * out.nodesPerFace + 1];
-    f = faceFrom[endVertex];
-    if (f < 0 || (f == start) != (k == nf - 1)) {
-      error = "the boundary edges do not form one closed loop";
-      return false;
-    }
-  }
-  return true;
 }
 
 }  // namespace
@@ -244,17 +153,7 @@ bool DiscMesher::meshWithGmsh(const DiscMeshParams &p, RawMesh &raw, std::string
   // Nodes on the mirror lines must lie exactly on them for the mirrored copies to merge
   // bitwise. gmsh's line interpolation already gives exact zeros; snapping makes that a
   // guarantee, and a large offset would reveal a misclassified node.
-  for (int i = 0; i < raw.numNodes(); ++i) {
-    for (int axis = 0; axis < 2; ++axis) {
-      if (!(flags[i] & (axis == 0 ? kOnYAxis : kOnXAxis))) continue;
-      double &c = raw.X[2 * i + axis];
-      if (std::abs(c) > 1e-12 * p.radius) {
-        error = "node on a mirror line is off the axis";
-        return false;
-      }
-      c = 0.0;
-    }
-  }
+  if (!SnapToAxes(raw, flags, kOnXAxis, kOnYAxis, p.radius, error)) return false;
   // Same for the diagonal: x == y exactly makes a node its own image under x <-> y. The
   // centre is on the x axis too, where y is already 0: it goes to exactly (0, 0).
   for (int i = 0; i < raw.numNodes(); ++i) {
@@ -268,23 +167,14 @@ bool DiscMesher::meshWithGmsh(const DiscMeshParams &p, RawMesh &raw, std::string
   }
   // Straight edges get their edge node at the exact midpoint; only edges on the circle
   // keep gmsh's node on the arc.
-  if (p.order == 2) {
-    for (int c = 0; c < raw.numCells(); ++c) {
-      const std::int32_t *n = &raw.cells[6 * c];
-      for (int e = 0; e < 3; ++e) {
-        const int a = n[e], b = n[(e + 1) % 3], m = n[3 + e];
-        if (flags[m] & kOnArc) continue;
-        for (int k = 0; k < 2; ++k) raw.X[2 * m + k] = 0.5 * (raw.X[2 * a + k] + raw.X[2 * b + k]);
-      }
-    }
-  }
+  if (p.order == 2) StraightenEdges(raw, flags, kOnArc);
   return true;
 }
 
 bool DiscMesher::assemble(RawMesh raw, const DiscMeshParams &p, TemplateMesh &out, std::string &error) {
   if (p.symmetric && p.diagonal) raw = mirrorOctant(raw);
-  if (p.symmetric) raw = mirrorQuarter(raw);
-  return assembleLoop(std::move(raw), p, out, error);
+  if (p.symmetric) raw = MirrorQuarter(raw);
+  return AssembleLoop(p.order, std::move(raw), p.radius, out, error);
 }
 
 }  // namespace compax

@@ -40,16 +40,17 @@ PetscErrorCode CheckInitialPlacement(MPI_Comm comm, const Scene &scene, const Ru
         FormatReals(std::vector<double>(p.center.begin(), p.center.begin() + dim));
       double g;
       // Only particles whose centre faces the body and that reach the plane of its face.
-      if (!body.gap(c, 0.0, g) || std::abs(g) > p.radius) continue;
+      const double reach = p.reach(n.data());
+      if (!body.gap(c, 0.0, g) || std::abs(g) > reach) continue;
       PetscCheck(g >= 0.0, comm, PETSC_ERR_USER_INPUT,
                  "particle %d (centre %s) is behind rigid body '%s': -rigid_%s_normal %s must point "
                  "from the face towards the particles",
                  (int)i, centre.c_str(), name.c_str(), name.c_str(), FormatReals(n).c_str());
-      PetscCheck(p.radius - g <= halo, comm, PETSC_ERR_USER_INPUT,
+      PetscCheck(reach - g <= halo, comm, PETSC_ERR_USER_INPUT,
                  "particle %d (centre %s, radius %s) starts %s mm inside rigid body '%s', more than the "
                  "halo thickness %s mm (-contact_halo x -mesh_h_surface): move the body or the particle",
                  (int)i, centre.c_str(), FormatReals({p.radius}).c_str(),
-                 FormatReals({p.radius - g}).c_str(), name.c_str(), FormatReals({halo}).c_str());
+                 FormatReals({reach - g}).c_str(), name.c_str(), FormatReals({halo}).c_str());
     }
   }
   PetscFunctionReturn(0);
@@ -153,6 +154,10 @@ PetscErrorCode Run(MPI_Comm comm, const Scene &scene, RunSettings &settings, Pet
   PetscCall(PetscPrintf(comm, "compax: scene %s: %d particles, %d cells, %d dofs (P%d), output %s\n",
                         scene.name.c_str(), model.disc().numParticles(), model.disc().numCells(),
                         model.disc().numDofs(), model.disc().order(), settings.output.dir.c_str()));
+  if (scene.packing.random)
+    PetscCall(PetscPrintf(comm, "compax: random bed (seed %llu): initial density %.6g of the region, top of the bed at %s = %.6g\n",
+                          (unsigned long long)scene.packing.seed, scene.packing.initialDensity,
+                          scene.dim == 2 ? "y" : "z", scene.packing.top));
   // A failed run still writes its summary and the fields of its last accepted step.
   PetscErrorCode ierr = solver.run(recorder);
   PetscLogDouble end;

@@ -10,6 +10,7 @@
 
 #include "meshing/CohesiveSplitter.hh"
 #include "meshing/DiscMesher.hh"
+#include "meshing/EllipseMesher.hh"
 #include "meshing/SphereMesher.hh"
 #include "solver/fem/ReferenceElement.hh"
 
@@ -65,10 +66,19 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, co
       p.symmetric = mesh.symmetric;
     };
     if constexpr (dim == 2) {
-      DiscMeshParams p;
-      common(p);
-      p.diagonal = mesh.diagonal_symmetry;
-      meshes[k] = &DiscMesher::get(p, err);
+      if (scene.particles[k].ellipse()) {
+        // The semi-major axis along x: the particle's orientation turns it where it is placed.
+        const double a = scene.particles[k].radius;
+        meshes[k] = &EllipseMesher::get(EllipseMeshParams{a, a / scene.particles[k].aspect, mesh.h_surface,
+                                                          mesh.h_interior, mesh.grading_distance, mesh.order,
+                                                          mesh.symmetric},
+                                        err);
+      } else {
+        DiscMeshParams p;
+        common(p);
+        p.diagonal = mesh.diagonal_symmetry;
+        meshes[k] = &DiscMesher::get(p, err);
+      }
     } else {
       SphereMeshParams p;
       common(p);
@@ -108,8 +118,7 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, co
   for (int k = 0; k < numParticles_; ++k) {
     const TemplateMesh &T = *meshes[k];
     for (int v = 0; v < T.numVertices; ++v)
-      for (int d = 0; d < dim; ++d)
-        vcoords[(size_t)(vOff[k] + v) * dim + d] = T.X[(size_t)v * dim + d] + scene.particles[k].center[d];
+      scene.particles[k].place(dim, &T.X[(size_t)v * dim], &vcoords[(size_t)(vOff[k] + v) * dim]);
     for (int c = 0; c < T.numCells(); ++c) {
       cellParticle_[cOff[k] + c] = k;
       for (int a = 0; a < ncorner; ++a)
@@ -198,8 +207,7 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, co
         }
         cellNodes_[(size_t)gc * nen_ + a] = (int)node;
         nodeParticle_[node] = k;
-        for (int d = 0; d < dim; ++d)
-          X_[(size_t)node * dim + d] = T.X[(size_t)tn[a] * dim + d] + scene.particles[k].center[d];
+        scene.particles[k].place(dim, &T.X[(size_t)tn[a] * dim], &X_[(size_t)node * dim]);
       }
     }
     // Boundary faces (edges in 2D, triangles in 3D), labelled by particle for the contact search:

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "solver/output/AtomicFileWriter.hh"
+#include "solver/output/PackingWriter.hh"
 
 namespace compax {
 
@@ -48,6 +49,7 @@ PetscErrorCode Recorder<dim>::setup(const Scene &scene, const OutputSettings &ou
   tEnd_ = tEnd;
   dir_ = output.dir;
   PetscCall(MakeDirectories(dir_));
+  PetscCall(WritePacking(dir_, scene));
   columns_ = {"step", "time", "newton_its"};
   // Per body: displacement and force components, and the contact width (2D, per unit thickness)
   // or area (3D).
@@ -323,6 +325,14 @@ PetscErrorCode Recorder<dim>::finish(const SolverStats &st, Vec U,
   j << "  \"added_mass_percent\": " << Num(st.addedMassPercent) << ",\n";
   j << "  \"explicit_time\": " << Num(st.explicitTime) << ",\n";
   j << "  \"final_time\": " << Num(m.committedTime()) << ",\n";
+  if (scene_->packing.random) {
+    // The random bed: its seed and region, and its density from the exact particle shapes.
+    const PackingInfo &pk = scene_->packing;
+    j << "  \"packing\": {\"seed\": " << pk.seed << ", \"region\": [";
+    for (int d = 0; d < 2 * dim; ++d) j << (d ? ", " : "") << Num(d < dim ? pk.lower[d] : pk.upper[d - dim]);
+    j << "], \"region_volume\": " << Num(pk.regionVolume) << ", \"initial_density\": " << Num(pk.initialDensity)
+      << ", \"top\": " << Num(pk.top) << "},\n";
+  }
   if (hasFracture_) {
     // Final fragment size distribution: every piece of a brittle particle, largest first.
     std::vector<std::pair<int, double>> sizes;

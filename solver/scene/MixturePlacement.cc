@@ -4,26 +4,17 @@
 #include <string>
 #include <utility>
 
-namespace compax {
+#include "utils/SplitMix64.hh"
 
-namespace {
-// splitmix64 (Steele, Lea & Flood 2014): a fixed, portable sequence from any seed.
-std::uint64_t SplitMix64(std::uint64_t &state)
-{
-  std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-}  // namespace
+namespace compax {
 
 std::vector<int> MixtureOrder(int n, std::uint64_t seed)
 {
   std::vector<int> order(n > 0 ? n : 0);
   std::iota(order.begin(), order.end(), 0);
-  std::uint64_t state = seed;
+  SplitMix64 rng(seed);
   // The modulo's bias is below n/2^64: immaterial for lattices of any size.
-  for (int i = n - 1; i > 0; --i) std::swap(order[i], order[SplitMix64(state) % (std::uint64_t)(i + 1)]);
+  for (int i = n - 1; i > 0; --i) std::swap(order[i], order[rng.next() % (std::uint64_t)(i + 1)]);
   return order;
 }
 

@@ -7,6 +7,7 @@
 #include <petscsys.h>
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,7 +17,9 @@ struct TemplateMesh;
 
 struct ParticleDesc {
   std::array<double, 3> center{0.0, 0.0, 0.0};
-  double radius = 0.0;
+  double radius = 0.0;  // a disc's or sphere's; an ellipse's semi-major axis (its circumscribing radius)
+  double aspect = 1.0;  // 2D ellipses: semi-major over semi-minor axis (1: a disc)
+  double orientation = 0.0;  // 2D: angle of the semi-major axis from +x (radians)
   std::array<double, 3> velocity{0.0, 0.0, 0.0};  // initial velocity (mm/s; explicit stages)
   std::string material;
   // Hook for non-disc particle shapes: when set, the particle is this prebuilt mesh (in particle
@@ -25,6 +28,28 @@ struct ParticleDesc {
   // still sets the particle's length scale (regularisation, overlap checks): give a circumscribing
   // radius.
   const TemplateMesh *mesh = nullptr;
+
+  bool ellipse() const { return aspect != 1.0; }
+  // Distance from the centre to the particle's supporting line (plane) of outward normal n (unit):
+  // how far the particle reaches along n. An ellipse of semi-axes a, b along (cos θ, sin θ) and its
+  // normal reaches sqrt(a² (n·e1)² + b² (n·e2)²).
+  double reach(const double *n) const;
+  // The particle's point at reference coordinates X (particle frame, centred at 0): rotated by the
+  // orientation (2D), then moved to the centre.
+  void place(int dim, const double *X, double *x) const;
+  // Whether a point (global coordinates) lies strictly inside (2D: the disc or ellipse).
+  bool contains(int dim, const double *x) const;
+};
+
+// How a random bed was made (-particles_layout random): summary.json reports it, and packing.csv
+// lets anyone recompute the density.
+struct PackingInfo {
+  bool random = false;
+  std::uint64_t seed = 0;
+  std::array<double, 3> lower{0.0, 0.0, 0.0}, upper{0.0, 0.0, 0.0};  // the region filled
+  double regionVolume = 0.0;   // area in 2D
+  double initialDensity = 0.0;  // Σ exact particle volumes / regionVolume
+  double top = 0.0;             // highest particle surface along the last axis (where a punch meets it)
 };
 
 struct Scene {
@@ -33,6 +58,7 @@ struct Scene {
   std::vector<ParticleDesc> particles;
   std::vector<std::string> materials;  // every material defined in the options database
   std::vector<std::string> rigidBodies;
+  PackingInfo packing;
 
   // Reads and validates the scene; the material parameters and the rigid bodies' geometry and
   // motion are read by their own components (materials/, contact/RigidBody).
@@ -44,6 +70,14 @@ struct Scene {
 
  private:
   PetscErrorCode readParticles(MPI_Comm comm);
+  // -particles_layout random: the bed (RandomPacking.hh); radius: -particles_radius if set (one size).
+  PetscErrorCode readRandomBed(MPI_Comm comm, double radius, bool hasRadius);
+  // -particles_shape and its options (ParticleShapes.hh); a random bed's density and top then.
+  PetscErrorCode applyShapes(MPI_Comm comm);
+  // The file's materials (fromFile), or one material for all, one per particle, a pattern, or fractions (MaterialFractions.hh); then
+  // the -n_ductile mixture (MixturePlacement.hh).
+  PetscErrorCode assignMaterials(MPI_Comm comm, const std::vector<std::string> &mats, bool hasMats,
+                                 const std::vector<std::string> &pattern, bool hasPattern, bool fromFile);
   PetscErrorCode checkParticles(MPI_Comm comm) const;
   PetscErrorCode checkRigidBodies(MPI_Comm comm) const;
 };

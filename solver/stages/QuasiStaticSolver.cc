@@ -317,7 +317,14 @@ PetscErrorCode QuasiStaticSolver<dim>::trySolve(double t, double dt, bool &ok, d
     PetscCall(model_->residual(U_, R));
   }
   if (!model_->admissible()) {
+    // The bodies' own motion in the step, with the particles held where they are, pushes a point
+    // through its halo: the step is too long for the gap it closes, which is no sign of a lost
+    // path. Shorten it (as the entry control below does) until the motion fits; only at the
+    // shortest step allowed is it a failure. Found on a poured bed, whose top particle the punch
+    // reaches after an empty stroke at steps of 0.04 mm against a halo of 0.005 mm: four cut-backs
+    // by half were counted as a lost path and sent the run into the explicit stage.
     why = "the rigid-body motion of the step pushes a point past its halo";
+    if (dt > load_.dt_min) shrink = 0.25;
     PetscFunctionReturn(0);
   }
   // Contact entry control: a point entering contact in the predictor penetrates by about the

@@ -202,10 +202,23 @@ def test_summary(run, history, series):
     assert sum(s["time_split"].values()) == pytest.approx(s["wall_time"], rel=1e-6)
 
 
+def test_packing_table(run):
+    """packing.csv lists the scene's one particle: its centre, shape, radius, orientation and
+    material as hertz_disc.yaml gives them (a list layout: no random-bed block in summary.json)."""
+    with open(run / "packing.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == 1
+    p = rows[0]
+    assert list(p) == ["id", "x", "y", "shape", "radius", "aspect", "orientation", "material"]
+    assert (p["id"], p["shape"], p["orientation"], p["material"]) == ("0", "disc", "0", "steel_elastic")
+    assert (float(p["x"]), float(p["y"]), float(p["radius"])) == (0.0, 0.0, 0.25)
+    assert "packing" not in json.loads((run / "summary.json").read_text())
+
+
 def test_no_temporary_files_remain(run):
     """After the run no *.tmp file is left: every output was renamed into place."""
     assert sorted(p.name for p in run.iterdir()) == ["fields.h5", "fields.xdmf", "history.csv",
-                                                      "summary.json"]
+                                                      "packing.csv", "summary.json"]
     assert not list(run.glob("*.tmp"))
 
 

@@ -1,0 +1,268 @@
+// Random beds (-particles_layout random): the radii follow the requested distribution, the
+// particles never overlap and keep the clearance, the same seed gives the same bed, and impossible
+// requests are refused with one line naming the option.
+#include "PetscTestMain.hh"
+#include "solver/scene/Deposition.hh"
+#include "solver/scene/RandomPacking.hh"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace compax;
+using namespace compax::test;
+
+namespace {
+
+// The smallest surface gap between two particles of a bed (negative: an overlap), and which.
+double SmallestGap(int dim, const std::vector<ParticleDesc> &p, int &a, int &b)
+{
+  double g = INFINITY;
+  for (size_t i = 0; i < p.size(); ++i)
+    for (size_t j = i + 1; j < p.size(); ++j) {
+      double d2 = 0.0;
+      for (int d = 0; d < dim; ++d) d2 += (p[i].center[d] - p[j].center[d]) * (p[i].center[d] - p[j].center[d]);
+      const double gap = std::sqrt(d2) - p[i].radius - p[j].radius;
+      if (gap < g) {
+        g = gap;
+        a = (int)i;
+        b = (int)j;
+      }
+    }
+  return g;
+}
+
+}  // namespace
+
+// Requirement: deposition of 200 equal discs leaves no two overlapping (to round-off, 1e-12 of a
+// radius) and every disc inside the box.
+TEST(RandomBed, DepositionNeverOverlaps)
+{
+  for (double std : {0.0, 0.05}) {
+    RadiusDistribution dist;
+    ASSERT_EQ(dist.set(PETSC_COMM_SELF, RadiusDistribution::Kind::Normal, 0.25, std, 0.1, 0.4), 0);
+    SplitMix64 rng(1);
+    std::vector<double> radii;
+    for (int i = 0; i < 200; ++i) radii.push_back(dist.sample(rng));
+    std::vector<ParticleDesc> p;
+    ASSERT_EQ(DepositDiscs(PETSC_COMM_SELF, {0, 0, 0}, {5, 40, 0}, 0.0, radii, rng, p), 0);
+    int a = -1, b = -1;
+    EXPECT_GE(SmallestGap(2, p, a, b), -1e-12 * 0.25) << "std " << std << ": discs " << a << " and " << b;
+    for (const auto &q : p) {
+      EXPECT_GE(q.center[0] - q.radius, -1e-12);
+      EXPECT_LE(q.center[0] + q.radius, 5 + 1e-12);
+      EXPECT_GE(q.center[1] - q.radius, -1e-12);
+    }
+  }
+}
+
+namespace {
+
+// Kolmogorov–Smirnov: the statistic D of the draws against cdf, and its asymptotic p-value
+// (Kolmogorov's series, with Stephens' small-sample correction of the argument).
+template <class Cdf>
+double KolmogorovSmirnovP(std::vector<double> x, Cdf cdf)
+{
+  std::sort(x.begin(), x.end());
+  const double n = (double)x.size();
+  double D = 0.0;
+  for (size_t i = 0; i < x.size(); ++i) {
+    const double F = cdf(x[i]);
+    D = std::max({D, (i + 1) / n - F, F - i / n});
+  }
+  const double lambda = (std::sqrt(n) + 0.12 + 0.11 / std::sqrt(n)) * D;
+  double p = 0.0;
+  for (int k = 1; k <= 100; ++k) p += 2 * (k % 2 ? 1 : -1) * std::exp(-2.0 * k * k * lambda * lambda);
+  return std::min(std::max(p, 0.0), 1.0);
+}
+
+std::vector<double> Draws(const RadiusDistribution &dist, int n, std::uint64_t seed)
+{
+  SplitMix64 rng(seed);
+  std::vector<double> r;
+  for (int i = 0; i < n; ++i) r.push_back(dist.sample(rng));
+  return r;
+}
+
+// The normal CDF, written here from erfc (independent of RadiusDistribution's).
+double Phi(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
+
+}  // namespace
+
+// Requirement: 1000 radii drawn from each distribution follow it (Kolmogorov–Smirnov, p > 0.01),
+// against CDFs written independently here: uniform on [0.2, 0.3]; normal (0.25, 0.05) truncated to
+// [0.18, 0.35]; lognormal with radius mean 0.25 and std 0.05 truncated to ±3σ of ln r. p > 0.01
+// fails a correct sampler once in a hundred seeds; the seeds are fixed, so the test is repeatable.
+// The same draws against a CDF shifted by 0.005 mm (a tenth of the std) must be rejected
+// (p < 0.01): the test has the power to see a sampler that is slightly off.
+TEST(RandomBed, RadiiFollowTheDistribution)
+{
+  using Kind = RadiusDistribution::Kind;
+  const double m = 0.25, s = 0.05;
+  struct Case {
+    Kind kind;
+    double lo, hi;
+  };
+  const double sig = std::sqrt(std::log(1 + s * s / (m * m))), mu = std::log(m) - 0.5 * sig * sig;
+  for (const Case &c : {Case{Kind::Uniform, 0.2, 0.3}, Case{Kind::Normal, 0.18, 0.35},
+                        Case{Kind::Lognormal, std::exp(mu - 3 * sig), std::exp(mu + 3 * sig)}}) {
+    RadiusDistribution dist;
+    ASSERT_EQ(dist.set(PETSC_COMM_SELF, c.kind, m, s, c.lo, c.hi), 0);
+    const auto F = [&](double r, double shift) {
+      r -= shift;
+      if (r <= c.lo) return 0.0;
+      if (r >= c.hi) return 1.0;
+      if (c.kind == Kind::Uniform) return (r - c.lo) / (c.hi - c.lo);
+      const auto G = [&](double x) { return c.kind == Kind::Normal ? Phi((x - m) / s) : Phi((std::log(x) - mu) / sig); };
+      return (G(r) - G(c.lo)) / (G(c.hi) - G(c.lo));
+    };
+    const std::vector<double> r = Draws(dist, 1000, 11);
+    for (double x : r) {
+      ASSERT_GE(x, c.lo);
+      ASSERT_LE(x, c.hi);
+    }
+    EXPECT_GT(KolmogorovSmirnovP(r, [&](double x) { return F(x, 0.0); }), 0.01) << "kind " << (int)c.kind;
+    EXPECT_LT(KolmogorovSmirnovP(r, [&](double x) { return F(x, 0.005); }), 0.01) << "kind " << (int)c.kind;
+    // And the class's own CDF (used nowhere else) agrees with the independent one.
+    for (double x = c.lo; x <= c.hi; x += 0.01) EXPECT_NEAR(dist.cdf(x), F(x, 0.0), 1e-12);
+  }
+}
+
+// Requirement: a file's radii are drawn with equal weight (each of 4 values about a quarter of
+// 4000 draws: binomial std 27, so ±100 is 3.7 std).
+TEST(RandomBed, FileRadiiAreDrawnWithEqualWeight)
+{
+  RadiusDistribution dist;
+  ASSERT_EQ(dist.set(PETSC_COMM_SELF, RadiusDistribution::Kind::File, 0, 0, 0, 0, {0.3, 0.1, 0.2, 0.4}), 0);
+  int count[4] = {0, 0, 0, 0};
+  for (double r : Draws(dist, 4000, 5)) {
+    const int k = (int)std::lround(r * 10) - 1;
+    ASSERT_TRUE(k >= 0 && k < 4 && std::abs(r - 0.1 * (k + 1)) < 1e-15) << r;
+    ++count[k];
+  }
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(count[k], 1000, 100) << "radius " << 0.1 * (k + 1);
+}
+
+namespace {
+
+PackingRequest Box(int dim, double side, int count, double density, double clearance, std::uint64_t seed)
+{
+  PackingRequest q;
+  q.dim = dim;
+  for (int d = 0; d < dim; ++d) q.upper[d] = side;
+  q.count = count;
+  q.density = density;
+  q.clearance = clearance;
+  q.seed = seed;
+  return q;
+}
+
+RadiusDistribution Lognormal()
+{
+  RadiusDistribution dist;
+  dist.set(PETSC_COMM_SELF, RadiusDistribution::Kind::Lognormal, 0.25, 0.05, NAN, NAN);
+  return dist;
+}
+
+// Every particle keeps the clearance c from every other and from the box's sides, to round-off
+// (1e-12 of a radius: deposited discs touch their supports, at gaps of ±1e-16 mm).
+void ExpectClear(const PackingRequest &q, const std::vector<ParticleDesc> &p)
+{
+  const double tol = 1e-12 * 0.25;
+  int a = -1, b = -1;
+  EXPECT_GE(SmallestGap(q.dim, p, a, b), q.clearance - tol) << "particles " << a << " and " << b;
+  for (const auto &x : p)
+    for (int d = 0; d < q.dim; ++d) {
+      EXPECT_GE(x.center[d] - x.radius - q.lower[d], q.clearance - tol);
+      EXPECT_GE(q.upper[d] - x.center[d] - x.radius, q.clearance - tol);
+    }
+}
+
+double Density(const PackingRequest &q, const std::vector<ParticleDesc> &p)
+{
+  double v = 0.0;
+  for (const auto &x : p) v += q.dim == 2 ? M_PI * x.radius * x.radius : 4.0 / 3.0 * M_PI * std::pow(x.radius, 3);
+  return v / q.boxVolume();
+}
+
+}  // namespace
+
+// Requirement: random sequential addition keeps the clearance (0.01 mm) between all particles and
+// to the box, in 2D (200 discs, density about 0.4) and 3D (60 spheres, about 0.15), and places the
+// number asked for.
+TEST(RandomBed, SequentialAdditionKeepsTheClearance)
+{
+  for (int dim : {2, 3}) {
+    const PackingRequest q = Box(dim, dim == 2 ? 10.0 : 3.0, dim == 2 ? 200 : 60, 0.0, 0.01, 3);
+    std::vector<ParticleDesc> p;
+    ASSERT_EQ(RandomPacking(PETSC_COMM_SELF, q, Lognormal(), p), 0);
+    ASSERT_EQ((int)p.size(), q.count);
+    ExpectClear(q, p);
+  }
+}
+
+// Requirement: a target density is met to within the last particle's share: the bed is the
+// shortest prefix of the draws whose volume is closest to the target, so |φ − target| is at most
+// half the volume of the largest particle over the box's.
+TEST(RandomBed, DensityTargetIsMetToOneParticle)
+{
+  for (auto fill : {PackingRequest::Fill::Sequential, PackingRequest::Fill::Deposition}) {
+    PackingRequest q = Box(2, 6.0, 0, 0.45, 0.0, 9);
+    q.fill = fill;
+    std::vector<ParticleDesc> p;
+    ASSERT_EQ(RandomPacking(PETSC_COMM_SELF, q, Lognormal(), p), 0);
+    double rmax = 0.0;
+    for (const auto &x : p) rmax = std::max(rmax, x.radius);
+    EXPECT_LE(std::abs(Density(q, p) - 0.45), 0.5 * M_PI * rmax * rmax / q.boxVolume());
+    ExpectClear(q, p);
+  }
+}
+
+// Requirement: the same seed gives the same bed bit for bit, and another seed a different one.
+TEST(RandomBed, SeedReproducesTheBed)
+{
+  for (auto fill : {PackingRequest::Fill::Sequential, PackingRequest::Fill::Deposition}) {
+    std::vector<ParticleDesc> a, b, c;
+    PackingRequest q = Box(2, 5.0, 40, 0.0, 0.0, 4);
+    q.fill = fill;
+    ASSERT_EQ(RandomPacking(PETSC_COMM_SELF, q, Lognormal(), a), 0);
+    ASSERT_EQ(RandomPacking(PETSC_COMM_SELF, q, Lognormal(), b), 0);
+    q.seed = 5;
+    ASSERT_EQ(RandomPacking(PETSC_COMM_SELF, q, Lognormal(), c), 0);
+    bool same = true, differs = false;
+    for (size_t i = 0; i < a.size(); ++i)
+      for (int d = 0; d < 2; ++d) {
+        same = same && a[i].center[d] == b[i].center[d] && a[i].radius == b[i].radius;
+        differs = differs || a[i].center[d] != c[i].center[d];
+      }
+    EXPECT_TRUE(same);
+    EXPECT_TRUE(differs);
+  }
+}
+
+// Requirement: deposition pours a dense bed. Equal discs dropped and rolled to rest fill the part
+// of the box they occupy to about 0.82 (Visscher & Bolsterli 1972 report 0.82 for 2D sequential
+// deposition); they must exceed the 0.547 jamming limit of random sequential addition by far.
+// Measured here: the solid fraction below the bed's top, excluding its ragged top row.
+TEST(RandomBed, DepositionIsDenserThanSequentialAddition)
+{
+  RadiusDistribution one;
+  ASSERT_EQ(one.set(PETSC_COMM_SELF, RadiusDistribution::Kind::Uniform, 0, 0, 0.25, 0.25), 0);
+  PackingRequest q = Box(2, 10.0, 400, 0.0, 0.0, 2);
+  q.upper[1] = 100.0;
+  q.fill = PackingRequest::Fill::Deposition;
+  std::vector<ParticleDesc> p;
+  ASSERT_EQ(RandomPacking(PETSC_COMM_SELF, q, one, p), 0);
+  // Below y = 0.8 × the mean height of the particles' centres × 2: clear of the top row.
+  double mean = 0.0;
+  for (const auto &x : p) mean += x.center[1] / p.size();
+  const double H = 1.6 * mean;
+  double solid = 0.0;  // discs wholly below H, plus the parts of those it cuts (circular segments)
+  for (const auto &x : p) {
+    const double r = x.radius, h = H - x.center[1];
+    if (h >= r) solid += M_PI * r * r;
+    else if (h > -r) solid += r * r * std::acos(-h / r) + h * std::sqrt(r * r - h * h);
+  }
+  const double phi = solid / (10.0 * H);
+  EXPECT_GT(phi, 0.75) << phi;
+  EXPECT_LT(phi, 0.9069) << phi;  // hexagonal close packing, the densest possible
+}
