@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "solver/scene/RandomPacking.hh"
+#include "solver/scene/ParticleShapes.hh"
 #include "utils/Format.hh"
 #include "utils/Options.hh"
 #include "utils/SplitMix64.hh"
@@ -64,14 +64,14 @@ void AssignByFraction(int dim, const std::vector<MaterialFraction> &fractions, F
     return;
   }
   double total = 0.0;
-  for (const ParticleDesc &p : particles) total += ParticleVolume(dim, p.radius);
+  for (const ParticleDesc &p : particles) total += ShapeVolume(dim, p);
   std::vector<double> have(fractions.size(), 0.0);
   for (int i : order) {
     size_t best = 0;
     for (size_t k = 1; k < fractions.size(); ++k)
       if (fractions[k].fraction * total - have[k] > fractions[best].fraction * total - have[best]) best = k;
     particles[i].material = fractions[best].material;
-    have[best] += ParticleVolume(dim, particles[i].radius);
+    have[best] += ShapeVolume(dim, particles[i]);
   }
 }
 

@@ -5,6 +5,7 @@
 
 #include "utils/Format.hh"
 #include "utils/Options.hh"
+#include "utils/SplitMix64.hh"
 
 namespace compax {
 
@@ -40,39 +41,64 @@ bool ParticleDesc::contains(int dim, const double *x) const
   return u * u + v * v < 1.0;
 }
 
-PetscErrorCode ApplyShapes(MPI_Comm comm, int dim, std::vector<ParticleDesc> &particles)
+PetscErrorCode ShapeSettings::setFromOptions(MPI_Comm comm, int dim)
 {
   const char *shapes[] = {"disc", "ellipse"};
-  PetscInt shape = 0;
-  PetscReal aspect = 1.0;
-  PetscBool hasShape = PETSC_FALSE, hasAspect = PETSC_FALSE, hasOrientation = PETSC_FALSE;
+  PetscInt shape = 0, s = 1;
+  PetscReal a = 1.0;
+  PetscBool hasShape = PETSC_FALSE, hasAspect = PETSC_FALSE, hasOrientation = PETSC_FALSE, random = PETSC_FALSE;
+  PetscBool hasRandom = PETSC_FALSE, hasSeed = PETSC_FALSE;
   std::vector<double> degrees;
   const char *pre = "particles_";
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, pre, "Particle shapes", "scene");
   PetscCall(PetscOptionsEList("-shape", "2D particle shape: disc, or ellipse of semi-major axis -particles_radius(i)",
                               nullptr, shapes, 2, shapes[shape], &shape, &hasShape));
-  PetscCall(PetscOptionsReal("-aspect", "shape ellipse: semi-major over semi-minor axis (>= 1)", nullptr, aspect,
-                             &aspect, &hasAspect));
+  PetscCall(PetscOptionsReal("-aspect", "shape ellipse: semi-major over semi-minor axis (>= 1)", nullptr, a, &a,
+                             &hasAspect));
   PetscCall(OptionsRealArray(comm, pre, "-orientation",
                              "shape ellipse: angle of each major axis from +x, or one for all (degrees)", nullptr,
                              degrees, &hasOrientation));
+  PetscCall(PetscOptionsBool("-orientation_random", "shape ellipse: orientations uniform in [0, 180) degrees",
+                             nullptr, random, &random, &hasRandom));
+  PetscCall(PetscOptionsInt("-orientation_seed", "Seed of -particles_orientation_random", nullptr, s, &s, &hasSeed));
   PetscOptionsEnd();
   PetscCheck(dim == 2 || !hasShape, comm, PETSC_ERR_USER_INPUT,
              "-particles_shape sets 2D shapes: 3D particles are spheres");
-  PetscCheck(shape == 1 || !(hasAspect || hasOrientation), comm, PETSC_ERR_USER_INPUT,
-             "-particles_%s has no effect without -particles_shape ellipse", hasAspect ? "aspect" : "orientation");
-  if (shape == 0) PetscFunctionReturn(0);
+  const char *extra = hasAspect ? "aspect" : hasOrientation ? "orientation" : hasRandom ? "orientation_random" : "orientation_seed";
+  PetscCheck(shape == 1 || !(hasAspect || hasOrientation || hasRandom || hasSeed), comm, PETSC_ERR_USER_INPUT,
+             "-particles_%s has no effect without -particles_shape ellipse", extra);
+  ellipse = shape == 1;
+  if (!ellipse) PetscFunctionReturn(0);
   PetscCheck(hasAspect, comm, PETSC_ERR_USER_INPUT, "-particles_shape ellipse needs -particles_aspect");
-  PetscCheck(std::isfinite(aspect) && aspect >= 1.0, comm, PETSC_ERR_USER_INPUT,
-             "-particles_aspect = %s must be at least 1 (semi-major over semi-minor axis)", FormatReal(aspect).c_str());
+  PetscCheck(std::isfinite(a) && a >= 1.0, comm, PETSC_ERR_USER_INPUT,
+             "-particles_aspect = %s must be at least 1 (semi-major over semi-minor axis)", FormatReal(a).c_str());
+  PetscCheck(!(random && hasOrientation), comm, PETSC_ERR_USER_INPUT,
+             "give either -particles_orientation or -particles_orientation_random, not both");
+  PetscCheck(random || !hasSeed, comm, PETSC_ERR_USER_INPUT,
+             "-particles_orientation_seed has no effect without -particles_orientation_random");
+  PetscCheck(s >= 0, comm, PETSC_ERR_USER_INPUT, "-particles_orientation_seed = %d must not be negative", (int)s);
+  aspect = a;
+  randomOrientation = random;
+  seed = (std::uint64_t)s;
+  orientations.clear();
+  for (double d : degrees) orientations.push_back(d * M_PI / 180.0);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ShapeSettings::apply(MPI_Comm comm, std::vector<ParticleDesc> &particles) const
+{
+  PetscFunctionBeginUser;
+  if (!ellipse) PetscFunctionReturn(0);
   const size_t n = particles.size();
-  PetscCheck(degrees.empty() || degrees.size() == 1 || degrees.size() == n, comm, PETSC_ERR_USER_INPUT,
+  PetscCheck(orientations.size() <= 1 || orientations.size() == n, comm, PETSC_ERR_USER_INPUT,
              "-particles_orientation has %d values for %d particles (give one, or one per particle)",
-             (int)degrees.size(), (int)n);
+             (int)orientations.size(), (int)n);
+  SplitMix64 rng(seed);
   for (size_t i = 0; i < n; ++i) {
     particles[i].aspect = aspect;
-    if (!degrees.empty()) particles[i].orientation = (degrees.size() == 1 ? degrees[0] : degrees[i]) * M_PI / 180.0;
+    if (randomOrientation) particles[i].orientation = M_PI * rng.uniform();
+    else if (!orientations.empty()) particles[i].orientation = orientations.size() == 1 ? orientations[0] : orientations[i];
   }
   PetscFunctionReturn(0);
 }
@@ -100,6 +126,18 @@ bool ShapesOverlap(int dim, const ParticleDesc &a, const ParticleDesc &b)
       if (q->contains(2, x)) return true;
     }
   return false;
+}
+
+bool ShapesCloserThan(int dim, const ParticleDesc &a, const ParticleDesc &b, double c)
+{
+  if (c == 0.0) return ShapesOverlap(dim, a, b);
+  ParticleDesc ga = a, gb = b;
+  for (ParticleDesc *g : {&ga, &gb}) {
+    const double semiMinor = g->radius / g->aspect;
+    g->radius += 0.5 * c;
+    g->aspect = g->radius / (semiMinor + 0.5 * c);
+  }
+  return ShapesOverlap(dim, ga, gb);
 }
 
 }  // namespace compax

@@ -57,6 +57,7 @@ class CellGrid {
 // The radii of the bed, in drawing order.
 std::vector<double> DrawRadii(const PackingRequest &req, const RadiusDistribution &dist, SplitMix64 &rng)
 {
+  const double shrink = req.shapes.ellipse ? 1.0 / req.shapes.aspect : 1.0;  // an ellipse's area over its circle's
   std::vector<double> r;
   if (req.count > 0) {
     for (int i = 0; i < req.count; ++i) r.push_back(dist.sample(rng));
@@ -66,10 +67,10 @@ std::vector<double> DrawRadii(const PackingRequest &req, const RadiusDistributio
   double solid = 0.0;
   while (solid < target) {
     r.push_back(dist.sample(rng));
-    solid += ParticleVolume(req.dim, r.back());
+    solid += shrink * ParticleVolume(req.dim, r.back());
   }
   // The last draw crossed the target: keep it only if that is closer.
-  if (r.size() > 1 && solid - target > target - (solid - ParticleVolume(req.dim, r.back()))) r.pop_back();
+  if (r.size() > 1 && solid - target > target - (solid - shrink * ParticleVolume(req.dim, r.back()))) r.pop_back();
   return r;
 }
 
@@ -164,6 +165,10 @@ PetscErrorCode RandomPacking(MPI_Comm comm, const PackingRequest &req, const Rad
                "-particles_region is %s mm wide along axis %d: the largest particle (radius %s) and its clearance "
                "do not fit",
                FormatReal(req.upper[d] - req.lower[d]).c_str(), d, FormatReal(largest).c_str());
+  PetscCheck(req.fill != PackingRequest::Fill::Deposition || !req.shapes.ellipse, comm, PETSC_ERR_USER_INPUT,
+             "-particles_fill deposition places discs: ellipses need -particles_fill rsa");
+  PetscCheck(req.shapes.orientations.size() <= 1, comm, PETSC_ERR_USER_INPUT,
+             "-particles_layout random: give one -particles_orientation for all, or -particles_orientation_random");
   if (req.fill == PackingRequest::Fill::Deposition) {
     PetscCall(DepositDiscs(comm, req.lower, req.upper, c, radii, rng, particles));
     PetscFunctionReturn(0);
@@ -171,13 +176,18 @@ PetscErrorCode RandomPacking(MPI_Comm comm, const PackingRequest &req, const Rad
   // Largest first; equal radii keep their drawing order.
   std::stable_sort(radii.begin(), radii.end(), std::greater<double>());
   CellGrid grid(req.dim, req.lower, 2 * radii.front() + c);
+  SplitMix64 turn(req.shapes.seed);  // the ellipses' orientations, a stream of their own
   particles.assign(radii.size(), ParticleDesc());
   double solid = 0.0;
   for (size_t i = 0; i < radii.size(); ++i) {
     ParticleDesc &p = particles[i];
     p.radius = radii[i];
-    const double room = p.radius + c;
+    if (req.shapes.ellipse) {
+      p.aspect = req.shapes.aspect;
+      if (!req.shapes.orientations.empty()) p.orientation = req.shapes.orientations[0];
+    }
     const auto apart = [&](int j) {
+      if (p.ellipse() || particles[j].ellipse()) return ShapesCloserThan(req.dim, p, particles[j], c);
       double d2 = 0.0;
       for (int d = 0; d < req.dim; ++d) d2 += std::pow(p.center[d] - particles[j].center[d], 2);
       const double reach = p.radius + particles[j].radius + c;
@@ -185,8 +195,12 @@ PetscErrorCode RandomPacking(MPI_Comm comm, const PackingRequest &req, const Rad
     };
     bool placed = false;
     for (int a = 0; a < req.attempts && !placed; ++a) {
-      for (int d = 0; d < req.dim; ++d)
+      if (req.shapes.randomOrientation) p.orientation = M_PI * turn.uniform();
+      for (int d = 0; d < req.dim; ++d) {
+        const double axis[3] = {d == 0 ? 1.0 : 0.0, d == 1 ? 1.0 : 0.0, d == 2 ? 1.0 : 0.0};
+        const double room = p.reach(axis) + c;
         p.center[d] = req.lower[d] + room + (req.upper[d] - req.lower[d] - 2 * room) * rng.uniform();
+      }
       placed = grid.none(p.center, apart);
     }
     PetscCheck(placed, comm, PETSC_ERR_USER_INPUT,
@@ -196,7 +210,7 @@ PetscErrorCode RandomPacking(MPI_Comm comm, const PackingRequest &req, const Rad
                (int)i + 1, (int)radii.size(), FormatReal(p.radius).c_str(), req.attempts,
                FormatReal(solid / req.boxVolume()).c_str());
     grid.insert((int)i, p.center);
-    solid += ParticleVolume(req.dim, p.radius);
+    solid += ShapeVolume(req.dim, p);
   }
   PetscFunctionReturn(0);
 }

@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "solver/scene/ParticleShapes.hh"
 #include "solver/scene/RadiusDistribution.hh"
 #include "solver/scene/Scene.hh"
 
@@ -40,6 +41,7 @@ struct PackingRequest {
   double clearance = 0.0;
   std::uint64_t seed = 1;
   int attempts = 100000;  // tries per particle
+  ShapeSettings shapes;   // ellipses: placed as themselves by rsa (deposition places discs only)
 
   // Reads -particles_fill, -particles_region, -particles_count, -particles_initial_density, -particles_seed,
   // -particles_clearance and -particles_placement_attempts, and checks them.
@@ -50,7 +52,10 @@ struct PackingRequest {
 // The volume of a disc (area) or sphere of radius r.
 double ParticleVolume(int dim, double r);
 
-// Draws and places the bed; particles get centres and radii (no material), in placement order.
+// Draws and places the bed; particles get centres, radii, aspects and orientations (no material),
+// in placement order. Ellipses: each try draws the orientation too (a fixed one, or uniform from
+// the shapes' own seed), keeps the ellipse's reach plus the clearance from the box's sides, and
+// tests the particles placed by ShapesCloserThan.
 PetscErrorCode RandomPacking(MPI_Comm comm, const PackingRequest &req, const RadiusDistribution &radii,
                              std::vector<ParticleDesc> &particles);
 

@@ -132,12 +132,13 @@ PetscErrorCode SetVelocities(MPI_Comm comm, int dim, const std::vector<double> &
 
 }  // namespace
 
-PetscErrorCode Scene::applyShapes(MPI_Comm comm)
+PetscErrorCode Scene::applyShapes(MPI_Comm comm, const ShapeSettings &shapes)
 {
   PetscFunctionBeginUser;
-  PetscCall(ApplyShapes(comm, dim, particles));
+  // A random bed has placed its shapes (RandomPacking): only its density and top are left.
+  if (!packing.random) PetscCall(shapes.apply(comm, particles));
   if (packing.random) {
-    // The bed was placed as circumscribing circles: its density and top are its shapes'.
+    // From the shapes themselves.
     double solid = 0.0;
     const double up[3] = {0.0, dim == 2 ? 1.0 : 0.0, dim == 3 ? 1.0 : 0.0};
     packing.top = packing.lower[dim - 1];
@@ -150,13 +151,14 @@ PetscErrorCode Scene::applyShapes(MPI_Comm comm)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode Scene::readRandomBed(MPI_Comm comm, double radius, bool hasRadius)
+PetscErrorCode Scene::readRandomBed(MPI_Comm comm, double radius, bool hasRadius, const ShapeSettings &shapes)
 {
   PackingRequest req;
   RadiusDistribution dist;
   PetscBool hasDistribution = PETSC_FALSE;
   PetscFunctionBeginUser;
   PetscCall(req.setFromOptions(comm, dim));
+  req.shapes = shapes;
   PetscCall(PetscOptionsHasName(nullptr, nullptr, "-particles_radius_distribution", &hasDistribution));
   if (hasRadius) {
     // One size: the simplest bed, and the one a lattice is compared with.
@@ -218,6 +220,8 @@ PetscErrorCode Scene::readParticles(MPI_Comm comm)
 
   particles.clear();
   packing = PackingInfo();
+  ShapeSettings shapes;
+  PetscCall(shapes.setFromOptions(comm, dim));
   if (layout != 3)
     PetscCall(CheckNoOptionsOf(comm, layouts[layout], "random",
                                {"fill", "region", "count", "initial_density", "seed", "clearance", "placement_attempts",
@@ -235,7 +239,7 @@ PetscErrorCode Scene::readParticles(MPI_Comm comm)
     PetscCheck(!hasCenters && !hasRadii && !hasLattice && (layout == 3 || !hasRadius), comm, PETSC_ERR_USER_INPUT,
                "-particles_layout %s places its own particles: -particles_%s has no effect", layouts[layout],
                hasCenters ? "centers" : hasRadii ? "radii" : hasLattice ? "nx" : "radius");
-    if (layout == 3) PetscCall(readRandomBed(comm, radius, hasRadius));
+    if (layout == 3) PetscCall(readRandomBed(comm, radius, hasRadius, shapes));
     else PetscCall(ReadBedFile(comm, dim, particles, fromFile));
   } else if (layout == 0) {
     PetscCall(ListParticles(comm, dim, centers, radii, particles));
@@ -246,7 +250,7 @@ PetscErrorCode Scene::readParticles(MPI_Comm comm)
     PetscCall(LatticeParticles(comm, dim, layout == 2, {(int)nx, (int)ny, (int)nz}, radius, gap, origin, particles));
   }
   PetscCall(SetVelocities(comm, dim, velocity, particles));
-  PetscCall(applyShapes(comm));
+  PetscCall(applyShapes(comm, shapes));
   PetscCall(assignMaterials(comm, mats, hasMats, pattern, hasPattern, fromFile));
   PetscFunctionReturn(0);
 }

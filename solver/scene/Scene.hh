@@ -14,6 +14,7 @@
 namespace compax {
 
 struct TemplateMesh;
+struct ShapeSettings;
 
 struct ParticleDesc {
   std::array<double, 3> center{0.0, 0.0, 0.0};
@@ -71,9 +72,10 @@ struct Scene {
  private:
   PetscErrorCode readParticles(MPI_Comm comm);
   // -particles_layout random: the bed (RandomPacking.hh); radius: -particles_radius if set (one size).
-  PetscErrorCode readRandomBed(MPI_Comm comm, double radius, bool hasRadius);
-  // -particles_shape and its options (ParticleShapes.hh); a random bed's density and top then.
-  PetscErrorCode applyShapes(MPI_Comm comm);
+  PetscErrorCode readRandomBed(MPI_Comm comm, double radius, bool hasRadius, const ShapeSettings &shapes);
+  // The shapes (ParticleShapes.hh) on a layout that did not place them; a random bed's density and
+  // top from them.
+  PetscErrorCode applyShapes(MPI_Comm comm, const ShapeSettings &shapes);
   // The file's materials (fromFile), or one material for all, one per particle, a pattern, or fractions (MaterialFractions.hh); then
   // the -n_ductile mixture (MixturePlacement.hh).
   PetscErrorCode assignMaterials(MPI_Comm comm, const std::vector<std::string> &mats, bool hasMats,

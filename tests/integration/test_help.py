@@ -36,6 +36,8 @@ OPTIONS = [
     ("particles_shape", "2D particle shape: disc, or ellipse of semi-major axis -particles_radius(i)", "disc"),
     ("particles_aspect", "shape ellipse: semi-major over semi-minor axis (>= 1)", "1"),
     ("particles_orientation", "shape ellipse: angle of each major axis from +x, or one for all (degrees)", "none"),
+    ("particles_orientation_random", "shape ellipse: orientations uniform in [0, 180) degrees", "false"),
+    ("particles_orientation_seed", "Seed of -particles_orientation_random", "1"),
     ("particles_material_fractions", "Materials by fraction, name:fraction,... (fractions add up to 1), assigned at "
      "random", "none"),
     ("particles_material_basis", "What -particles_material_fractions are fractions of", "volume"),

@@ -258,3 +258,35 @@ def test_shipped_polydisperse_scene_builds_its_bed(tmp_path):
     assert max(b + q for b, q in zip(y, r)) <= 9.0
     worst = min(math.hypot(x[i] - x[j], y[i] - y[j]) - r[i] - r[j] for i in range(200) for j in range(i))
     assert worst >= -1e-12
+
+
+def test_random_ellipses(bed, tmp_path):
+    """A random bed of ellipses (aspect 1.5, random orientations): packing.csv names each one's
+    shape, aspect and orientation; the density is Σ πab over the region (to 1e-6); the same
+    orientation seed gives the same file, another seed other orientations at other places."""
+    shape = ["-particles_shape", "ellipse", "-particles_aspect", "1.5", "-particles_orientation_random"]
+    a = run_bed(bed, tmp_path / "a", *shape, "-particles_count", "12")
+    rows = packing(a)
+    assert all(p["shape"] == "ellipse" and float(p["aspect"]) == 1.5 for p in rows)
+    t = [float(p["orientation"]) for p in rows]
+    assert all(0 <= x < math.pi for x in t) and len(set(t)) == 12
+    r = [float(p["radius"]) for p in rows]
+    s = json.loads((a / "summary.json").read_text())["packing"]
+    assert s["initial_density"] == pytest.approx(sum(math.pi * q * q / 1.5 for q in r) / 9.0, rel=1e-6)
+    b = run_bed(bed, tmp_path / "b", *shape, "-particles_count", "12")
+    c = run_bed(bed, tmp_path / "c", *shape, "-particles_count", "12", "-particles_orientation_seed", "2")
+    assert (a / "packing.csv").read_bytes() == (b / "packing.csv").read_bytes()
+    assert [float(p["orientation"]) for p in packing(c)] != t
+
+
+@pytest.mark.parametrize("args,message", [
+    (["-particles_fill", "deposition"], "-particles_fill deposition places discs: ellipses need -particles_fill rsa"),
+    (["-particles_orientation", "0,30"],
+     "-particles_layout random: give one -particles_orientation for all, or -particles_orientation_random"),
+    (["-particles_orientation", "30", "-particles_orientation_random"],
+     "give either -particles_orientation or -particles_orientation_random, not both"),
+    (["-particles_orientation_seed", "3"],
+     "-particles_orientation_seed has no effect without -particles_orientation_random"),
+])
+def test_bad_random_ellipses(bed, outdir, args, message):  # noqa: F811
+    assert_refused(outdir, bed + ["-particles_shape", "ellipse", "-particles_aspect", "1.5", *args], message)

@@ -266,3 +266,83 @@ TEST(RandomBed, DepositionIsDenserThanSequentialAddition)
   EXPECT_GT(phi, 0.75) << phi;
   EXPECT_LT(phi, 0.9069) << phi;  // hexagonal close packing, the densest possible
 }
+
+namespace {
+
+// Ellipse boundary point k of n (global coordinates), written here from the definition.
+std::array<double, 2> EllipsePoint(const ParticleDesc &p, int k, int n)
+{
+  const double t = 2 * M_PI * k / n, a = p.radius, b = p.radius / p.aspect;
+  const double c = std::cos(p.orientation), s = std::sin(p.orientation);
+  const double x = a * std::cos(t), y = b * std::sin(t);
+  return {p.center[0] + c * x - s * y, p.center[1] + s * x + c * y};
+}
+
+bool Inside(const ParticleDesc &p, const std::array<double, 2> &x)
+{
+  const double c = std::cos(p.orientation), s = std::sin(p.orientation);
+  const double dx = x[0] - p.center[0], dy = x[1] - p.center[1];
+  const double u = (c * dx + s * dy) / p.radius, v = (-s * dx + c * dy) * p.aspect / p.radius;
+  return u * u + v * v < 1.0 - 1e-9;
+}
+
+PackingRequest Ellipses(double density, bool random)
+{
+  PackingRequest q = Box(2, 8.0, 0, density, 0.01, 6);
+  q.shapes.ellipse = true;
+  q.shapes.aspect = 2.0;
+  q.shapes.randomOrientation = random;
+  if (!random) q.shapes.orientations = {0.3};
+  return q;
+}
+
+}  // namespace
+
+// Requirement: random sequential addition places ellipses (aspect 2) as themselves: no two
+// overlap, checked here with 4000 points on each boundary (ten times the placement's own
+// sampling, so a miss of the placement would show), and every boundary point lies inside the
+// box less the clearance; with random orientations and with one fixed orientation.
+TEST(RandomBed, EllipsesNeverOverlap)
+{
+  for (bool random : {true, false}) {
+    const PackingRequest q = Ellipses(0.3, random);
+    std::vector<ParticleDesc> p;
+    ASSERT_EQ(RandomPacking(PETSC_COMM_SELF, q, Lognormal(), p), 0);
+    ASSERT_GT(p.size(), 100u);
+    for (size_t i = 0; i < p.size(); ++i) {
+      EXPECT_EQ(p[i].aspect, 2.0);
+      if (!random) EXPECT_EQ(p[i].orientation, 0.3);
+      for (int k = 0; k < 4000; ++k) {
+        const auto x = EllipsePoint(p[i], k, 4000);
+        ASSERT_TRUE(x[0] >= 0.01 - 1e-12 && x[0] <= 8 - 0.01 + 1e-12 && x[1] >= 0.01 - 1e-12 &&
+                    x[1] <= 8 - 0.01 + 1e-12)
+            << "particle " << i;
+      }
+      for (size_t j = 0; j < i; ++j) {
+        if (std::hypot(p[i].center[0] - p[j].center[0], p[i].center[1] - p[j].center[1]) >= p[i].radius + p[j].radius)
+          continue;
+        for (int k = 0; k < 4000; ++k)
+          ASSERT_FALSE(Inside(p[j], EllipsePoint(p[i], k, 4000)) || Inside(p[i], EllipsePoint(p[j], k, 4000)))
+              << "ellipses " << i << " and " << j;
+      }
+    }
+  }
+}
+
+// Requirement: random orientations are uniform on [0, π) (Kolmogorov–Smirnov, p > 0.01, over the
+// bed's particles), and the density target counts the ellipses' own area πab, to one particle.
+TEST(RandomBed, EllipseOrientationsAreUniform)
+{
+  const PackingRequest q = Ellipses(0.3, true);
+  std::vector<ParticleDesc> p;
+  ASSERT_EQ(RandomPacking(PETSC_COMM_SELF, q, Lognormal(), p), 0);
+  std::vector<double> t;
+  double area = 0.0, largest = 0.0;
+  for (const auto &x : p) {
+    t.push_back(x.orientation);
+    area += M_PI * x.radius * x.radius / x.aspect;
+    largest = std::max(largest, M_PI * x.radius * x.radius / x.aspect);
+  }
+  EXPECT_GT(KolmogorovSmirnovP(t, [](double x) { return std::min(std::max(x / M_PI, 0.0), 1.0); }), 0.01);
+  EXPECT_LE(std::abs(area / 64.0 - 0.3), 0.5 * largest / 64.0);
+}
