@@ -57,26 +57,30 @@ class CellGrid {
 // The radii of the bed, in drawing order.
 std::vector<double> DrawRadii(const PackingRequest &req, const RadiusDistribution &dist, SplitMix64 &rng)
 {
-  const double shrink = req.shapes.ellipse ? 1.0 / req.shapes.aspect : 1.0;  // an ellipse's area over its circle's
   std::vector<double> r;
   if (req.count > 0) {
     for (int i = 0; i < req.count; ++i) r.push_back(dist.sample(rng));
     return r;
   }
+  // The volume of a drawn particle: its shape's (an ellipse's πab).
+  ParticleDesc shape;
+  if (req.shapes.ellipse) shape.aspect = req.shapes.aspect;
+  const auto volume = [&](double radius) {
+    shape.radius = radius;
+    return ShapeVolume(req.dim, shape);
+  };
   const double target = req.density * req.boxVolume();
   double solid = 0.0;
   while (solid < target) {
     r.push_back(dist.sample(rng));
-    solid += shrink * ParticleVolume(req.dim, r.back());
+    solid += volume(r.back());
   }
   // The last draw crossed the target: keep it only if that is closer.
-  if (r.size() > 1 && solid - target > target - (solid - shrink * ParticleVolume(req.dim, r.back()))) r.pop_back();
+  if (r.size() > 1 && solid - target > target - (solid - volume(r.back()))) r.pop_back();
   return r;
 }
 
 }  // namespace
-
-double ParticleVolume(int dim, double r) { return dim == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r; }
 
 double PackingRequest::boxVolume() const
 {

@@ -49,9 +49,6 @@ struct PackingRequest {
   double boxVolume() const;
 };
 
-// The volume of a disc (area) or sphere of radius r.
-double ParticleVolume(int dim, double r);
-
 // Draws and places the bed; particles get centres, radii, aspects and orientations (no material),
 // in placement order. Ellipses: each try draws the orientation too (a fixed one, or uniform from
 // the shapes' own seed), keeps the ellipse's reach plus the clearance from the box's sides, and

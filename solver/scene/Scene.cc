@@ -315,12 +315,12 @@ PetscErrorCode Scene::checkParticles(MPI_Comm comm) const
         const double dx = particles[i].center[d] - particles[j].center[d];
         d2 += dx * dx;
       }
-      const double rsum = particles[i].radius + particles[j].radius;
-      PetscCheck(particles[i].ellipse() || particles[j].ellipse(), comm, PETSC_ERR_USER_INPUT,
-                 "particles %d and %d overlap (centre distance %s < sum of radii %s)", (int)i, (int)j,
-                 FormatReal(std::sqrt(d2)).c_str(), FormatReal(rsum).c_str());
-      SETERRQ(comm, PETSC_ERR_USER_INPUT, "particles %d and %d overlap (ellipses, centre distance %s)", (int)i, (int)j,
-              FormatReal(std::sqrt(d2)).c_str());
+      const std::string d = FormatReal(std::sqrt(d2));
+      if (particles[i].ellipse() || particles[j].ellipse())
+        SETERRQ(comm, PETSC_ERR_USER_INPUT, "particles %d and %d overlap (ellipses, centre distance %s)", (int)i,
+                (int)j, d.c_str());
+      SETERRQ(comm, PETSC_ERR_USER_INPUT, "particles %d and %d overlap (centre distance %s < sum of radii %s)", (int)i,
+              (int)j, d.c_str(), FormatReal(particles[i].radius + particles[j].radius).c_str());
     }
   PetscFunctionReturn(0);
 }
