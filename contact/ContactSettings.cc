@@ -68,13 +68,21 @@ PetscErrorCode ContactSettings::readPairFriction(MPI_Comm comm, const std::vecto
   PetscOptionsBegin(comm, "contact_friction_", "Friction between particle materials", "contact");
   for (size_t a = 0; a < nm; ++a)
     for (size_t b = a; b < nm; ++b) {
-      const std::string opt = "-" + materials[a] + "_" + materials[b];
-      PetscReal mu = muAll;
-      PetscBool set = PETSC_FALSE;
-      PetscCall(PetscOptionsReal(opt.c_str(), "Coulomb friction coefficient between the two materials",
+      // A pair is one pair in either order: -contact_friction_<a>_<b> or _<b>_<a>, not both.
+      const std::string ab = "-" + materials[a] + "_" + materials[b], ba = "-" + materials[b] + "_" + materials[a];
+      PetscReal mu = muAll, other = muAll;
+      PetscBool set = PETSC_FALSE, setOther = PETSC_FALSE;
+      PetscCall(PetscOptionsReal(ab.c_str(), "Coulomb friction coefficient between the two materials (either order)",
                                  nullptr, mu, &mu, &set));
+      if (b != a) PetscCall(PetscOptionsReal(ba.c_str(), "Coulomb friction coefficient between the two materials "
+                                             "(either order)", nullptr, other, &other, &setOther));
+      PetscCheck(!(set && setOther), comm, PETSC_ERR_USER_INPUT,
+                 "-contact_friction_%s and -contact_friction_%s name the same pair: give one", ab.c_str() + 1,
+                 ba.c_str() + 1);
+      if (setOther) mu = other;
       PetscCheck(mu >= 0.0 && std::isfinite(mu), comm, PETSC_ERR_USER_INPUT,
-                 "-contact_friction_%s = %g must be non-negative", opt.c_str() + 1, (double)mu);
+                 "-contact_friction_%s = %s must be non-negative", (setOther ? ba : ab).c_str() + 1,
+                 FormatReal(mu).c_str());
       particleFriction[a * nm + b] = particleFriction[b * nm + a] = mu;
     }
   PetscOptionsEnd();

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <petscsys.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,16 @@ class RigidBody {
     for (int k = 0; k < dim - 1; ++k) a *= hi_[k] - lo_[k];
     return a;
   }
+
+  // Distance from x to the face (its segment or rectangle, not its plane) at time t.
+  double distance(const Vec &x, double t) const
+  {
+    Vec d = x - o_ - displacement(t), q = Vec::Zero();
+    for (int k = 0; k < dim - 1; ++k) q += std::min(std::max(d.dot(axes_[k]), lo_[k]), hi_[k]) * axes_[k];
+    return (d - q).norm();
+  }
+  // The times of the displacement history (the motion is linear between them).
+  const std::vector<double> &historyTimes() const { return times_; }
 
   // Friction coefficient against particles (0: frictionless, no friction terms assembled).
   double friction() const { return mu_; }

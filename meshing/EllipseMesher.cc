@@ -62,13 +62,8 @@ std::string EllipseMesher::invalid(const EllipseMeshParams &p)
   else if (!(std::isfinite(p.h_surface) && p.h_surface > 0 && p.h_surface <= p.b))
     msg << "h_surface must be positive and not exceed the semi-minor axis (got h_surface = " << p.h_surface
         << ", b = " << p.b << ")";
-  else if (!(std::isfinite(p.h_interior) && p.h_interior >= p.h_surface))
-    msg << "h_interior must be finite and >= h_surface (got h_interior = " << p.h_interior
-        << ", h_surface = " << p.h_surface << ")";
-  else if (!std::isfinite(p.grading_distance))
-    msg << "grading_distance must be finite (<= 0 selects 0.5 * b)";
-  else if (p.order != 1 && p.order != 2)
-    msg << "order must be 1 or 2 (got " << p.order << ")";
+  else
+    msg << InvalidSizes(p.h_surface, p.h_interior, p.grading_distance, p.order, "0.5 * b");
   return msg.str();
 }
 

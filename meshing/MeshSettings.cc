@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "utils/Format.hh"
 #include "utils/Options.hh"
@@ -38,6 +39,10 @@ PetscErrorCode MeshSettings::setFromOptions(MPI_Comm comm, int dim, double rmin)
                              "3D: distance from a pole within which -mesh_h_pole holds; the size grows "
                              "to h_surface over as much again (mm)",
                              nullptr, pole_radius, &pole_radius, nullptr));
+  PetscCall(PetscOptionsReal("-max_cells",
+                             "Largest number of cells the particles' meshes may have, estimated before meshing "
+                             "(a guard against sizes that would exhaust the memory)",
+                             nullptr, max_cells, &max_cells, nullptr));
   PetscOptionsEnd();
   order = (int)ord;
   symmetric = sym;
@@ -67,6 +72,34 @@ PetscErrorCode MeshSettings::check(MPI_Comm comm, int dim, double rmin) const
              "-mesh_pole_radius = %s must be positive and at most half the smallest radius (%s) with -mesh_h_pole",
              FormatReal(pole_radius).c_str(), FormatReal(0.5 * rmin).c_str());
   PetscCall(CheckNonNegative(comm, "-mesh_grading_distance", grading_distance, " (0: R/2)"));
+  PetscCall(CheckPositive(comm, "-mesh_max_cells", max_cells));
+  PetscFunctionReturn(0);
+}
+
+double MeshSettings::estimateCells(int dim, const std::vector<double> &radii) const
+{
+  // The poles of -mesh_h_pole are small patches: the surface at h_surface dominates.
+  const double hs = h_surface, hi = h_interior;
+  double cells = 0.0;
+  for (double R : radii) {
+    const double g = std::min(grading_distance > 0.0 ? grading_distance : 0.5 * R, R);
+    if (dim == 2) cells += 2.3 * (M_PI * R * R / (hi * hi) + 2 * M_PI * R * g / (hs * hi));
+    else cells += 6.0 * (4.0 / 3.0 * M_PI * R * R * R / (hi * hi * hi) + 4 * M_PI * R * R * g * (hi + hs) / (2 * hs * hs * hi * hi));
+  }
+  return cells;
+}
+
+PetscErrorCode MeshSettings::checkCells(MPI_Comm comm, int dim, const std::vector<double> &radii) const
+{
+  PetscFunctionBeginUser;
+  const double n = estimateCells(dim, radii);
+  char estimate[32];
+  std::snprintf(estimate, sizeof(estimate), "%.2g", n);
+  PetscCheck(n <= max_cells, comm, PETSC_ERR_USER_INPUT,
+             "-mesh_h_surface %s and -mesh_h_interior %s would make about %s cells (%d particles), more than "
+             "-mesh_max_cells %s: use larger sizes, or raise -mesh_max_cells if the memory allows",
+             FormatReal(h_surface).c_str(), FormatReal(h_interior).c_str(), estimate, (int)radii.size(),
+             FormatReal(max_cells).c_str());
   PetscFunctionReturn(0);
 }
 

@@ -4,6 +4,8 @@
 
 #include <petscsys.h>
 
+#include <vector>
+
 namespace compax {
 
 struct MeshSettings {
@@ -16,6 +18,8 @@ struct MeshSettings {
   // 3D: element size at the spheres' poles (0, 0, ±R) within pole_radius of them (0: none;
   // SphereMeshParams).
   double h_pole = 0.0, pole_radius = 0.0;
+  // Refuse a scene whose cells are estimated above this before meshing (-mesh_max_cells).
+  double max_cells = 4e6;
   // The element size where contact happens, which the halo thickness is a fraction of.
   double contactSize() const { return h_pole > 0.0 ? h_pole : h_surface; }
 
@@ -23,6 +27,15 @@ struct MeshSettings {
   // h_interior R/4 of the smallest radius rmin, which also bounds -mesh_pole_radius; the poles of
   // -mesh_h_pole exist only in dimension 3.
   PetscErrorCode setFromOptions(MPI_Comm comm, int dim, double rmin);
+
+  // The cells gmsh would make for particles of these circumscribing radii, estimated before
+  // meshing: per particle c (V/h_i^d + ∫ S dx / h(x)^d over the band of depth g where the size
+  // grows linearly from h_surface to h_interior), the band integral S g / (h_s h_i) in 2D and
+  // S g (h_i + h_s) / (2 h_s² h_i²) in 3D; V and S the circumscribing disc's or sphere's, c the
+  // cells per unit area or volume at unit size (2.3 triangles, 6 tetrahedra).
+  double estimateCells(int dim, const std::vector<double> &radii) const;
+  // Refuses the scene when estimateCells exceeds max_cells, before gmsh could exhaust the memory.
+  PetscErrorCode checkCells(MPI_Comm comm, int dim, const std::vector<double> &radii) const;
 
  private:
   PetscErrorCode check(MPI_Comm comm, int dim, double rmin) const;

@@ -5,12 +5,25 @@
 #include <algorithm>
 
 #include <cmath>
+#include <sstream>
 #include <utility>
 #include <vector>
 
 #include "meshing/TriangleAssembly.hh"
 
 namespace compax {
+
+std::string InvalidSizes(double hs, double hi, double grading, int order, const char *gradingDefault)
+{
+  std::ostringstream msg;
+  if (!(std::isfinite(hi) && hi >= hs))
+    msg << "h_interior must be finite and >= h_surface (got h_interior = " << hi << ", h_surface = " << hs << ")";
+  else if (!std::isfinite(grading))
+    msg << "grading_distance must be finite (<= 0 selects " << gradingDefault << ")";
+  else if (order != 1 && order != 2)
+    msg << "order must be 1 or 2 (got " << order << ")";
+  return msg.str();
+}
 
 void SetBoundarySizeField(const std::vector<int> &curves, double curveLength, double hs, double hi, double grading)
 {

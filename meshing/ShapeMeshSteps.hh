@@ -12,6 +12,11 @@
 
 namespace compax {
 
+// Why a 2D shape's sizes are refused after its surface size passed: h_interior below h_surface, a
+// non-finite grading distance (gradingDefault says what <= 0 selects), an order other than 1 or 2;
+// empty if none.
+std::string InvalidSizes(double hs, double hi, double grading, int order, const char *gradingDefault);
+
 // gmsh's background size: hs at the curves (of total length curveLength), growing linearly to hi
 // over the grading distance. The Distance field samples the curves every hs / 4, which keeps the
 // size error near them at a few percent. Call inside a GmshSession, after synchronising.

@@ -40,6 +40,7 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import compax_io  # noqa: E402
+import compax_runs  # noqa: E402
 import force_curve  # noqa: E402
 import plot_fields  # noqa: E402
 
@@ -77,10 +78,11 @@ def features(outdir, window):
 
 
 def run_case(exe, scene, options, outdir):
-    """One compax run into outdir, unless it already ran there (summary.json written, whatever its
-    status: a run that stopped on an error is reported, not repeated). Returns compax's error line."""
+    """One compax run into outdir, unless a run of the same options finished there (completed, or
+    stopped: a run that stopped on an error is reported, not repeated; compax_runs.py). Returns
+    compax's error line."""
     outdir = pathlib.Path(outdir)
-    if (outdir / "summary.json").is_file():
+    if compax_runs.reusable(exe, scene, options, outdir, ("completed", "stopped")):
         return (outdir / "error.txt").read_text().strip() if (outdir / "error.txt").is_file() else ""
     cmd = [str(exe), "-options_file_yaml", str(scene), "-output_dir", str(outdir)] + options
     print("running:", " ".join(cmd), flush=True)
@@ -90,6 +92,8 @@ def run_case(exe, scene, options, outdir):
         sys.exit(f"{PROG}: error: {' '.join(cmd)} failed: {err}")
     if err:
         (outdir / "error.txt").write_text(err + "\n")
+    elif (outdir / "error.txt").is_file():
+        (outdir / "error.txt").unlink()  # an earlier run's
     return err
 
 

@@ -33,6 +33,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import compax_io  # noqa: E402
+import compax_runs  # noqa: E402
 import curve_study  # noqa: E402
 import plot_fields  # noqa: E402
 
@@ -88,10 +89,12 @@ def main(argv=None):
 
 
 def run_beyond(a, scene, outdir):
-    """One run past the scene's stop density; a run that stops on an error is an outcome here."""
-    if not (outdir / "summary.json").is_file():
-        cmd = [a.exe, "-options_file_yaml", str(scene), "-output_dir", str(outdir), "-stop_relative_density",
-               str(a.beyond), "-load_max_wall_time", str(a.beyond_wall_time)] + [o for o in a.options if o != "--"]
+    """One run past the scene's stop density (reused when a run of the same options finished in
+    outdir: compax_runs.py); a run that stops on an error is an outcome here."""
+    options = ["-stop_relative_density", str(a.beyond), "-load_max_wall_time", str(a.beyond_wall_time)] + \
+        [o for o in a.options if o != "--"]
+    if not compax_runs.reusable(a.exe, scene, options, outdir, ("completed", "stopped")):
+        cmd = [a.exe, "-options_file_yaml", str(scene), "-output_dir", str(outdir)] + options
         print("running:", " ".join(cmd), flush=True)
         proc = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
         if not (outdir / "summary.json").is_file():

@@ -11,8 +11,8 @@ over the quasi-static rows only (`deviation_quasi_static`): the rows of a hybrid
 stages carry the inertia of a mechanism snapping through (the force oscillates about the
 quasi-static curve), while the paper's curves are quasi-static. A run with no quasi-static row
 (-solver_mode explicit) is compared through all its rows in both. Outputs in --out: one directory
-per run, curves.png, deviation.csv. Runs already completed in --out (summary.json present with
-status completed) are not repeated; --jobs runs several at once (longest first).
+per run, curves.png, deviation.csv. Runs already completed in --out with the same options (summary.json
+status completed and the same options hash: compax_runs.py) are not repeated; --jobs runs several at once (longest first).
 """
 import argparse
 import csv
@@ -31,17 +31,17 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import compax_io  # noqa: E402
+import compax_runs  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 
 
 def run_case(exe, scene, options, outdir):
+    """One compax run into outdir, unless a completed run of the same options is there
+    (compax_runs.py)."""
     outdir = pathlib.Path(outdir)
-    summary = outdir / "summary.json"
-    if summary.is_file():
-        with open(summary) as f:
-            if json.load(f).get("status") == "completed":
-                return
+    if compax_runs.reusable(exe, scene, options, outdir):
+        return
     cmd = [str(exe), "-options_file_yaml", str(scene), "-output_dir", str(outdir)] + options
     print("running:", " ".join(cmd), flush=True)
     proc = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)

@@ -47,6 +47,7 @@ import numpy as np
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import cap_fit  # noqa: E402
 import compax_io  # noqa: E402
+import compax_runs  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 COLUMNS = ["path", "theta_deg", "H", "density", "density_reached", "mapped_density", "sigma_x",
@@ -149,8 +150,10 @@ def run_one(exe, scene, outdir, opts):
     summary = outdir / "summary.json"
     if summary.is_file() and stamp.is_file():
         try:
-            done = json.load(open(summary)).get("status") == "completed" and json.load(open(stamp)) == key
-        except (OSError, ValueError):
+            # The stamp says which sweep point this is; compax's options hash that the scene and
+            # the options behind it are unchanged (compax_runs.py).
+            done = json.load(open(stamp)) == key and compax_runs.reusable(exe, scene, opts, outdir)
+        except (OSError, ValueError, RuntimeError):
             done = False
         if done:
             return ""

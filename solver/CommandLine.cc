@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "utils/Format.hh"
@@ -22,6 +23,11 @@ namespace {
 bool CheckYAML(yaml_parser_t &parser, const std::string &what, std::string &msg)
 {
   bool ok = true, done = false, seenRoot = false;
+  // The root mapping's keys, with their lines: a repeated key would silently replace the first
+  // (measured: a repeated particles_radii ran to a force of 0).
+  int depth = 0;
+  bool expectKey = true;
+  std::map<std::string, int> keyLine;
   while (ok && !done) {
     yaml_event_t ev;
     if (!yaml_parser_parse(&parser, &ev)) {
@@ -47,6 +53,25 @@ bool CheckYAML(yaml_parser_t &parser, const std::string &what, std::string &msg)
         msg = s.str();
         ok = false;
       }
+    }
+    if (ok && ev.type == YAML_SCALAR_EVENT && depth == 1) {
+      if (expectKey) {
+        const std::string key((const char *)ev.data.scalar.value, ev.data.scalar.length);
+        const int line = (int)ev.start_mark.line + 1;
+        const auto [it, fresh] = keyLine.emplace(key, line);
+        if (!fresh) {
+          std::ostringstream s;
+          s << what << ": line " << line << ": '" << key << "' is given again (first at line " << it->second
+            << "); give each option once";
+          msg = s.str();
+          ok = false;
+        }
+      }
+      expectKey = !expectKey;
+    } else if (ev.type == YAML_MAPPING_START_EVENT || ev.type == YAML_SEQUENCE_START_EVENT) {
+      ++depth;
+    } else if (ev.type == YAML_MAPPING_END_EVENT || ev.type == YAML_SEQUENCE_END_EVENT) {
+      if (--depth == 1) expectKey = true;  // a nested value ended: a key comes next
     }
     done = ev.type == YAML_STREAM_END_EVENT;
     yaml_event_delete(&ev);

@@ -6,6 +6,9 @@ PetscErrorCode RunSettings::setFromOptions(MPI_Comm comm, const Scene &scene)
 {
   PetscFunctionBeginUser;
   PetscCall(mesh.setFromOptions(comm, scene.dim, scene.smallestRadius()));
+  std::vector<double> radii;
+  for (const ParticleDesc &p : scene.particles) radii.push_back(p.radius);
+  PetscCall(mesh.checkCells(comm, scene.dim, radii));
   PetscCall(contact.setFromOptions(comm, scene.materials));
   PetscCall(load.setFromOptions(comm));
   PetscCall(output.setFromOptions(comm, scene.name));

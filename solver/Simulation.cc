@@ -8,6 +8,7 @@
 
 #include "contact/RigidBody.hh"
 #include "solver/CommandLine.hh"
+#include "solver/ReachCheck.hh"
 #include "solver/RunSettings.hh"
 #include "solver/model/DieMeasures.hh"
 #include "solver/model/Model.hh"
@@ -15,6 +16,8 @@
 #include "solver/output/Recorder.hh"
 #include "solver/scene/Scene.hh"
 #include "utils/Format.hh"
+#include "utils/Options.hh"
+#include "utils/StopSignals.hh"
 
 namespace compax {
 
@@ -39,8 +42,10 @@ PetscErrorCode CheckInitialPlacement(MPI_Comm comm, const Scene &scene, const Ru
       const std::string centre =
         FormatReals(std::vector<double>(p.center.begin(), p.center.begin() + dim));
       double g;
-      // Only particles whose centre faces the body and that reach the plane of its face.
-      const double reach = p.reach(n.data());
+      // Only particles whose centre faces the body and that reach the plane of its face: how far
+      // the particle reaches towards the body, along -n (not +n: a contour is not symmetric).
+      const double towards[3] = {-n[0], -n[1], dim == 3 ? -n[2] : 0.0};
+      const double reach = p.reach(towards);
       if (!body.gap(c, 0.0, g) || std::abs(g) > reach) continue;
       PetscCheck(g >= 0.0, comm, PETSC_ERR_USER_INPUT,
                  "particle %d (centre %s) is behind rigid body '%s': -rigid_%s_normal %s must point "
@@ -81,6 +86,19 @@ PetscErrorCode CheckDie(MPI_Comm comm, const Scene &scene, const DieSettings &di
   for (size_t b = 0; b < bodies.size(); ++b) PetscCall(bodies[b].setFromOptions(comm, scene.rigidBodies[b]));
   DieMeasures<dim> die;
   PetscCall(die.setup(comm, dieSettings.walls, bodies, 0.0));
+  // The relative density is the particles' volume over the die's: a particle outside it would
+  // count without being compacted (and could meet -stop_relative_density on its own).
+  for (size_t i = 0; i < scene.particles.size(); ++i)
+    for (const auto &b : bodies) {
+      if (std::find(dieSettings.walls.begin(), dieSettings.walls.end(), b.name()) == dieSettings.walls.end()) continue;
+      typename RigidBody<dim>::Vec c;
+      for (int d = 0; d < dim; ++d) c(d) = scene.particles[i].center[d];
+      const double side = (c - b.origin(0.0)).dot(b.normal());
+      PetscCheck(side > 0.0, comm, PETSC_ERR_USER_INPUT,
+                 "particle %d (centre %s) is outside the die: behind die wall '%s' (-die_walls counts the "
+                 "particles inside the walls)",
+                 (int)i, FormatReals(std::vector<double>(c.data(), c.data() + dim)).c_str(), b.name().c_str());
+    }
   PetscFunctionReturn(0);
 }
 
@@ -150,7 +168,15 @@ PetscErrorCode Run(MPI_Comm comm, const Scene &scene, RunSettings &settings, Pet
   PetscCall(PetscOptionsHasName(nullptr, nullptr, "-help", &help));
   if (help) PetscFunctionReturn(0);
 
+  settings.output.limits = {settings.die.stop_relative_density, ld.max_steps, ld.max_wall_time};
+  settings.output.startTime = start;
   PetscCall(recorder.setup(scene, settings.output, solver.measures().hasDie(), ld.t_end, &model));
+  std::vector<std::string> warnings;
+  PetscCall(UnreachableParticles<dim>(comm, scene, warnings));
+  for (const std::string &w : warnings) {
+    PetscCall(PetscPrintf(comm, "compax: warning: %s\n", w.c_str()));
+    recorder.addWarning(w);
+  }
   PetscCall(PetscPrintf(comm, "compax: scene %s: %d particles, %d cells, %d dofs (P%d), output %s\n",
                         scene.name.c_str(), model.disc().numParticles(), model.disc().numCells(),
                         model.disc().numDofs(), model.disc().order(), settings.output.dir.c_str()));
@@ -158,6 +184,8 @@ PetscErrorCode Run(MPI_Comm comm, const Scene &scene, RunSettings &settings, Pet
     PetscCall(PetscPrintf(comm, "compax: random bed (seed %llu): initial density %.6g of the region, top of the bed at %s = %.6g\n",
                           (unsigned long long)scene.packing.seed, scene.packing.initialDensity,
                           scene.dim == 2 ? "y" : "z", scene.packing.top));
+  // From here on a stop signal ends the run cleanly after its step (utils/StopSignals.hh).
+  InstallStopSignals();
   // A failed run still writes its summary and the fields of its last accepted step.
   PetscErrorCode ierr = solver.run(recorder);
   PetscLogDouble end;
@@ -171,7 +199,9 @@ PetscErrorCode Run(MPI_Comm comm, const Scene &scene, RunSettings &settings, Pet
   PetscCheck(st.stop.kind != StopReason::Kind::Failed, comm, PETSC_ERR_NOT_CONVERGED, "%s", st.stop.text.c_str());
   PetscCall(PetscPrintf(comm, "compax: done in %.2f s: %d steps (%d explicit, %d stage switches), %d Newton iterations\n",
                         wall, st.steps, st.explicitSteps, st.stageSwitches, st.newtonIts));
-  if (st.stop.kind == StopReason::Kind::Stopped) PetscCall(PetscPrintf(comm, "compax: %s\n", st.stop.str().c_str()));
+  if (st.stop.kind == StopReason::Kind::Stopped || st.stop.kind == StopReason::Kind::Interrupted)
+    PetscCall(PetscPrintf(comm, "compax: %s%s\n", st.stop.str().c_str(),
+                          st.stop.kind == StopReason::Kind::Interrupted ? ", every output written" : ""));
   PetscCall(ReportUnusedOptions(comm));
   PetscFunctionReturn(0);
 }
@@ -193,11 +223,26 @@ PetscErrorCode RunSimulation(MPI_Comm comm, const std::string &sceneName)
                                nullptr, defaultFile, file, sizeof(file), nullptr));
   PetscOptionsEnd();
   PetscCall(InsertDefaultsFromYAML(comm, file));
+  // The problem as given, before anything reads it: -options_hash prints it and stops (study
+  // scripts compare it with a finished run's summary.json before skipping that run).
+  std::string hash;
+  PetscBool printHash = PETSC_FALSE;
+  PetscCall(EffectiveOptionsHash(hash));
+  PetscOptionsBegin(comm, "", "compax options hash", "compax");
+  PetscCall(PetscOptionsBool("-options_hash",
+                             "Print the hash of the effective options (summary.json's options_hash) and exit",
+                             nullptr, printHash, &printHash, nullptr));
+  PetscOptionsEnd();
+  if (printHash) {
+    PetscCall(PetscPrintf(comm, "%s\n", hash.c_str()));
+    PetscFunctionReturn(0);
+  }
   Scene scene;
   scene.name = sceneName;
   PetscCall(scene.setFromOptions(comm));
   RunSettings settings;
   PetscCall(settings.setFromOptions(comm, scene));
+  settings.output.optionsHash = hash;
   if (scene.dim == 2) PetscCall(Run<2>(comm, scene, settings, start));
   else PetscCall(Run<3>(comm, scene, settings, start));
   PetscFunctionReturn(0);

@@ -8,6 +8,7 @@
 
 #include "solver/CommandLine.hh"
 #include "solver/Simulation.hh"
+#include "utils/StopSignals.hh"
 
 static const char help[] =
   "compax: particles as deformable finite-element bodies, compacted by rigid punches.\n"
@@ -30,5 +31,8 @@ int main(int argc, char **argv)
   PetscErrorCode ierr = compax::PushCompaxErrorHandler();
   if (!ierr) ierr = compax::RunSimulation(PETSC_COMM_WORLD, scene);
   PetscFinalize();
-  return ierr ? 1 : 0;
+  if (ierr) return 1;
+  // Interrupted (and everything written): the exit status a shell gives a process the signal
+  // killed, so batch systems and scripts see the interruption.
+  return compax::StopSignal() ? 128 + compax::StopSignal() : 0;
 }

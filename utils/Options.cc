@@ -1,7 +1,15 @@
 #include "utils/Options.hh"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <iterator>
 #include <set>
+#include <sstream>
+#include <utility>
+#include <vector>
 
 #include "utils/Format.hh"
 
@@ -86,6 +94,34 @@ PetscErrorCode CheckNonNegative(MPI_Comm comm, const char *opt, double v, const 
   PetscFunctionBeginUser;
   PetscCheck(v >= 0.0 && std::isfinite(v), comm, PETSC_ERR_USER_INPUT, "%s = %s must be non-negative and finite%s",
              opt, FormatReal(v).c_str(), note);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode EffectiveOptionsHash(std::string &hash)
+{
+  static const char *ignored[] = {"output_dir", "options_file_yaml", "options_file", "log_view", "help",
+                                  "options_hash", "options_left"};
+  char *all = nullptr;
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsGetAll(nullptr, &all));
+  // "-name value -name2 -name3 value3 ...": a token starting with '-' and a letter is a name.
+  std::vector<std::pair<std::string, std::string>> pairs;
+  std::istringstream in(all);
+  std::string token;
+  while (in >> token) {
+    if (token.size() > 1 && token[0] == '-' && std::isalpha((unsigned char)token[1])) pairs.push_back({token.substr(1), ""});
+    else if (!pairs.empty()) pairs.back().second += (pairs.back().second.empty() ? "" : " ") + token;
+  }
+  PetscCall(PetscFree(all));
+  std::sort(pairs.begin(), pairs.end());
+  std::uint64_t h = 1469598103934665603ull;
+  for (const auto &[name, value] : pairs) {
+    if (std::find(std::begin(ignored), std::end(ignored), name) != std::end(ignored)) continue;
+    for (char c : name + "=" + value + "\n") h = (h ^ (unsigned char)c) * 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof(buf), "%016llx", (unsigned long long)h);
+  hash = buf;
   PetscFunctionReturn(0);
 }
 

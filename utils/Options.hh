@@ -27,4 +27,11 @@ PetscErrorCode OptionsStringList(MPI_Comm comm, const char *prefix, const char *
 PetscErrorCode CheckPositive(MPI_Comm comm, const char *opt, double v, const char *note = "");
 PetscErrorCode CheckNonNegative(MPI_Comm comm, const char *opt, double v, const char *note = "");
 
+// A hash of the options database as the run starts (scene, materials table and command line,
+// whatever their order): FNV-1a 64 of the name=value pairs sorted by name, without the options
+// that only say where output goes or what is printed (-output_dir, -options_file_yaml whose
+// contents are in the database, -log_view, -help, -options_hash), as 16 hex digits. Two runs with
+// the same hash solve the same problem; summary.json records it and -options_hash prints it.
+PetscErrorCode EffectiveOptionsHash(std::string &hash);
+
 }  // namespace compax

@@ -10,7 +10,10 @@
 
 #include "meshing/CohesiveSplitter.hh"
 #include "meshing/DiscMesher.hh"
+#include "meshing/ClosedSpline.hh"
+#include "meshing/ContourMesher.hh"
 #include "meshing/EllipseMesher.hh"
+#include "meshing/RoundedPolygonMesher.hh"
 #include "meshing/SphereMesher.hh"
 #include "solver/fem/ReferenceElement.hh"
 
@@ -66,13 +69,22 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, co
       p.symmetric = mesh.symmetric;
     };
     if constexpr (dim == 2) {
-      if (scene.particles[k].ellipse()) {
-        // The semi-major axis along x: the particle's orientation turns it where it is placed.
-        const double a = scene.particles[k].radius;
-        meshes[k] = &EllipseMesher::get(EllipseMeshParams{a, a / scene.particles[k].aspect, mesh.h_surface,
-                                                          mesh.h_interior, mesh.grading_distance, mesh.order,
-                                                          mesh.symmetric},
+      // Each shape in its reference frame: the particle's orientation turns it where it is placed.
+      const ParticleDesc &pk = scene.particles[k];
+      if (pk.ellipse()) {
+        const double a = pk.radius;
+        meshes[k] = &EllipseMesher::get(EllipseMeshParams{a, a / pk.aspect, mesh.h_surface, mesh.h_interior,
+                                                          mesh.grading_distance, mesh.order, mesh.symmetric},
                                         err);
+      } else if (pk.shape == ParticleShape::Polygon) {
+        meshes[k] = &RoundedPolygonMesher::get(RoundedPolygonMeshParams{pk.sides, pk.radius, pk.corner, mesh.h_surface,
+                                                                        mesh.h_interior, mesh.grading_distance,
+                                                                        mesh.order},
+                                               err);
+      } else if (pk.shape == ParticleShape::Contour) {
+        ContourMeshParams p{pk.contour->points(), mesh.h_surface, mesh.h_interior, mesh.grading_distance, mesh.order};
+        for (auto &x : p.points) x = {pk.radius * x[0], pk.radius * x[1]};
+        meshes[k] = &ContourMesher::get(p, err);
       } else {
         DiscMeshParams p;
         common(p);

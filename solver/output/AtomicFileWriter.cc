@@ -40,4 +40,18 @@ PetscErrorCode MakeDirectories(const std::string &dir)
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode RemoveEarlierRun(const std::string &dir)
+{
+  static const char *outputs[] = {"history.csv", "summary.json", "packing.csv", "fields.xdmf", "fields.h5",
+                                  "force_displacement.png", "von_mises.png"};
+  PetscFunctionBeginUser;
+  for (const char *name : outputs)
+    for (const char *suffix : {"", ".tmp"}) {
+      const std::string path = dir + "/" + name + suffix;
+      PetscCheck(std::remove(path.c_str()) == 0 || errno == ENOENT, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE,
+                 "cannot remove '%s' left by an earlier run: %s", path.c_str(), std::strerror(errno));
+    }
+  PetscFunctionReturn(0);
+}
+
 }  // namespace compax

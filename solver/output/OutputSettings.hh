@@ -5,12 +5,17 @@
 
 #include <string>
 
+#include "solver/output/ProgressEta.hh"
+
 namespace compax {
 
 struct OutputSettings {
   std::string dir;
   int fields_every = 1;
   bool particle_forces = false;  // history.csv: each rigid body's force and contact area per particle
+  std::string optionsHash;       // EffectiveOptionsHash at the start, for summary.json
+  ProgressLimits limits;         // the stop rules, for the progress line's ETA (set by the program)
+  double startTime = 0.0;        // PetscTime at start-up (the wall-time limit's clock)
 
   // Reads and checks -output_*; the directory defaults to out/<sceneName>.
   PetscErrorCode setFromOptions(MPI_Comm comm, const std::string &sceneName);

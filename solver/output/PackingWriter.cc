@@ -20,15 +20,16 @@ std::string PackingTable(const Scene &scene)
   const char *xyz[] = {"x", "y", "z"};
   std::string s = "id";
   for (int d = 0; d < scene.dim; ++d) s += std::string(",") + xyz[d];
-  s += ",shape,radius,aspect,orientation,material\n";
+  s += ",shape,radius,aspect,orientation,sides,corner_radius,material\n";
   for (size_t i = 0; i < scene.particles.size(); ++i) {
     const ParticleDesc &p = scene.particles[i];
     s += std::to_string(i);
     for (int d = 0; d < scene.dim; ++d) s += "," + Exact(p.center[d]);
     // A prebuilt mesh (the shape hook) has no analytic shape to name.
-    const char *shape = p.mesh ? "mesh" : scene.dim == 3 ? "sphere" : p.ellipse() ? "ellipse" : "disc";
+    static const char *names[] = {"disc", "ellipse", "polygon", "contour"};
+    const char *shape = p.mesh ? "mesh" : scene.dim == 3 ? "sphere" : names[(int)p.shape];
     s += std::string(",") + shape + "," + Exact(p.radius) + "," + Exact(p.aspect) + "," + Exact(p.orientation) + "," +
-         p.material + "\n";
+         std::to_string(p.sides) + "," + Exact(p.corner) + "," + p.material + "\n";
   }
   return s;
 }

@@ -2,9 +2,11 @@
 // first step. With it, a bed is reproduced as -particles_layout list, read by another code, or its
 // density recomputed independently of compax.
 //
-// Columns: id, x, y[, z] (centre, mm), shape (disc, ellipse, sphere), radius (mm; an ellipse's
-// semi-major axis), aspect (semi-major over semi-minor axis; 1 for discs and spheres), orientation
-// (radians about z of the semi-major axis), material. Numbers carry 17 significant digits, so a bed written twice from
+// Columns: id, x, y[, z] (centre, mm), shape (disc, ellipse, polygon, contour, sphere), radius
+// (mm; the circumscribing radius: an ellipse's semi-major axis, a polygon's corner apex, a
+// contour's farthest point), aspect (an ellipse's semi-major over semi-minor axis; 1 otherwise),
+// orientation (radians about z of the shape's axis), sides and corner_radius (mm) of a rounded
+// polygon (0 otherwise), material. Numbers carry 17 significant digits, so a bed written twice from
 // the same seed gives the same file byte for byte.
 #pragma once
 

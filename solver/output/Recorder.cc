@@ -10,6 +10,7 @@
 
 #include "solver/output/AtomicFileWriter.hh"
 #include "solver/output/PackingWriter.hh"
+#include "utils/StopSignals.hh"
 
 namespace compax {
 
@@ -49,6 +50,7 @@ PetscErrorCode Recorder<dim>::setup(const Scene &scene, const OutputSettings &ou
   tEnd_ = tEnd;
   dir_ = output.dir;
   PetscCall(MakeDirectories(dir_));
+  PetscCall(RemoveEarlierRun(dir_));
   PetscCall(WritePacking(dir_, scene));
   columns_ = {"step", "time", "newton_its"};
   // Per body: displacement and force components, and the contact width (2D, per unit thickness)
@@ -178,12 +180,16 @@ PetscErrorCode Recorder<dim>::record(const SolverStats &st, const typename State
   PetscCall(PetscTime(&t1));
   outputTime_ += t1 - t0;
   const double frac = t / tEnd_, elapsed = t1 - start_;
-  const double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : 0.0;
+  if (rows_ == 1) firstDensity_ = lastDensity_;
+  const ProgressState progress{elapsed, t1 - output_.startTime, frac, firstDensity_, lastDensity_,
+                               st.steps - st.explicitSteps};
+  const Eta eta = EstimateEta(progress, output_.limits);
   char density[48] = "";
   if (hasDie_) std::snprintf(density, sizeof(density), "  density %.4f", lastDensity_);
   PetscCall(PetscPrintf(PETSC_COMM_WORLD,
-                        "step %4d  t %.5g (%5.1f%%)  dt %.3g  %s  elapsed %.1fs  ETA %.1fs%s\n",
-                        st.steps, t, 100.0 * frac, st.lastDt, StageText(st).c_str(), elapsed, eta, density));
+                        "step %4d  t %.5g (%5.1f%%)  dt %.3g  %s  elapsed %.1fs  ETA %.1fs (%s)%s\n",
+                        st.steps, t, 100.0 * frac, st.lastDt, StageText(st).c_str(), elapsed, eta.seconds,
+                        eta.rule.c_str(), density));
   PetscFunctionReturn(0);
 }
 
@@ -295,11 +301,23 @@ PetscErrorCode Recorder<dim>::finish(const SolverStats &st, Vec U,
   const Model<dim> &m = *model_;
   std::ostringstream j;
   j << "{\n  \"scene\": \"" << scene_->name << "\",\n";
-  j << "  \"status\": \"" << (st.stop.kind == StopReason::Kind::Completed ? "completed" : "stopped") << "\",\n";
+  const bool interrupted = st.stop.kind == StopReason::Kind::Interrupted;
+  j << "  \"status\": \""
+    << (st.stop.kind == StopReason::Kind::Completed ? "completed" : interrupted ? "interrupted" : "stopped") << "\",\n";
+  if (interrupted) j << "  \"signal\": \"" << SignalName(StopSignal()) << "\",\n";
   std::string reason = st.stop.str();
   for (char &c : reason)
     if (c == '"') c = '\'';
   j << "  \"stop_reason\": \"" << reason << "\",\n";
+  j << "  \"options_hash\": \"" << output_.optionsHash << "\",\n";
+  j << "  \"warnings\": [";
+  for (size_t k = 0; k < warnings_.size(); ++k) {
+    std::string w = warnings_[k];
+    for (char &c : w)
+      if (c == '"' || c == '\\') c = '\'';
+    j << (k ? ", " : "") << "\"" << w << "\"";
+  }
+  j << "],\n";
   j << "  \"wall_time\": " << Num(wallTime) << ",\n";
   j << "  \"steps\": " << st.steps << ",\n  \"newton_iterations\": " << st.newtonIts << ",\n";
   j << "  \"linear_iterations\": " << st.linearIts << ",\n  \"cutbacks\": " << st.cutbacks << ",\n";

@@ -30,6 +30,8 @@ class Recorder : public StepObserver<dim> {
   PetscErrorCode finish(const SolverStats &st, Vec U, const std::map<std::string, double> &timeSplit,
                         double wallTime);
   double outputTime() const { return outputTime_; }
+  // Warnings about the scene (ReachCheck.hh), kept in summary.json's "warnings".
+  void addWarning(const std::string &w) { warnings_.push_back(w); }
   // Column names of history.csv in order (documented in the README).
   const std::vector<std::string> &columns() const { return columns_; }
 
@@ -38,6 +40,7 @@ class Recorder : public StepObserver<dim> {
   PetscErrorCode flushHistory(double now);  // writes history.csv if rows were added since
 
   const Scene *scene_ = nullptr;
+  std::vector<std::string> warnings_;
   const Model<dim> *model_ = nullptr;
   OutputSettings output_;
   double tEnd_ = 0.0;
@@ -50,7 +53,8 @@ class Recorder : public StepObserver<dim> {
   bool hasFracture_ = false;  // brittle particles: fracture columns, fields and summary
   int stepsSinceFields_ = 0;
   double outputTime_ = 0.0, start_ = 0.0, lastHistoryWrite_ = 0.0;
-  double lastDensity_ = 0.0;  // relative density of the last row (the progress line)
+  double lastDensity_ = 0.0;   // relative density of the last row (the progress line)
+  double firstDensity_ = 0.0;  // and of the first
   int rows_ = 0, quasiStaticRows_ = 0;  // history rows written, and those of quasi-static states
   bool historyPending_ = false;
 };

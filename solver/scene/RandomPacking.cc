@@ -54,30 +54,42 @@ class CellGrid {
   std::unordered_map<long long, std::vector<int>> cells_;
 };
 
-// The radii of the bed, in drawing order.
-std::vector<double> DrawRadii(const PackingRequest &req, const RadiusDistribution &dist, SplitMix64 &rng)
+// One drawn particle: its size and shape.
+struct Drawn {
+  double radius;
+  ParticleShape shape;
+};
+
+// The particles of the bed, in drawing order: each radius, then (a palette with fractions) its
+// shape from the shapes' own stream.
+std::vector<Drawn> DrawParticles(const PackingRequest &req, const RadiusDistribution &dist, SplitMix64 &rng)
 {
-  std::vector<double> r;
+  SplitMix64 pick(req.shapes.shapeSeed);
+  const auto next = [&]() {
+    const double r = dist.sample(rng);
+    return Drawn{r, req.shapes.fractions.empty() ? req.shapes.kinds[0] : req.shapes.draw(pick)};
+  };
+  std::vector<Drawn> drawn;
   if (req.count > 0) {
-    for (int i = 0; i < req.count; ++i) r.push_back(dist.sample(rng));
-    return r;
+    for (int i = 0; i < req.count; ++i) drawn.push_back(next());
+    return drawn;
   }
   // The volume of a drawn particle: its shape's (an ellipse's πab).
-  ParticleDesc shape;
-  if (req.shapes.ellipse) shape.aspect = req.shapes.aspect;
-  const auto volume = [&](double radius) {
-    shape.radius = radius;
+  const auto volume = [&](const Drawn &d) {
+    ParticleDesc shape;
+    shape.radius = d.radius;
+    req.shapes.shapeParticle(shape, d.shape);
     return ShapeVolume(req.dim, shape);
   };
   const double target = req.density * req.boxVolume();
   double solid = 0.0;
   while (solid < target) {
-    r.push_back(dist.sample(rng));
-    solid += volume(r.back());
+    drawn.push_back(next());
+    solid += volume(drawn.back());
   }
   // The last draw crossed the target: keep it only if that is closer.
-  if (r.size() > 1 && solid - target > target - (solid - volume(r.back()))) r.pop_back();
-  return r;
+  if (drawn.size() > 1 && solid - target > target - (solid - volume(drawn.back()))) drawn.pop_back();
+  return drawn;
 }
 
 }  // namespace
@@ -161,37 +173,56 @@ PetscErrorCode RandomPacking(MPI_Comm comm, const PackingRequest &req, const Rad
                              std::vector<ParticleDesc> &particles)
 {
   PetscFunctionBeginUser;
+  PetscCheck(req.shapes.kinds.size() == 1 || !req.shapes.fractions.empty(), comm, PETSC_ERR_USER_INPUT,
+             "-particles_layout random: several -particles_shape need -particles_shape_fractions");
+  static const char *plural[] = {"discs", "ellipses", "polygons", "contours"};
+  PetscCheck(req.fill != PackingRequest::Fill::Deposition || req.shapes.round(), comm, PETSC_ERR_USER_INPUT,
+             "-particles_fill deposition places discs: %s need -particles_fill rsa",
+             plural[(int)(req.shapes.kinds[0] == ParticleShape::Round ? req.shapes.kinds.back() : req.shapes.kinds[0])]);
+  // A contour's clearance and overlap tests compare sampled outlines point by point: too slow for
+  // the many tries of a random fill.
+  PetscCheck(!req.shapes.uses(ParticleShape::Contour), comm, PETSC_ERR_USER_INPUT,
+             "-particles_layout random places discs, ellipses and polygons: contours need -particles_layout list, "
+             "rect, hex or file");
+  PetscCheck(req.shapes.orientations.size() <= 1, comm, PETSC_ERR_USER_INPUT,
+             "-particles_layout random: give one -particles_orientation for all, or -particles_orientation_random");
   SplitMix64 rng(req.seed);
-  std::vector<double> radii = DrawRadii(req, dist, rng);
-  const double c = req.clearance, largest = *std::max_element(radii.begin(), radii.end());
+  std::vector<Drawn> drawn = DrawParticles(req, dist, rng);
+  const double c = req.clearance;
+  double largest = 0.0, smallestPolygon = INFINITY;
+  for (const Drawn &d : drawn) {
+    largest = std::max(largest, d.radius);
+    if (d.shape == ParticleShape::Polygon) smallestPolygon = std::min(smallestPolygon, d.radius);
+  }
   for (int d = 0; d < req.dim; ++d)
     PetscCheck(2 * (largest + c) <= req.upper[d] - req.lower[d], comm, PETSC_ERR_USER_INPUT,
                "-particles_region is %s mm wide along axis %d: the largest particle (radius %s) and its clearance "
                "do not fit",
                FormatReal(req.upper[d] - req.lower[d]).c_str(), d, FormatReal(largest).c_str());
-  PetscCheck(req.fill != PackingRequest::Fill::Deposition || !req.shapes.ellipse, comm, PETSC_ERR_USER_INPUT,
-             "-particles_fill deposition places discs: ellipses need -particles_fill rsa");
-  PetscCheck(req.shapes.orientations.size() <= 1, comm, PETSC_ERR_USER_INPUT,
-             "-particles_layout random: give one -particles_orientation for all, or -particles_orientation_random");
+  PetscCheck(smallestPolygon > req.shapes.corner, comm, PETSC_ERR_USER_INPUT,
+             "-particles_layout random: a drawn radius %s does not exceed -particles_corner_radius %s (raise "
+             "-particles_radius_min)",
+             FormatReal(smallestPolygon).c_str(), FormatReal(req.shapes.corner).c_str());
   if (req.fill == PackingRequest::Fill::Deposition) {
+    std::vector<double> radii;
+    for (const Drawn &d : drawn) radii.push_back(d.radius);
     PetscCall(DepositDiscs(comm, req.lower, req.upper, c, radii, rng, particles));
     PetscFunctionReturn(0);
   }
   // Largest first; equal radii keep their drawing order.
-  std::stable_sort(radii.begin(), radii.end(), std::greater<double>());
-  CellGrid grid(req.dim, req.lower, 2 * radii.front() + c);
-  SplitMix64 turn(req.shapes.seed);  // the ellipses' orientations, a stream of their own
-  particles.assign(radii.size(), ParticleDesc());
+  std::stable_sort(drawn.begin(), drawn.end(), [](const Drawn &a, const Drawn &b) { return a.radius > b.radius; });
+  CellGrid grid(req.dim, req.lower, 2 * drawn.front().radius + c);
+  SplitMix64 turn(req.shapes.seed);  // the shapes' orientations, a stream of their own
+  particles.assign(drawn.size(), ParticleDesc());
   double solid = 0.0;
-  for (size_t i = 0; i < radii.size(); ++i) {
+  for (size_t i = 0; i < drawn.size(); ++i) {
     ParticleDesc &p = particles[i];
-    p.radius = radii[i];
-    if (req.shapes.ellipse) {
-      p.aspect = req.shapes.aspect;
-      if (!req.shapes.orientations.empty()) p.orientation = req.shapes.orientations[0];
-    }
+    const ParticleShape shape = drawn[i].shape;
+    p.radius = drawn[i].radius;
+    req.shapes.shapeParticle(p, shape);
+    if (shape != ParticleShape::Round && !req.shapes.orientations.empty()) p.orientation = req.shapes.orientations[0];
     const auto apart = [&](int j) {
-      if (p.ellipse() || particles[j].ellipse()) return ShapesCloserThan(req.dim, p, particles[j], c);
+      if (!p.round() || !particles[j].round()) return ShapesCloserThan(req.dim, p, particles[j], c);
       double d2 = 0.0;
       for (int d = 0; d < req.dim; ++d) d2 += std::pow(p.center[d] - particles[j].center[d], 2);
       const double reach = p.radius + particles[j].radius + c;
@@ -199,11 +230,14 @@ PetscErrorCode RandomPacking(MPI_Comm comm, const PackingRequest &req, const Rad
     };
     bool placed = false;
     for (int a = 0; a < req.attempts && !placed; ++a) {
-      if (req.shapes.randomOrientation) p.orientation = M_PI * turn.uniform();
+      if (req.shapes.randomOrientation && shape != ParticleShape::Round)
+        p.orientation = req.shapes.orientationPeriod(shape) * turn.uniform();
       for (int d = 0; d < req.dim; ++d) {
-        const double axis[3] = {d == 0 ? 1.0 : 0.0, d == 1 ? 1.0 : 0.0, d == 2 ? 1.0 : 0.0};
-        const double room = p.reach(axis) + c;
-        p.center[d] = req.lower[d] + room + (req.upper[d] - req.lower[d] - 2 * room) * rng.uniform();
+        // The reach towards each side: an odd polygon reaches further one way than the other.
+        const double up[3] = {d == 0 ? 1.0 : 0.0, d == 1 ? 1.0 : 0.0, d == 2 ? 1.0 : 0.0};
+        const double down[3] = {-up[0], -up[1], -up[2]};
+        const double lo = p.reach(down) + c, hi = p.reach(up) + c, width = req.upper[d] - req.lower[d];
+        p.center[d] = req.lower[d] + lo + (lo == hi ? width - 2 * lo : width - lo - hi) * rng.uniform();
       }
       placed = grid.none(p.center, apart);
     }
@@ -211,7 +245,7 @@ PetscErrorCode RandomPacking(MPI_Comm comm, const PackingRequest &req, const Rad
                "-particles_layout random: particle %d of %d (radius %s) found no place in %d attempts at density "
                "%s (random sequential addition jams near 0.55 in 2D and 0.38 in 3D): ask for a lower "
                "-particles_initial_density or -particles_count, or a larger -particles_region",
-               (int)i + 1, (int)radii.size(), FormatReal(p.radius).c_str(), req.attempts,
+               (int)i + 1, (int)drawn.size(), FormatReal(p.radius).c_str(), req.attempts,
                FormatReal(solid / req.boxVolume()).c_str());
     grid.insert((int)i, p.center);
     solid += ShapeVolume(req.dim, p);

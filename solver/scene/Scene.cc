@@ -316,9 +316,12 @@ PetscErrorCode Scene::checkParticles(MPI_Comm comm) const
         d2 += dx * dx;
       }
       const std::string d = FormatReal(std::sqrt(d2));
-      if (particles[i].ellipse() || particles[j].ellipse())
-        SETERRQ(comm, PETSC_ERR_USER_INPUT, "particles %d and %d overlap (ellipses, centre distance %s)", (int)i,
-                (int)j, d.c_str());
+      static const char *kind[] = {"discs", "ellipses", "polygons", "contours"};
+      if (!particles[i].round() || !particles[j].round()) {
+        const ParticleShape shape = particles[i].round() ? particles[j].shape : particles[i].shape;
+        SETERRQ(comm, PETSC_ERR_USER_INPUT, "particles %d and %d overlap (%s, centre distance %s)", (int)i, (int)j,
+                kind[(int)shape], d.c_str());
+      }
       SETERRQ(comm, PETSC_ERR_USER_INPUT, "particles %d and %d overlap (centre distance %s < sum of radii %s)", (int)i,
               (int)j, d.c_str(), FormatReal(particles[i].radius + particles[j].radius).c_str());
     }

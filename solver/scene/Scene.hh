@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -15,12 +16,26 @@ namespace compax {
 
 struct TemplateMesh;
 struct ShapeSettings;
+class ClosedSpline;
+
+// The particle shapes (2D beyond discs: ParticleShapes.hh).
+enum class ParticleShape { Round, Ellipse, Polygon, Contour };
 
 struct ParticleDesc {
   std::array<double, 3> center{0.0, 0.0, 0.0};
-  double radius = 0.0;  // a disc's or sphere's; an ellipse's semi-major axis (its circumscribing radius)
-  double aspect = 1.0;  // 2D ellipses: semi-major over semi-minor axis (1: a disc)
-  double orientation = 0.0;  // 2D: angle of the semi-major axis from +x (radians)
+  // A disc's or sphere's; otherwise the circumscribing radius about the centre: an ellipse's
+  // semi-major axis, a rounded polygon's corner apex, a contour's farthest point.
+  double radius = 0.0;
+  ParticleShape shape = ParticleShape::Round;
+  double aspect = 1.0;  // ellipses: semi-major over semi-minor axis
+  int sides = 0;        // rounded polygons: number of sides
+  double corner = 0.0;  // rounded polygons: corner radius (mm)
+  // Contours: the unit outline (centroid at 0, farthest point at 1: ClosedSpline::unitOutline),
+  // scaled by radius; shared by every particle of the same contour.
+  std::shared_ptr<const ClosedSpline> contour;
+  // 2D: angle of the shape's reference axis from +x (radians): an ellipse's semi-major axis, a
+  // polygon's first corner, a contour's x axis.
+  double orientation = 0.0;
   std::array<double, 3> velocity{0.0, 0.0, 0.0};  // initial velocity (mm/s; explicit stages)
   std::string material;
   // Hook for non-disc particle shapes: when set, the particle is this prebuilt mesh (in particle
@@ -30,15 +45,17 @@ struct ParticleDesc {
   // radius.
   const TemplateMesh *mesh = nullptr;
 
-  bool ellipse() const { return aspect != 1.0; }
+  bool ellipse() const { return shape == ParticleShape::Ellipse; }
+  bool round() const { return shape == ParticleShape::Round; }
   // Distance from the centre to the particle's supporting line (plane) of outward normal n (unit):
   // how far the particle reaches along n. An ellipse of semi-axes a, b along (cos θ, sin θ) and its
-  // normal reaches sqrt(a² (n·e1)² + b² (n·e2)²).
+  // normal reaches sqrt(a² (n·e1)² + b² (n·e2)²); a rounded polygon max_k v_k·n + r; a contour the
+  // largest projection of its outline (sampled 64 times per span).
   double reach(const double *n) const;
   // The particle's point at reference coordinates X (particle frame, centred at 0): rotated by the
   // orientation (2D), then moved to the centre.
   void place(int dim, const double *X, double *x) const;
-  // Whether a point (global coordinates) lies strictly inside (2D: the disc or ellipse).
+  // Whether a point (global coordinates) lies strictly inside.
   bool contains(int dim, const double *x) const;
 };
 

@@ -70,6 +70,9 @@ PetscErrorCode LoadSettings::check(MPI_Comm comm) const
   const std::pair<const char *, double> times[] = {
     {"-load_t_end", t_end}, {"-load_dt", dt}, {"-load_dt_min", dt_min}, {"-load_dt_max", dt_max}};
   for (const auto &[opt, v] : times) PetscCall(CheckNonNegative(comm, opt, v, " (0: automatic)"));
+  PetscCheck(dt_min == 0.0 || dt_max == 0.0 || dt_max >= dt_min, comm, PETSC_ERR_USER_INPUT,
+             "-load_dt_max = %s is below -load_dt_min = %s: no load step could be taken",
+             FormatReal(dt_max).c_str(), FormatReal(dt_min).c_str());
   PetscCheck(grow >= 1.0 && std::isfinite(grow) && cutback > 0.0 && cutback < 1.0, comm, PETSC_ERR_USER_INPUT,
              "need 1 <= -load_grow < inf and 0 < -load_cutback < 1 (got %s and %s)", FormatReal(grow).c_str(),
              FormatReal(cutback).c_str());

@@ -25,18 +25,20 @@ inline const char *StageName(Stage s)
 // empty); Stopped: at a user's limit (wall time, step count); Failed: a guard ended it (the energy
 // balance); Error: a solver error (text: its diagnosis, or empty when the error carried it).
 struct StopReason {
-  enum class Kind { None, Completed, Stopped, Failed, Error };
+  enum class Kind { None, Completed, Stopped, Interrupted, Failed, Error };
   Kind kind = Kind::None;
   std::string text;
 
   bool set() const { return kind != Kind::None; }
-  // The summary's stop_reason: "completed[: why]", "stopped: why", "failed: why", or the error.
+  // The summary's stop_reason: "completed[: why]", "stopped: why", "interrupted: signal and time",
+  // "failed: why", or the error.
   std::string str() const
   {
     switch (kind) {
       case Kind::None: return "";
       case Kind::Completed: return text.empty() ? "completed" : "completed: " + text;
       case Kind::Stopped: return "stopped: " + text;
+      case Kind::Interrupted: return "interrupted: " + text;
       case Kind::Failed: return "failed: " + text;
       case Kind::Error: return text.empty() ? "error" : text;
     }

@@ -7,6 +7,7 @@
 
 #include "utils/Format.hh"
 #include "utils/Options.hh"
+#include "utils/StopSignals.hh"
 
 namespace compax {
 
@@ -654,6 +655,9 @@ PetscErrorCode StageController<dim>::applyStopRules()
   if (!stop.set() && stopSet_.targetFragments > 0 && model_->fracture().active() && pieces >= stopSet_.targetFragments)
     stop = {StopReason::Kind::Completed, "brittle particles in " + std::to_string(pieces) +
                                              " pieces reached -stop_fragments " + std::to_string(stopSet_.targetFragments)};
+  // A stop signal (utils/StopSignals.hh): the step is finished, everything is written.
+  if (!stop.set() && StopSignal())
+    stop = {StopReason::Kind::Interrupted, std::string(SignalName(StopSignal())) + " at t = " + FormatReals({t})};
   // User limits: a clean stop at the end of this step, everything written (status "stopped").
   PetscLogDouble now;
   PetscCall(PetscTime(&now));

@@ -6,6 +6,7 @@ taken, no hang (a timeout fails the test), and an output directory from an earli
 byte-identical. The scene is the Hertz disc made tiny and coarse, so each run takes a fraction of a
 second. Requirements: issue "Foundation", items on bad input and unknown options.
 """
+import json
 import re
 import shutil
 import subprocess
@@ -503,3 +504,127 @@ SPHERE_COARSE = ["-mesh_h_surface", "0.1", "-mesh_h_interior", "0.1", "-mesh_h_p
 def test_3d_scene_errors(outdir, scene_args, message):
     """3D settings that are wrong, or not implemented yet in 3D, are refused naming the option."""
     assert_refused(outdir, scene_args, message)
+
+
+# --- inputs that could mislead (issue 27, item 5) ------------------------------------------------
+
+DIE = ROOT / "inputs" / "verification" / "die_2x2_soft.yaml"
+
+
+def test_load_step_bounds_must_be_ordered(outdir, materials):
+    """-load_dt_max below -load_dt_min leaves no admissible load step: refused, both named."""
+    assert_refused(outdir, hertz("-load_dt_min", "0.1", "-load_dt_max", "0.01", materials=materials),
+                   "-load_dt_max = 0.01 is below -load_dt_min = 0.1: no load step could be taken")
+
+
+def test_friction_pair_given_twice_in_both_orders(outdir):
+    """A material pair's friction is one value whichever order names it; both orders at once are refused."""
+    assert_refused(outdir, ["-options_file_yaml", DIE, "-contact_friction_soft_ductile_hard_ductile", "0.1",
+                            "-contact_friction_hard_ductile_soft_ductile", "0.2"],
+                   "-contact_friction_hard_ductile_soft_ductile and -contact_friction_soft_ductile_hard_ductile name "
+                   "the same pair: give one")
+
+
+def test_particle_outside_the_die(outdir):
+    """A particle beyond the die walls would count in the relative density without being pressed:
+    refused, naming the particle and the wall it is behind."""
+    assert_refused(outdir, ["-options_file_yaml", DIE, "-particles_layout", "list", "-particles_nx", "",
+                            "-particles_ny", "", "-particles_radius", "",
+                            "-particles_centers", "0.25,0.25,0.75,0.25,10,10", "-particles_radii", "0.25",
+                            "-die_walls", "left,right,bottom,punch"],
+                   "particle 2 (centre 10,10) is outside the die: behind die wall 'right' (-die_walls counts the "
+                   "particles inside the walls)")
+
+
+def test_shape_fractions_must_match_the_shapes(outdir, materials):
+    """-particles_shape_fractions gives one number fraction per shape, adding up to 1."""
+    shapes = ["-particles_shape", "ellipse,polygon", "-particles_aspect", "1.5", "-particles_sides", "6",
+              "-particles_corner_radius", "0.05"]
+    assert_refused(outdir, hertz(*shapes, "-particles_shape_fractions", "1", materials=materials),
+                   "-particles_shape_fractions has 1 values for 2 shapes (give one per -particles_shape, at least two)")
+    assert_refused(outdir, hertz(*shapes, "-particles_shape_fractions", "0.5,0.6", materials=materials),
+                   "-particles_shape_fractions add up to 1.1, not 1")
+
+
+def test_friction_pair_in_either_order(tmp_path, outdir):
+    """-contact_friction_<b>_<a> sets the same pair as -contact_friction_<a>_<b>: it is read (a
+    negative value is refused under its own name), and two runs of a mixed die that differ only in
+    the order give identical histories (but for wall_time)."""
+    mixed = ["-options_file_yaml", DIE, "-particles_material_pattern", "soft_ductile,hard_ductile",
+             "-particles_material", "", "-load_max_steps", "6"]
+    runs = {}
+    assert_refused(outdir, [*mixed, "-contact_friction_hard_ductile_soft_ductile", "-1"],
+                   "-contact_friction_hard_ductile_soft_ductile = -1 must be non-negative")
+    for name, extra in (("ab", ["-contact_friction_soft_ductile_hard_ductile", "0.3"]),
+                        ("ba", ["-contact_friction_hard_ductile_soft_ductile", "0.3"])):
+        r = compax(*mixed, *extra, "-output_dir", tmp_path / name)
+        assert r.returncode == 0, r.stderr
+        lines = (tmp_path / name / "history.csv").read_text().splitlines()
+        col = lines[0].split(",").index("wall_time")
+        runs[name] = [",".join(v for i, v in enumerate(ln.split(",")) if i != col) for ln in lines]
+    assert runs["ab"] == runs["ba"]
+
+
+def test_mesh_too_fine_for_memory(outdir, materials):
+    """An element size that would exhaust the memory (gmsh used to abort after 67 s and 5.4 GB) is
+    refused at once, before meshing, with the estimated cell count: 2.3 (πR²/h_i² + 2πR g /
+    (h_s h_i)) = 9e9 for R 0.25, g 0.125, h_s 1e-9, h_i 0.05 (meshing/MeshSettings.hh; the estimate
+    is within 15% of gmsh's count on the 2D scenes, a factor 3 in 3D)."""
+    assert_refused(outdir, ["-options_file_yaml", HERTZ, "-mesh_h_surface", "1e-9", "-mesh_h_interior", "0.05",
+                            "-materials_file", materials],
+                   "-mesh_h_surface 1e-09 and -mesh_h_interior 0.05 would make about 9e+09 cells (1 particles), "
+                   "more than -mesh_max_cells 4e+06: use larger sizes, or raise -mesh_max_cells if the memory allows")
+
+
+def test_cell_estimate_follows_the_mesh(tmp_path, outdir, materials):
+    """The guard's estimate is of the mesh gmsh makes: the coarse Hertz disc (512 cells in fact,
+    estimated 2.3 (πR²/h_i² + 2πR g/(h_s h_i)) = 630) passes a limit of 700 and is refused at 500."""
+    r = compax(*hertz("-mesh_max_cells", "700", "-load_max_steps", "1", materials=materials),
+               "-output_dir", tmp_path / "run")
+    assert r.returncode == 0, r.stderr
+    assert "512 cells" in r.stdout
+    assert_refused(outdir, hertz("-mesh_max_cells", "500", materials=materials),
+                   "-mesh_h_surface 0.02 and -mesh_h_interior 0.05 would make about 6.3e+02 cells (1 particles), more "
+                   "than -mesh_max_cells 500: use larger sizes, or raise -mesh_max_cells if the memory allows")
+
+
+def test_duplicate_yaml_key(tmp_path, outdir, materials):
+    """A key given twice in a scene file is refused with both lines: the second would silently
+    replace the first (a repeated particles_radii once ran to a force of 0)."""
+    path = scene(tmp_path, PARTICLES + "particles_radii: 0.3\n" + RIGID)
+    assert_refused(outdir, ["-options_file_yaml", path, "-materials_file", materials],
+                   f"scene file '{path}': line 5: 'particles_radii' is given again (first at line 3); give each option "
+                   "once")
+
+
+def test_unreachable_particle_is_a_warning(tmp_path):
+    """A particle that no rigid body and no loaded particle can reach (here 10 mm beside a 2x2 die
+    whose punch travels 0.3 mm) runs, with a warning on stdout that names it, kept in summary.json;
+    the die's own particles raise none."""
+    r = compax("-options_file_yaml", DIE, "-particles_layout", "list", "-particles_nx", "", "-particles_ny", "",
+               "-particles_radius", "", "-particles_radii", "0.25", "-load_max_steps", "2",
+               "-particles_centers", "0.25,0.25,0.75,0.25,0.25,0.75,0.75,0.75,10,10", "-output_dir", tmp_path / "run")
+    assert r.returncode == 0, r.stderr
+    travel = re.search(r"largest travel, (\S+) mm", r.stdout).group(1)
+    message = ("particle 4 (centre 10,10) is out of reach: no rigid body or loaded particle comes within its radius "
+               f"plus the largest travel, {travel} mm; it will carry no load")
+    assert f"compax: warning: {message}\n" in r.stdout
+    assert r.stdout.count("compax: warning:") == 1
+    assert json.loads((tmp_path / "run" / "summary.json").read_text())["warnings"] == [message]
+
+
+def test_eta_names_the_rule_that_ends_the_run(tmp_path):
+    """The progress line's ETA is the time to the first stop rule met (solver/output/ProgressEta.hh,
+    unit.solver_progress_eta): a die run with -stop_relative_density names the density once the
+    density rises, and its last line is at most a second from the end; a run with -load_max_steps
+    names the step limit."""
+    die = ["-options_file_yaml", DIE, "-die_walls", "left,right,bottom,punch", "-stop_relative_density", "0.83"]
+    r = compax(*die, "-output_dir", tmp_path / "die")
+    assert r.returncode == 0, r.stderr
+    lines = [ln for ln in r.stdout.splitlines() if ln.startswith("step ")]
+    assert any("(density 0.83)" in ln for ln in lines), lines[-3:]
+    assert float(re.search(r"ETA (\S+)s", lines[-1]).group(1)) <= 1.0
+    r = compax(*hertz("-load_max_steps", "5", "-load_dt_max", "1e-3"), "-output_dir", tmp_path / "steps")
+    assert r.returncode == 0, r.stderr
+    lines = [ln for ln in r.stdout.splitlines() if ln.startswith("step ")]
+    assert all("(step limit)" in ln for ln in lines[1:]), lines

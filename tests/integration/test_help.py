@@ -20,6 +20,7 @@ OPTIONS = [
     ("compax_traceback", "Show PETSc's full error traceback instead of one line 'compax: error: ...'", "false"),
     ("materials_file", "YAML file of named materials (lowest precedence: scenes and the command line "
      "override it)", str(ROOT / "inputs" / "materials.yaml")),
+    ("options_hash", "Print the hash of the effective options (summary.json's options_hash) and exit", "false"),
     ("particles_layout", "How particles are placed", "list"),
     ("particles_centers", "layout list: particle centres x0,y0,x1,y1,... (x0,y0,z0,... in 3D) (mm)", "none"),
     ("dimension", "Space dimension: 2 (discs, plane strain) or 3 (spheres)", "2"),
@@ -33,10 +34,19 @@ OPTIONS = [
      "none"),
     ("particles_material", "Material of each particle, or one material for all", "none"),
     ("particles_material_pattern", "Materials assigned cyclically in particle order", "none"),
-    ("particles_shape", "2D particle shape: disc, or ellipse of semi-major axis -particles_radius(i)", "disc"),
+    ("particles_shape", "2D particle shape, one for all or one per particle: disc, ellipse, polygon (rounded "
+     "regular) or contour (spline through a file's points), of circumscribing radius -particles_radius(i)", "none"),
     ("particles_aspect", "shape ellipse: semi-major over semi-minor axis (>= 1)", "1"),
-    ("particles_orientation", "shape ellipse: angle of each major axis from +x, or one for all (degrees)", "none"),
-    ("particles_orientation_random", "shape ellipse: orientations uniform in [0, 180) degrees", "false"),
+    ("particles_sides", "shape polygon: number of sides (>= 3)", "0"),
+    ("particles_corner_radius", "shape polygon: radius of the rounded corners (mm), below each radius", "0."),
+    ("particles_orientation", "non-disc shapes: angle of each shape's axis from +x, or one for all (degrees)", "none"),
+    ("particles_orientation_random", "non-disc shapes: orientations uniform over the shape's period (ellipse 180 "
+     "degrees, n-gon 360/n, contour 360)", "false"),
+    ("particles_contour_file", "shape contour: file of the contour's points x,y, one per line (centred on its area "
+     "centroid, scaled to the particle's radius)", ""),
+    ("particles_shape_fractions", "Number fraction of each -particles_shape (they add up to 1): each particle's shape "
+     "drawn at random", "none"),
+    ("particles_shape_seed", "Seed of the draws of -particles_shape_fractions", "1"),
     ("particles_orientation_seed", "Seed of -particles_orientation_random", "1"),
     ("particles_material_fractions", "Materials by fraction, name:fraction,... (fractions add up to 1), assigned at "
      "random", "none"),
@@ -53,6 +63,8 @@ OPTIONS = [
     ("mesh_symmetric", "Mirror-symmetric particle meshes (quarter mirrored)", "true"),
     ("mesh_diagonal_symmetry", "Also mirror each disc mesh about the diagonal x = y (8-fold symmetric "
      "meshes, for square packings under equal x and y loading)", "false"),
+    ("mesh_max_cells", "Largest number of cells the particles' meshes may have, estimated before meshing (a guard "
+     "against sizes that would exhaust the memory)", "4e+06"),
     ("mesh_h_pole", "3D: element size at the spheres' poles (0,0,+-R), where contacts along z form (mm; 0: "
      "h_surface); the halo is a fraction of it", "0"),
     ("mesh_pole_radius", "3D: distance from a pole within which -mesh_h_pole holds; the size grows to "
@@ -151,7 +163,7 @@ OPTIONS = [
     ("contact_friction", "Coulomb friction coefficient between particles (all pairs)", "0"),
     ("contact_friction_penalty", "Tangential (stick) penalty of Coulomb friction relative to the normal "
      "penalty stiffness k/t", "1"),
-    ("contact_friction_{mat}_{mat2}", "Coulomb friction coefficient between the two materials", "0"),
+    ("contact_friction_{mat}_{mat2}", "Coulomb friction coefficient between the two materials (either order)", "0"),
     ("contact_damping", "Normal damping c: traction c*v added while in contact, v the penetration rate "
      "over the load step (MPa s/mm; 0: off)", "0"),
     ("die_walls", "Rigid bodies bounding the die (the particle sides of their faces): adds relative "
@@ -206,7 +218,7 @@ def expected_options():
         elif "{mat2}" in name:
             mats = defined_materials()
             out += [(name.format(mat=a, mat2=b), text, default)
-                    for i, a in enumerate(mats) for b in mats[i:]]
+                    for a in mats for b in mats]
         elif "{mat}" in name:
             out += [(name.format(mat=m), text, default) for m in defined_materials()]
         else:
@@ -287,7 +299,7 @@ def test_every_compax_option_is_in_the_list(help_run):
     """No compax option is listed by -help that this test does not know (the list stays complete)."""
     _, lines, _ = help_run
     prefixes = ("particles_", "mesh_", "contact_", "load_", "solver_", "rigid_", "mat_", "output_",
-                "kinematics", "materials_file", "compax_", "die_", "stop_", "n_ductile")
+                "kinematics", "materials_file", "compax_", "die_", "stop_", "n_ductile", "options_hash")
     known = {name for name, _, _ in expected_options()}
     # mat_<package>_ options of PETSc's factorization packages are PETSc's, not compax's.
     listed = {n for n in lines if n.startswith(prefixes)

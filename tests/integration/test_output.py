@@ -27,7 +27,7 @@ CELL_FIELDS = {"particle_id": (), "material_id": (), "von_mises_cell": (), "stre
                "equivalent_plastic_strain_cell": ()}
 SUMMARY_KEYS = ["scene", "status", "stop_reason", "wall_time", "steps", "newton_iterations",
                 "linear_iterations", "cutbacks", "dofs", "nodes", "cells", "particles", "element_order",
-                "final_time", "time_split"]
+                "final_time", "time_split", "options_hash", "warnings"]
 TIME_SPLIT = ["meshing", "assembly", "contact", "contact_search", "linear_solve", "output"]
 
 
@@ -189,6 +189,7 @@ def test_summary(run, history, series):
     for key in SUMMARY_KEYS:
         assert key in s, key
     assert s["scene"] == "hertz_disc" and s["status"] == "completed"
+    assert s["warnings"] == [] and len(s["options_hash"]) == 16
     assert s["steps"] == len(h["step"])
     assert s["newton_iterations"] == int(h["newton_its"].sum())
     assert s["linear_iterations"] == int(h["linear_its"].sum())
@@ -209,7 +210,8 @@ def test_packing_table(run):
         rows = list(csv.DictReader(f))
     assert len(rows) == 1
     p = rows[0]
-    assert list(p) == ["id", "x", "y", "shape", "radius", "aspect", "orientation", "material"]
+    assert list(p) == ["id", "x", "y", "shape", "radius", "aspect", "orientation", "sides", "corner_radius",
+                       "material"]
     assert (p["id"], p["shape"], p["orientation"], p["material"]) == ("0", "disc", "0", "steel_elastic")
     assert (float(p["x"]), float(p["y"]), float(p["radius"])) == (0.0, 0.0, 0.25)
     assert "packing" not in json.loads((run / "summary.json").read_text())

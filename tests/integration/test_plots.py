@@ -236,3 +236,33 @@ def test_plot_fields_3d_draws_the_boundary(tmp_path):
     r = run("plot_fields.py", tmp_path)
     assert r.returncode == 0, r.stderr
     assert_nontrivial_png(tmp_path / "von_mises.png")
+
+
+def test_force_plot_shows_every_bodys_components(outdir):
+    """components(): each body's recorded force components against the travel of the body that
+    moves most (a fixed wall's lateral load is shown as recorded, where the force-along-travel view
+    reduces a wall normal to the travel to zero)."""
+    h = compax_io.read_history(outdir / "history.csv")
+    mover, travel, forces = plot_history.components(h)
+    assert mover == "top"
+    s = 0.05 * np.arange(21)
+    np.testing.assert_allclose(travel, s * np.hypot(1, 1e-4))
+    np.testing.assert_allclose(forces["top"]["x"], 0.3 * s)
+    np.testing.assert_allclose(forces["bottom"]["y"], 48 * s ** 2)
+    assert sorted(forces["bottom"]) == ["x", "y"]
+
+
+def test_die_run_gets_a_die_panel(outdir):
+    """A history with the die columns gets a second panel: the die stresses (compression positive)
+    and, on its twin axis, the relative density; without them one panel."""
+    h = compax_io.read_history(outdir / "history.csv")
+    s = 0.05 * np.arange(21)
+    die = dict(h, sigma_x=-10 * s, sigma_y=-20 * s, sigma_z=-15 * s)
+    fig = plot_history.draw(die, outdir / "die.png")
+    assert len(fig.axes) == 3
+    stress = fig.axes[1]
+    np.testing.assert_allclose(stress.lines[1].get_ydata(), 20 * s)
+    np.testing.assert_allclose(fig.axes[2].lines[0].get_ydata(), h["relative_density"])
+    assert_nontrivial_png(outdir / "die.png")
+    no_die = {k: v for k, v in h.items() if k != "relative_density"}
+    assert len(plot_history.draw(no_die, outdir / "plain.png").axes) == 1

@@ -229,7 +229,8 @@ def test_random_spheres_3d(tmp_path, materials):  # noqa: F811
     (tmp_path / "die3d.yaml").write_text(DIE_3D)
     out = run_bed(["-options_file_yaml", tmp_path / "die3d.yaml", "-materials_file", materials], tmp_path / "run")
     rows = packing(out)
-    assert list(rows[0]) == ["id", "x", "y", "z", "shape", "radius", "aspect", "orientation", "material"]
+    assert list(rows[0]) == ["id", "x", "y", "z", "shape", "radius", "aspect", "orientation", "sides", "corner_radius",
+                            "material"]
     c = [(float(p["x"]), float(p["y"]), float(p["z"])) for p in rows]
     r = [float(p["radius"]) for p in rows]
     assert all(p["shape"] == "sphere" for p in rows) and all(0.15 <= q <= 0.25 for q in r)
@@ -290,3 +291,36 @@ def test_random_ellipses(bed, tmp_path):
 ])
 def test_bad_random_ellipses(bed, outdir, args, message):  # noqa: F811
     assert_refused(outdir, bed + ["-particles_shape", "ellipse", "-particles_aspect", "1.5", *args], message)
+
+
+def test_shipped_irregular_mixture_builds_its_bed(tmp_path):
+    """inputs/irregular_mixture_2d.yaml draws its 100 particles as ellipses (aspect 1.5) and rounded
+    hexagons (corner radius 0.04 mm) at random, half each by number (within 4 binomial standard
+    deviations, ±20), hard and soft ductile each within one particle's area of half the solid area,
+    with random orientations over each shape's period; summary.json's density is the exact areas
+    (πab; Steiner's formula, written here) over the die's 30 mm² (to 1e-6). Its compaction is
+    not carried yet (docs/benchmarks.md, "Random beds"); here the run stops after its first step."""
+    out = tmp_path / "run"
+    r = compax_run.run(compax_run.scene("irregular_mixture_2d.yaml"), out, "-load_max_wall_time", "0.01",
+                       timeout=300)
+    assert "stopped: wall time" in r.stdout
+    rows = packing(out)
+    assert len(rows) == 100 and {p["shape"] for p in rows} == {"ellipse", "polygon"}
+    assert abs(sum(p["shape"] == "ellipse" for p in rows) - 50) <= 20
+
+    def area(p):
+        R = float(p["radius"])
+        if p["shape"] == "ellipse":
+            return math.pi * R * R / 1.5
+        rp, c = R - 0.04, 0.04
+        return 1.5 * math.sqrt(3) * rp * rp + 6 * rp * c + math.pi * c * c
+
+    areas = [area(p) for p in rows]
+    hard = sum(a for a, p in zip(areas, rows) if p["material"] == "hard_ductile")
+    assert abs(hard - 0.5 * sum(areas)) <= max(areas)
+    for p in rows:
+        period = math.pi if p["shape"] == "ellipse" else math.pi / 3
+        assert 0 <= float(p["orientation"]) < period
+        assert p["shape"] == "ellipse" or (p["sides"], float(p["corner_radius"])) == ("6", 0.04)
+    s = json.loads((out / "summary.json").read_text())["packing"]
+    assert s["initial_density"] == pytest.approx(sum(areas) / 30.0, rel=1e-6)

@@ -289,7 +289,7 @@ bool Inside(const ParticleDesc &p, const std::array<double, 2> &x)
 PackingRequest Ellipses(double density, bool random)
 {
   PackingRequest q = Box(2, 8.0, 0, density, 0.01, 6);
-  q.shapes.ellipse = true;
+  q.shapes.kinds = {ParticleShape::Ellipse};
   q.shapes.aspect = 2.0;
   q.shapes.randomOrientation = random;
   if (!random) q.shapes.orientations = {0.3};
@@ -327,6 +327,139 @@ TEST(RandomBed, EllipsesNeverOverlap)
       }
     }
   }
+}
+
+namespace {
+
+// n points of a rounded polygon's outline (global coordinates), written here from the definition:
+// corner arcs of radius r about the vertices of the regular n-gon of circumradius R - r (one on
+// the particle's axis), joined by straight sides.
+std::vector<std::array<double, 2>> PolygonPoints(const ParticleDesc &p, int perPiece)
+{
+  std::vector<std::array<double, 2>> out;
+  const int n = p.sides;
+  const double rp = p.radius - p.corner;
+  for (int k = 0; k < n; ++k) {
+    const double phi = p.orientation + 2 * M_PI * k / n, next = phi + 2 * M_PI / n;
+    const double vx = p.center[0] + rp * std::cos(phi), vy = p.center[1] + rp * std::sin(phi);
+    const double wx = p.center[0] + rp * std::cos(next), wy = p.center[1] + rp * std::sin(next);
+    for (int j = 0; j < perPiece; ++j) {
+      const double a = phi - M_PI / n + (2 * M_PI / n) * j / perPiece;
+      out.push_back({vx + p.corner * std::cos(a), vy + p.corner * std::sin(a)});
+    }
+    const double a = phi + M_PI / n, t0 = p.corner * std::cos(a), t1 = p.corner * std::sin(a);
+    for (int j = 0; j < perPiece; ++j) {
+      const double t = double(j) / perPiece;
+      out.push_back({vx + t * (wx - vx) + t0, vy + t * (wy - vy) + t1});
+    }
+  }
+  return out;
+}
+
+// Even-odd test of x against a closed polyline.
+bool InsidePolyline(const std::vector<std::array<double, 2>> &poly, const std::array<double, 2> &x)
+{
+  bool in = false;
+  for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+    if ((poly[i][1] > x[1]) != (poly[j][1] > x[1]) &&
+        x[0] < poly[i][0] + (x[1] - poly[i][1]) * (poly[j][0] - poly[i][0]) / (poly[j][1] - poly[i][1]))
+      in = !in;
+  return in;
+}
+
+}  // namespace
+
+// Requirement: random sequential addition places rounded hexagons (corner radius 0.05 mm, random
+// orientations) as themselves: checked with 200 points per corner arc and per side, written from
+// the definition, no point of one lies inside another, and the outlines keep the clearance 0.01 mm
+// to the placement's resolution: it tests 60 points per side and arc, between which a grown corner
+// (radius r + c/2) can poke by s²/(8(r + c/2)), 8e-5 mm for the longest side drawn (0.35 mm);
+// the tolerance is 1e-4 mm (the sampled gap here overestimates the true one by 1e-5 at most);
+// every outline point lies inside the box less the clearance; orientations are uniform over the
+// hexagon's period, 60 degrees (Kolmogorov-Smirnov, p > 0.01); the density target counts the
+// polygons' exact area (Steiner's formula), to one particle.
+TEST(RandomBed, RoundedPolygonsNeverOverlap)
+{
+  PackingRequest q = Box(2, 8.0, 0, 0.3, 0.01, 6);
+  q.shapes.kinds = {ParticleShape::Polygon};
+  q.shapes.sides = 6;
+  q.shapes.corner = 0.05;
+  q.shapes.randomOrientation = true;
+  std::vector<ParticleDesc> p;
+  ASSERT_EQ(RandomPacking(PETSC_COMM_SELF, q, Lognormal(), p), 0);
+  ASSERT_GT(p.size(), 100u);
+  std::vector<std::vector<std::array<double, 2>>> outline;
+  std::vector<double> turn;
+  double area = 0.0, largest = 0.0;
+  for (const auto &x : p) {
+    ASSERT_EQ(x.shape, ParticleShape::Polygon);
+    outline.push_back(PolygonPoints(x, 200));
+    turn.push_back(x.orientation);
+    const double rp = x.radius - x.corner;
+    const double a = 3 * std::sqrt(3.0) / 2 * rp * rp + 6 * rp * x.corner + M_PI * x.corner * x.corner;
+    area += a, largest = std::max(largest, a);
+  }
+  for (size_t i = 0; i < p.size(); ++i) {
+    for (const auto &x : outline[i])
+      ASSERT_TRUE(x[0] >= 0.01 - 1e-12 && x[0] <= 8 - 0.01 + 1e-12 && x[1] >= 0.01 - 1e-12 && x[1] <= 8 - 0.01 + 1e-12)
+          << "particle " << i;
+    for (size_t j = 0; j < i; ++j) {
+      if (std::hypot(p[i].center[0] - p[j].center[0], p[i].center[1] - p[j].center[1]) >=
+          p[i].radius + p[j].radius + 0.01)
+        continue;
+      double gap = 1e300;
+      for (const auto &x : outline[i]) {
+        ASSERT_FALSE(InsidePolyline(outline[j], x)) << "polygons " << i << " and " << j;
+        for (const auto &y : outline[j]) gap = std::min(gap, std::hypot(x[0] - y[0], x[1] - y[1]));
+      }
+      EXPECT_GT(gap, 0.01 - 1e-4) << "polygons " << i << " and " << j;
+    }
+  }
+  EXPECT_GT(KolmogorovSmirnovP(turn, [](double x) { return std::min(std::max(x / (M_PI / 3), 0.0), 1.0); }), 0.01);
+  EXPECT_LE(std::abs(area / 64.0 - 0.3), 0.5 * largest / 64.0);
+}
+
+// Requirement: with a palette and -particles_shape_fractions each drawn particle's shape comes
+// from the palette at those number fractions (binomial: 300 draws at 0.3 keep the count within
+// 4 standard deviations, ±32, of 90), ellipses and polygons in one bed never overlap (each pair
+// checked with 2000 points of each outline written here, as in the tests above), and the same
+// shape seed gives the same bed.
+TEST(RandomBed, ShapeFractionsMixEllipsesAndPolygons)
+{
+  PackingRequest q = Box(2, 12.0, 300, 0.0, 0.0, 3);
+  q.shapes.kinds = {ParticleShape::Ellipse, ParticleShape::Polygon};
+  q.shapes.fractions = {0.3, 0.7};
+  q.shapes.aspect = 1.5;
+  q.shapes.sides = 6;
+  q.shapes.corner = 0.04;
+  q.shapes.randomOrientation = true;
+  std::vector<ParticleDesc> p, again;
+  ASSERT_EQ(RandomPacking(PETSC_COMM_SELF, q, Lognormal(), p), 0);
+  ASSERT_EQ(RandomPacking(PETSC_COMM_SELF, q, Lognormal(), again), 0);
+  ASSERT_EQ(p.size(), 300u);
+  int ellipses = 0;
+  std::vector<std::vector<std::array<double, 2>>> outline;
+  for (size_t i = 0; i < p.size(); ++i) {
+    EXPECT_EQ(p[i].center, again[i].center);
+    EXPECT_EQ(p[i].shape, again[i].shape);
+    if (p[i].shape == ParticleShape::Ellipse) {
+      ++ellipses;
+      std::vector<std::array<double, 2>> e;
+      for (int k = 0; k < 2000; ++k) e.push_back(EllipsePoint(p[i], k, 2000));
+      outline.push_back(e);
+    } else {
+      ASSERT_EQ(p[i].shape, ParticleShape::Polygon);
+      outline.push_back(PolygonPoints(p[i], 167));
+    }
+  }
+  EXPECT_NEAR(ellipses, 90, 32);
+  for (size_t i = 0; i < p.size(); ++i)
+    for (size_t j = 0; j < i; ++j) {
+      if (std::hypot(p[i].center[0] - p[j].center[0], p[i].center[1] - p[j].center[1]) >= p[i].radius + p[j].radius)
+        continue;
+      for (const auto &x : outline[i]) ASSERT_FALSE(InsidePolyline(outline[j], x)) << i << " in " << j;
+      for (const auto &x : outline[j]) ASSERT_FALSE(InsidePolyline(outline[i], x)) << j << " in " << i;
+    }
 }
 
 // Requirement: random orientations are uniform on [0, π) (Kolmogorov–Smirnov, p > 0.01, over the
