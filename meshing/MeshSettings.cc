@@ -65,6 +65,8 @@ PetscErrorCode MeshSettings::check(MPI_Comm comm, int dim, double rmin) const
              FormatReal(h_surface).c_str(), FormatReal(h_interior).c_str());
   PetscCheck(h_pole == 0.0 || dim == 3, comm, PETSC_ERR_USER_INPUT,
              "-mesh_h_pole refines the poles of spheres: it needs -dimension 3");
+  PetscCheck(pole_radius == 0.0 || dim == 3, comm, PETSC_ERR_USER_INPUT,
+             "-mesh_pole_radius bounds the refined poles of spheres: it needs -dimension 3");
   PetscCheck(h_pole == 0.0 || (h_pole > 0.0 && h_pole <= h_surface), comm, PETSC_ERR_USER_INPUT,
              "-mesh_h_pole = %s must be positive and at most -mesh_h_surface = %s", FormatReal(h_pole).c_str(),
              FormatReal(h_surface).c_str());

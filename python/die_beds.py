@@ -49,7 +49,9 @@ def hexagonal(n):
 def options(centres, radii, width, height):
     """The command-line options of a bed in the die [0, width] x [0, height]."""
     flat = ",".join(f"{c:.10g}" for xy in centres for c in xy)
-    return ["-particles_layout", "list", "-particles_centers", flat,
+    # The scene's lattice options (inputs/lattice_die.yaml) are cleared: the list places the bed.
+    return ["-particles_layout", "list", "-particles_nx", "", "-particles_ny", "", "-particles_radius", "",
+            "-particles_centers", flat,
             "-particles_radii", ",".join(f"{r:.10g}" for r in radii),
             "-rigid_left_segment", f"0,{height + 0.4:g},0,-0.2",
             "-rigid_right_segment", f"{width:g},-0.2,{width:g},{height + 0.4:g}",

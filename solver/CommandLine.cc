@@ -3,14 +3,17 @@
 #include <sys/stat.h>
 #include <yaml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
+#include "materials/MaterialRegistry.hh"
 #include "utils/Format.hh"
 
 namespace compax {
@@ -200,8 +203,13 @@ bool IsLatePetscOption(const std::string &o)
                                 "use_gpu_aware_mpi"};
   for (const char *e : exact)
     if (o == e) return true;
-  static const char *prefixes[] = {"log", "info", "malloc", "debugger", "viewer_", "saws",
-                                   "petsc_", "mpiuni", "options_"};
+  // PETSc 3.18's -log_* options, by name: a misspelt one (-log_view_) is left unread.
+  static const char *logs[] = {"log_view", "log_view_memory", "log_view_gpu_time", "log_all", "log_trace",
+                               "log_summary", "log_sync", "log_threshold", "log_exclude", "log_exclude_actions",
+                               "log_exclude_objects", "log_mpe", "log_perfstubs"};
+  for (const char *l : logs)
+    if (o == l) return true;
+  static const char *prefixes[] = {"info", "malloc", "debugger", "viewer_", "saws", "petsc_", "mpiuni", "options_"};
   for (const char *p : prefixes)
     if (StartsWith(o, p)) return true;
   // Options of sub-solvers that PCSetUp creates at the first linear solve (block Jacobi/ASM blocks,
@@ -275,6 +283,13 @@ PetscErrorCode PushCompaxErrorHandler()
   PetscFunctionReturn(0);
 }
 
+// The options the materials table supplied (without '-'), not given by the scene or command line.
+static std::set<std::string> &TableOptions()
+{
+  static std::set<std::string> names;
+  return names;
+}
+
 PetscErrorCode InsertDefaultsFromYAML(MPI_Comm comm, const std::string &file)
 {
   PetscOptions defaults;
@@ -303,7 +318,10 @@ PetscErrorCode InsertDefaultsFromYAML(MPI_Comm comm, const std::string &file)
   for (auto &[k, v] : kv) {
     PetscBool has;
     PetscCall(PetscOptionsHasName(nullptr, nullptr, k.c_str(), &has));
-    if (!has) PetscCall(PetscOptionsSetValue(nullptr, k.c_str(), v.empty() ? nullptr : v.c_str()));
+    if (!has) {
+      PetscCall(PetscOptionsSetValue(nullptr, k.c_str(), v.empty() ? nullptr : v.c_str()));
+      TableOptions().insert(k.substr(1));
+    }
   }
   PetscCall(PetscFree(all));
   PetscCall(PetscOptionsDestroy(&defaults));
@@ -332,6 +350,51 @@ PetscErrorCode CheckUnknownOptions(MPI_Comm comm, const std::vector<std::string>
              bad.size() > 1 ? "s" : "", Join(bad, ", ").c_str(), bad.size() > 1 ? "them" : "it");
   PetscFunctionReturn(0);
 }
+
+template <int dim>
+PetscErrorCode CheckMaterialParameters(MPI_Comm comm, const std::vector<std::string> &materialNames)
+{
+  char *all = nullptr;
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsGetAll(nullptr, &all));
+  std::istringstream in(all ? all : "");
+  std::vector<std::string> names;
+  for (std::string tok; in >> tok;)
+    if (tok.size() > 1 && tok[0] == '-' && std::isalpha((unsigned char)tok[1])) names.push_back(tok.substr(1));
+  PetscCall(PetscFree(all));
+  for (const std::string &m : materialNames) {
+    const std::string prefix = "mat_" + m + "_";
+    char model[64] = "";
+    PetscBool set = PETSC_FALSE;
+    PetscCall(PetscOptionsGetString(nullptr, nullptr, ("-" + prefix + "model").c_str(), model, sizeof(model), &set));
+    const ModelSpec<dim> *spec = nullptr;
+    for (const auto &s : registeredMaterialModels<dim>())
+      if (set && std::strcmp(s.model, model) == 0) spec = &s;
+    if (!spec) continue;  // CreateMaterial reports it
+    std::vector<std::string> keys, anyModel;
+    for (const ParameterSpec &p : spec->parameters) keys.emplace_back(p.key);
+    for (const auto &other : registeredMaterialModels<dim>())
+      for (const ParameterSpec &p : other.parameters) anyModel.emplace_back(p.key);
+    for (const std::string &name : names) {
+      if (!StartsWith(name, prefix.c_str()) || TableOptions().count(name)) continue;
+      const std::string key = name.substr(prefix.size());
+      // A longer material name with this one as its prefix (mat_soft_ductile_x vs mat_soft_...).
+      if (key == "model" || std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
+      // A key no model has is misspelt: CheckUnknownOptions names it as unknown.
+      if (std::find(anyModel.begin(), anyModel.end(), key) == anyModel.end()) continue;
+      if (std::any_of(materialNames.begin(), materialNames.end(), [&](const std::string &o) {
+            return o.size() > m.size() && StartsWith(name, ("mat_" + o + "_").c_str());
+          }))
+        continue;
+      PetscCheck(false, comm, PETSC_ERR_USER_INPUT, "-%s has no effect: material '%s' is %s, whose parameters are %s",
+                 name.c_str(), m.c_str(), model, Join(keys, ", ").c_str());
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+template PetscErrorCode CheckMaterialParameters<2>(MPI_Comm, const std::vector<std::string> &);
+template PetscErrorCode CheckMaterialParameters<3>(MPI_Comm, const std::vector<std::string> &);
 
 PetscErrorCode ReportUnusedOptions(MPI_Comm comm)
 {

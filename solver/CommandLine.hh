@@ -26,6 +26,11 @@ PetscErrorCode InsertDefaultsFromYAML(MPI_Comm comm, const std::string &file);
 // error. Options PETSc only reads later (viewers, factorization packages) are deferred to
 // ReportUnusedOptions at the end of the run.
 PetscErrorCode CheckUnknownOptions(MPI_Comm comm, const std::vector<std::string> &materialNames);
+// A parameter given to a material whose model has no such parameter (-mat_steel_yield_stress on
+// an elastic steel) would be read and ignored: refused, with the model's parameters. Values the
+// materials table supplied are exempt: a scene may give a table material another model.
+template <int dim>
+PetscErrorCode CheckMaterialParameters(MPI_Comm comm, const std::vector<std::string> &materialNames);
 PetscErrorCode ReportUnusedOptions(MPI_Comm comm);
 
 }  // namespace compax

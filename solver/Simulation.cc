@@ -240,6 +240,8 @@ PetscErrorCode RunSimulation(MPI_Comm comm, const std::string &sceneName)
   Scene scene;
   scene.name = sceneName;
   PetscCall(scene.setFromOptions(comm));
+  if (scene.dim == 2) PetscCall(CheckMaterialParameters<2>(comm, scene.materials));
+  else PetscCall(CheckMaterialParameters<3>(comm, scene.materials));
   RunSettings settings;
   PetscCall(settings.setFromOptions(comm, scene));
   settings.output.optionsHash = hash;

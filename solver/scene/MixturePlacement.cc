@@ -22,7 +22,7 @@ PetscErrorCode ApplyMixture(MPI_Comm comm, std::vector<ParticleDesc> &particles)
 {
   PetscInt count = -1, seed = 1;
   char material[256] = "soft_ductile";
-  PetscBool set = PETSC_FALSE;
+  PetscBool set = PETSC_FALSE, hasMaterial = PETSC_FALSE, hasSeed = PETSC_FALSE;
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, nullptr, "Mixture on the particle lattice", "scene");
   PetscCall(PetscOptionsInt("-n_ductile",
@@ -30,11 +30,13 @@ PetscErrorCode ApplyMixture(MPI_Comm comm, std::vector<ParticleDesc> &particles)
                             "pseudo-random order of the positions (-1: the scene's materials)",
                             nullptr, count, &count, &set));
   PetscCall(PetscOptionsString("-n_ductile_material", "Material of the -n_ductile particles", nullptr,
-                               material, material, sizeof(material), nullptr));
+                               material, material, sizeof(material), &hasMaterial));
   PetscCall(PetscOptionsInt("-n_ductile_seed",
                             "Seed of the order in which positions become ductile (splitmix64)", nullptr,
-                            seed, &seed, nullptr));
+                            seed, &seed, &hasSeed));
   PetscOptionsEnd();
+  PetscCheck(set || !(hasMaterial || hasSeed), comm, PETSC_ERR_USER_INPUT, "-n_ductile_%s has no effect without -n_ductile",
+             hasSeed ? "seed" : "material");
   if (!set) PetscFunctionReturn(0);
   PetscCheck(count >= 0 && count <= (PetscInt)particles.size(), comm, PETSC_ERR_USER_INPUT,
              "-n_ductile = %d must be between 0 and the number of particles (%d)", (int)count,

@@ -185,6 +185,7 @@ PetscErrorCode Scene::readParticles(MPI_Comm comm)
   PetscBool hasNz = PETSC_FALSE, hasRadius = PETSC_FALSE, hasRadii = PETSC_FALSE, hasLattice = PETSC_FALSE;
   std::vector<std::string> mats, pattern;
   PetscBool hasMats = PETSC_FALSE, hasPattern = PETSC_FALSE, hasCenters = PETSC_FALSE;
+  PetscBool hasNy = PETSC_FALSE, hasGap = PETSC_FALSE, hasOrigin = PETSC_FALSE;
   const char *pre = "particles_";
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, pre, "Particle placement", "scene");
@@ -197,16 +198,16 @@ PetscErrorCode Scene::readParticles(MPI_Comm comm)
                              "layout list: radius of each particle, or one for all (mm)", nullptr,
                              radii, &hasRadii));
   PetscCall(PetscOptionsInt("-nx", "layout rect/hex: particles per row", nullptr, nx, &nx, &hasLattice));
-  PetscCall(PetscOptionsInt("-ny", "layout rect/hex: number of rows", nullptr, ny, &ny, nullptr));
+  PetscCall(PetscOptionsInt("-ny", "layout rect/hex: number of rows", nullptr, ny, &ny, &hasNy));
   PetscCall(PetscOptionsInt("-nz", "layout rect in 3D: number of layers (a simple-cubic lattice)", nullptr, nz, &nz,
                             &hasNz));
   PetscCall(PetscOptionsReal("-radius", "layout rect/hex/random: particle radius (mm)", nullptr, radius,
                              &radius, &hasRadius));
   PetscCall(PetscOptionsReal("-gap", "layout rect/hex: surface gap between neighbours (mm)", nullptr,
-                             gap, &gap, nullptr));
+                             gap, &gap, &hasGap));
   PetscCall(OptionsRealArray(comm, pre, "-origin",
                              "layout rect/hex: lower-left corner of the lattice's bounding box (mm; 0 by default)",
-                             nullptr, origin, nullptr));
+                             nullptr, origin, &hasOrigin));
   PetscCall(OptionsStringList(comm, pre, "-material",
                               "Material of each particle, or one material for all", nullptr, mats,
                               &hasMats));
@@ -242,6 +243,12 @@ PetscErrorCode Scene::readParticles(MPI_Comm comm)
     if (layout == 3) PetscCall(readRandomBed(comm, radius, hasRadius, shapes));
     else PetscCall(ReadBedFile(comm, dim, particles, fromFile));
   } else if (layout == 0) {
+    const char *lattice = hasRadius ? "radius" : hasLattice ? "nx" : hasNy ? "ny" : hasNz ? "nz" : hasGap ? "gap"
+                          : hasOrigin ? "origin" : nullptr;
+    PetscCheck(!lattice, comm, PETSC_ERR_USER_INPUT,
+               "-particles_layout list places the particles of -particles_centers and -particles_radii: "
+               "-particles_%s has no effect (clear a scene's with -particles_%s '')",
+               lattice, lattice);
     PetscCall(ListParticles(comm, dim, centers, radii, particles));
   } else {
     PetscCheck(nx * ny == 0 || (radius > 0.0 && std::isfinite(radius)), comm, PETSC_ERR_USER_INPUT,

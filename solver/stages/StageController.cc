@@ -110,7 +110,14 @@ template <int dim>
 PetscErrorCode StageController<dim>::setup(Model<dim> *model, const LoadSettings &load, const StopSettings &stop,
                                            double forceScale, Vec V0)
 {
+  PetscReal v0 = 0.0;
   PetscFunctionBeginUser;
+  // Only an explicit run starts from the initial velocities (runExplicit); implicit and hybrid
+  // runs start at rest, quasi-statically.
+  if (V0) PetscCall(VecNorm(V0, NORM_INFINITY, &v0));
+  PetscCheck(mode_ == SolverMode::Explicit || v0 == 0.0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT,
+             "-particles_velocity has no effect unless -solver_mode explicit (implicit and hybrid runs start at "
+             "rest)");
   model_ = model;
   load_ = load;
   stopSet_ = stop;

@@ -628,3 +628,34 @@ def test_eta_names_the_rule_that_ends_the_run(tmp_path):
     assert r.returncode == 0, r.stderr
     lines = [ln for ln in r.stdout.splitlines() if ln.startswith("step ")]
     assert all("(step limit)" in ln for ln in lines[1:]), lines
+
+
+@pytest.mark.parametrize("args,message", [
+    (["-particles_radius", "0.3"], "-particles_layout list places the particles of -particles_centers and "
+     "-particles_radii: -particles_radius has no effect (clear a scene's with -particles_radius '')"),
+    (["-particles_gap", "0.01"], "-particles_layout list places the particles of -particles_centers and "
+     "-particles_radii: -particles_gap has no effect (clear a scene's with -particles_gap '')"),
+    (["-particles_nx", "2"], "-particles_layout list places the particles of -particles_centers and "
+     "-particles_radii: -particles_nx has no effect (clear a scene's with -particles_nx '')"),
+    (["-particles_velocity", "0,-100"],
+     "-particles_velocity has no effect unless -solver_mode explicit (implicit and hybrid runs start at rest)"),
+    (["-mat_steel_elastic_yield_stress", "50"],
+     "-mat_steel_elastic_yield_stress has no effect: material 'steel_elastic' is elastic, whose parameters are E, "
+     "nu, density"),
+    (["-n_ductile_seed", "3"], "-n_ductile_seed has no effect without -n_ductile"),
+    (["-mesh_pole_radius", "0.05"], "-mesh_pole_radius bounds the refined poles of spheres: it needs -dimension 3"),
+    (["-log_view_"], "unknown option -log_view_ (no compax or PETSc component uses it; see -help)"),
+], ids=["list_radius", "list_gap", "list_nx", "velocity_implicit", "elastic_yield_stress", "n_ductile_seed",
+        "pole_radius_2d", "log_view_typo"])
+def test_option_without_effect(outdir, materials, args, message):
+    """An option that is read but cannot act in this scene is refused with the reason (issue 27:
+    each of these ran silently)."""
+    assert_refused(outdir, hertz(*args, materials=materials), message)
+
+
+def test_table_material_may_change_model(tmp_path):
+    """A scene may give a materials-table material another model: the table's parameters of the
+    old model (soft_ductile's yield_stress) are not the scene's, so they are not refused."""
+    r = compax(*hertz("-particles_material", "soft_ductile", "-mat_soft_ductile_model", "elastic",
+                      "-load_max_steps", "1"), "-output_dir", tmp_path / "run")
+    assert r.returncode == 0, r.stderr

@@ -45,7 +45,8 @@ def perturbed_packing(seed, amplitude=0.01, radius_spread=0.04):
             gap = np.hypot(*(c[i] - c[j])) - r[i] - r[j]
             if gap < 1e-4:
                 raise ValueError(f"seed {seed}: discs {j} and {i} overlap (gap {gap:.3g})")
-    return ["-particles_layout", "list", "-particles_centers", ",".join(f"{v:.6f}" for v in c.ravel()),
+    return ["-particles_layout", "list", "-particles_nx", "", "-particles_ny", "", "-particles_radius", "",
+            "-particles_centers", ",".join(f"{v:.6f}" for v in c.ravel()),
             "-particles_radii", ",".join(f"{v:.6f}" for v in r)]
 
 
