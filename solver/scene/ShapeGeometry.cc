@@ -69,6 +69,14 @@ bool InsidePolyline(const std::vector<Point> &poly, const Point &X)
   return inside;
 }
 
+// Whether x (global coordinates) is inside contour particle p, whose outline (particle frame,
+// ContourOutline(p, 64, 0)) is given: computed once when many points are tested.
+bool InsideContour(const ParticleDesc &p, const std::vector<Point> &outline, const double *x)
+{
+  const Point X = ToLocal(p, x[0] - p.center[0], x[1] - p.center[1]);
+  return X[0] * X[0] + X[1] * X[1] < p.radius * p.radius && InsidePolyline(outline, X);
+}
+
 }  // namespace
 
 double ParticleDesc::reach(const double *n) const
@@ -119,7 +127,7 @@ bool ParticleDesc::contains(int dim, const double *x) const
       return u * u + v * v < 1.0;
     }
     case ParticleShape::Polygon: return PolygonOf(*this).signedDistance(X.data()) < 0.0;
-    default: return X[0] * X[0] + X[1] * X[1] < radius * radius && InsidePolyline(ContourOutline(*this, 64, 0.0), X);
+    default: return InsideContour(*this, ContourOutline(*this, 64, 0.0), x);
   }
 }
 
@@ -140,12 +148,16 @@ bool ShapesOverlap(int dim, const ParticleDesc &a, const ParticleDesc &b)
   if (std::sqrt(d2) >= rsum * (1.0 - 1e-9)) return false;
   if (a.round() && b.round()) return true;
   // A boundary point of one, moved in by 1e-9 of its size, inside the other.
-  for (const auto &[p, q] : {std::pair(&a, &b), std::pair(&b, &a)})
+  for (const auto &[p, q] : {std::pair(&a, &b), std::pair(&b, &a)}) {
+    // A contour's outline is sampled once for all the points tested against it.
+    const std::vector<Point> outline = q->shape == ParticleShape::Contour ? ContourOutline(*q, 64, 0.0)
+                                                                          : std::vector<Point>();
     for (const Point &X : Outline(*p, 1e-9)) {
       double x[2];
       p->place(2, X.data(), x);
-      if (q->contains(2, x)) return true;
+      if (q->shape == ParticleShape::Contour ? InsideContour(*q, outline, x) : q->contains(2, x)) return true;
     }
+  }
   return false;
 }
 

@@ -111,6 +111,8 @@ def test_contour_keeps_the_files_size_and_place(runs):
 @pytest.mark.parametrize("args,message", [
     (["-particles_contour_file", "missing.csv"], "-particles_contour_file missing.csv: cannot be opened"),
     (["-particles_shape", "disc,disc"], "-particles_contour_file has no effect without -particles_shape contour"),
+    (["-particles_centers", "0,0.23408462199122942,0,0.3"],  # the disc sunk into the notch's vertex
+     "particles 0 and 1 overlap (contours, centre distance 0.0659154)"),
     (["-particles_layout", "random", "-particles_region", "0,0,5,5", "-particles_count", "3",
       "-particles_radius", "0.5", "-particles_shape", "contour",
       "-particles_centers", "", "-particles_radii", "", "-particles_material", "steel_elastic"],
