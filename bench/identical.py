@@ -64,13 +64,21 @@ def h5_digest(path):
     import h5py
 
     out = {}
-    with h5py.File(path, "r") as f:
-        def visit(name, obj):
+
+    # Walked by name rather than with visititems, which does not follow the external links of the
+    # index fields.h5 into fields.d/ (solver/output/XdmfWriter.hh); the same names either way.
+    def walk(group, prefix):
+        for key in group:
+            obj, name = group[key], prefix + key
             if isinstance(obj, h5py.Dataset):
                 data = obj[()]
                 raw = data.tobytes() if hasattr(data, "tobytes") else bytes(str(data), "utf-8")
                 out[name] = (str(obj.dtype), tuple(obj.shape), hashlib.sha256(raw).hexdigest())
-        f.visititems(visit)
+            else:
+                walk(obj, name + "/")
+
+    with h5py.File(path, "r") as f:
+        walk(f, "")
     return out
 
 

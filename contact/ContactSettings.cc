@@ -94,6 +94,15 @@ PetscErrorCode ContactSettings::check(MPI_Comm comm) const
   PetscFunctionBeginUser;
   PetscCall(CheckPositive(comm, "-contact_penalty", penalty));
   PetscCall(CheckPositive(comm, "-contact_halo", halo));
+  // The halo law pushes across the whole gap t·h_surface. Up to one surface element that is a
+  // layer of the surface the mesh resolves (a soft one, t = 1, is what the Brazilian scenes' bearing
+  // strips are); beyond it, particles push on each other from further away than their surfaces are
+  // resolved and the contact is a cushion, not a contact: the forces came out 54% low at t = 5 and
+  // 99.6% at 1000, each run "completed".
+  PetscCheck(halo <= kMaxHalo, comm, PETSC_ERR_USER_INPUT,
+             "-contact_halo = %s must be at most %s (one surface element, -mesh_h_surface): a thicker halo pushes "
+             "across gaps wider than the mesh resolves the surfaces", FormatReal(halo).c_str(),
+             FormatReal(kMaxHalo).c_str());
   // Gauss-Legendre rules exist for 1..6 points (solver/fem/ReferenceElement.cc).
   PetscCheck(quadrature >= 0 && quadrature <= 6, comm, PETSC_ERR_USER_INPUT,
              "-contact_quadrature = %d must be 0 (automatic) or 1..6", quadrature);

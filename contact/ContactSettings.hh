@@ -16,6 +16,7 @@ struct ContactSettings {
   ContactLawType law = ContactLawType::Halo;
   double penalty = 1.0;  // k / E (E of the softer body in contact)
   double halo = 0.1;     // t / h_surface
+  static constexpr double kMaxHalo = 1.0;  // the largest halo accepted (ContactSettings::check)
   int quadrature = 0;    // Gauss points per face (0: order + 1)
   // Tangential (stick) penalty of Coulomb friction relative to the normal stiffness k/t (see
   // contact/Friction.hh for why 1).

@@ -556,6 +556,33 @@ void ParticleContact<dim>::nodalPressure(std::vector<double> &p) const
   }
 }
 
+// Every per-point memory, committed and trial: a face skipped by an evaluation (released) keeps its
+// trial entries, which the next commit copies.
+#define COMPAX_PARTICLE_CONTACT_STATE(X) \
+  X(tOld_) X(tNew_) X(mOld_) X(mNew_) X(penOld_) X(penNew_) X(ignOld_) X(ignNew_) X(activeOld_) X(bodyOld_) \
+  X(bodyNew_) X(faceBodyOld_) X(offOld_) X(offNew_) X(offBodyOld_) X(offBodyNew_)
+
+template <int dim>
+void ParticleContact<dim>::save(StateArchive &a) const
+{
+#define COMPAX_PUT(m) a.put("particles." #m, m);
+  COMPAX_PARTICLE_CONTACT_STATE(COMPAX_PUT)
+#undef COMPAX_PUT
+}
+
+template <int dim>
+PetscErrorCode ParticleContact<dim>::load(const StateArchive &a)
+{
+  PetscFunctionBeginUser;
+  // Sizes are the set-up's, except activeOld_ (empty until a face is released).
+#define COMPAX_GET(m) PetscCall(a.get("particles." #m, m));
+  COMPAX_PARTICLE_CONTACT_STATE(COMPAX_GET)
+#undef COMPAX_GET
+  PetscFunctionReturn(0);
+}
+
+#undef COMPAX_PARTICLE_CONTACT_STATE
+
 template class ParticleContact<2>;
 template class ParticleContact<3>;
 

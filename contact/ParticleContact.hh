@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "utils/StateArchive.hh"
 #include "contact/BroadPhase.hh"
 #include "contact/ContactLaw.hh"
 #include "contact/SurfaceMesh.hh"
@@ -85,6 +86,9 @@ class ParticleContact {
   PetscErrorCode evaluate(const double *x, const double *xn, double *R, Mat K, Result &res);
   // Accepts the state of the last evaluate (friction tractions, damping penetrations).
   void commit();
+  // The committed and trial per-point memories (a checkpoint; StateArchive.hh).
+  void save(StateArchive &a) const;
+  PetscErrorCode load(const StateArchive &a);
   // Starts the Newton solve of a load step: clears the chatter guard. A point whose contact state
   // flips kChatterFlips times between the residual evaluations of one solve is then held in
   // contact for the rest of it, its penalty law extended smoothly to small openings (g < halo).

@@ -399,6 +399,31 @@ void RigidContact<dim>::nodalPressure(const double *x, double t, std::vector<dou
   }
 }
 
+template <int dim>
+void RigidContact<dim>::save(StateArchive &a) const
+{
+  a.put("rigid.slots", slots_);
+  a.put("rigid.history_started", historyStarted_);
+  a.put("rigid.dissipation", std::vector<double>{dissipation_, lastDissipation_, tN_});
+  a.put("rigid.penetration", penN_);
+  a.put("rigid.offset", offset_);
+}
+
+template <int dim>
+PetscErrorCode RigidContact<dim>::load(const StateArchive &a)
+{
+  std::vector<double> d;
+  PetscFunctionBeginUser;
+  PetscCall(a.get("rigid.slots", slots_, slots_.size()));
+  PetscCall(a.get("rigid.history_started", historyStarted_));
+  PetscCall(a.get("rigid.dissipation", d, 3));
+  dissipation_ = d[0], lastDissipation_ = d[1], tN_ = d[2];
+  PetscCall(a.get("rigid.penetration", penN_, penN_.size()));
+  // Empty until a face joins (fracture), then one per body, face and point.
+  PetscCall(a.get("rigid.offset", offset_));
+  PetscFunctionReturn(0);
+}
+
 template class RigidContact<2>;
 template class RigidContact<3>;
 

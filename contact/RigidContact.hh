@@ -29,6 +29,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "utils/StateArchive.hh"
 #include "contact/ContactLaw.hh"
 #include "contact/Friction.hh"
 #include "contact/RigidBody.hh"
@@ -84,6 +85,9 @@ class RigidContact {
   // state (after setup) and after every accepted step. Without frictional bodies it does nothing.
   // With damping it also records the penetrations of x at t (commitDamping).
   PetscErrorCode commit(const double *x, double t);
+  // The committed friction, damping and offset state (a checkpoint; StateArchive.hh).
+  void save(StateArchive &a) const;
+  PetscErrorCode load(const StateArchive &a);
   // Records the penetration of every face Gauss point against every body at x, t, and t, as the
   // committed state the damping rate is measured from. commit() calls it; call it alone for the
   // initial state (so friction history is not started). Without damping it does nothing.

@@ -94,7 +94,9 @@ def run_beyond(a, scene, outdir):
     options = ["-stop_relative_density", str(a.beyond), "-load_max_wall_time", str(a.beyond_wall_time)] + \
         [o for o in a.options if o != "--"]
     if not compax_runs.reusable(a.exe, scene, options, outdir, ("completed", "stopped")):
-        cmd = [a.exe, "-options_file_yaml", str(scene), "-output_dir", str(outdir)] + options
+        # An interrupted run of these options continues from its checkpoint (compax_runs.py).
+        cmd = [a.exe, "-options_file_yaml", str(scene), "-output_dir", str(outdir)] + options + \
+            compax_runs.resume_options(a.exe, scene, options, outdir)
         print("running:", " ".join(cmd), flush=True)
         proc = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
         if not (outdir / "summary.json").is_file():

@@ -63,8 +63,7 @@ def read_series(path, use_meshio=True):
     path = require_file(path)
     for name in _h5_files(path):
         if not (path.parent / name).is_file():
-            hint = " (run still in progress? data stay in fields.h5.tmp until the writer closes)"
-            raise OutputError(f"'{path.parent / name}' does not exist" + hint)
+            raise OutputError(f"'{path.parent / name}' does not exist")
     meshio = None
     if use_meshio:
         try:

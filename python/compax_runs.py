@@ -3,7 +3,8 @@
 A run is reused only when its summary.json says it finished with one of the accepted statuses and
 records the hash of the same effective options: compax's own hash of the options database as the
 run started (scene, materials table and command line; `compax ... -options_hash` prints it). An
-interrupted run, a run of an older scene file, or one with other options is run again.
+interrupted run, a run of an older scene file, or one with other options is run again; an
+interrupted run with a checkpoint of the same options continues from it (`resume_options`).
 """
 import json
 import pathlib
@@ -28,3 +29,25 @@ def reusable(exe, scene, options, outdir, statuses=("completed",)):
     except (OSError, ValueError):
         return False
     return s.get("status") in statuses and s.get("options_hash") == options_hash(exe, scene, options)
+
+
+def resume_options(exe, scene, options, outdir):
+    """["-restart", outdir] when outdir holds an unfinished run (no summary, or not completed) whose
+    checkpoint.h5 was written with these options (its run.options_hash), so the study continues it
+    (compax -restart) instead of starting over; [] otherwise."""
+    outdir = pathlib.Path(outdir)
+    checkpoint = outdir / "checkpoint.h5"
+    if not checkpoint.is_file():
+        return []
+    try:
+        if json.loads((outdir / "summary.json").read_text()).get("status") == "completed":
+            return []
+    except (OSError, ValueError):
+        pass
+    try:
+        import h5py
+        with h5py.File(checkpoint, "r") as f:
+            written = bytes(f["run.options_hash"][()]).decode()
+    except (OSError, KeyError, ImportError):
+        return []
+    return ["-restart", str(outdir)] if written == options_hash(exe, scene, options) else []

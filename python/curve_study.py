@@ -42,7 +42,9 @@ def run_case(exe, scene, options, outdir):
     outdir = pathlib.Path(outdir)
     if compax_runs.reusable(exe, scene, options, outdir):
         return
-    cmd = [str(exe), "-options_file_yaml", str(scene), "-output_dir", str(outdir)] + options
+    # An interrupted run of these options continues from its checkpoint (compax_runs.py).
+    cmd = [str(exe), "-options_file_yaml", str(scene), "-output_dir", str(outdir)] + options + \
+        compax_runs.resume_options(exe, scene, options, outdir)
     print("running:", " ".join(cmd), flush=True)
     proc = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     if proc.returncode != 0:

@@ -160,7 +160,9 @@ def run_one(exe, scene, outdir, opts):
     outdir.mkdir(parents=True, exist_ok=True)
     if stamp.exists():
         stamp.unlink()
-    cmd = [str(exe), "-options_file_yaml", str(scene), "-output_dir", str(outdir)] + opts
+    # An interrupted run of these options continues from its checkpoint (compax_runs.py).
+    cmd = [str(exe), "-options_file_yaml", str(scene), "-output_dir", str(outdir)] + opts + \
+        compax_runs.resume_options(exe, scene, opts, outdir)
     proc = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
                           env=dict(os.environ, OMP_NUM_THREADS="1"))
     if proc.returncode != 0:

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "materials/MaterialRegistry.hh"
+#include "solver/scene/Scene.hh"
 #include "utils/Format.hh"
 
 namespace compax {
@@ -244,8 +245,41 @@ bool IsLatePetscOption(const std::string &o)
 
 }  // namespace
 
+// An option name on the command line: "-" and a letter, except the values -inf and -nan.
+static bool IsOptionName(const char *arg)
+{
+  if (arg[0] != '-' || !std::isalpha((unsigned char)arg[1])) return false;
+  std::string v(arg + 1);
+  for (char &c : v) c = (char)std::tolower((unsigned char)c);
+  return v != "inf" && v != "infinity" && v != "nan";
+}
+
+// The same option twice on the command line: PETSc keeps the last silently, so a script that
+// appends an override to a base list (or a typo in a long line) would run something else than it
+// shows. Option files are additive (each inserts its own keys) and may repeat.
+static bool CheckRepeatedOptions(int argc, char **argv, std::string &msg)
+{
+  std::map<std::string, int> seen;
+  for (int i = 1; i < argc; ++i) {
+    if (!IsOptionName(argv[i])) continue;
+    const std::string name = argv[i];
+    if (name == "-options_file" || name == "-options_file_yaml" || name == "-options_string_yaml") {
+      ++i;
+      continue;
+    }
+    const auto [it, fresh] = seen.emplace(name, i);
+    if (!fresh) {
+      msg = "option " + name + " is given twice on the command line (arguments " + std::to_string(it->second) +
+            " and " + std::to_string(i) + "): give it once";
+      return false;
+    }
+  }
+  return true;
+}
+
 bool PrevalidateArgs(int argc, char **argv, std::string &msg)
 {
+  if (!CheckRepeatedOptions(argc, argv, msg)) return false;
   for (int i = 1; i < argc; ++i) {
     const bool yamlFile = std::strcmp(argv[i], "-options_file_yaml") == 0;
     const bool yamlString = std::strcmp(argv[i], "-options_string_yaml") == 0;
@@ -351,17 +385,26 @@ PetscErrorCode CheckUnknownOptions(MPI_Comm comm, const std::vector<std::string>
   PetscFunctionReturn(0);
 }
 
-template <int dim>
-PetscErrorCode CheckMaterialParameters(MPI_Comm comm, const std::vector<std::string> &materialNames)
+// The names (without '-') of every option in the database.
+static PetscErrorCode OptionNames(std::vector<std::string> &names)
 {
   char *all = nullptr;
   PetscFunctionBeginUser;
   PetscCall(PetscOptionsGetAll(nullptr, &all));
   std::istringstream in(all ? all : "");
-  std::vector<std::string> names;
+  names.clear();
   for (std::string tok; in >> tok;)
     if (tok.size() > 1 && tok[0] == '-' && std::isalpha((unsigned char)tok[1])) names.push_back(tok.substr(1));
   PetscCall(PetscFree(all));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode CheckMaterialParameters(MPI_Comm comm, const std::vector<std::string> &materialNames)
+{
+  std::vector<std::string> names;
+  PetscFunctionBeginUser;
+  PetscCall(OptionNames(names));
   for (const std::string &m : materialNames) {
     const std::string prefix = "mat_" + m + "_";
     char model[64] = "";
@@ -388,6 +431,33 @@ PetscErrorCode CheckMaterialParameters(MPI_Comm comm, const std::vector<std::str
         continue;
       PetscCheck(false, comm, PETSC_ERR_USER_INPUT, "-%s has no effect: material '%s' is %s, whose parameters are %s",
                  name.c_str(), m.c_str(), model, Join(keys, ", ").c_str());
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CheckUnusedMaterialParameters(MPI_Comm comm, const Scene &scene)
+{
+  std::vector<std::string> names;
+  PetscFunctionBeginUser;
+  std::set<std::string> used;
+  for (const ParticleDesc &p : scene.particles) used.insert(p.material);
+  PetscCall(OptionNames(names));
+  for (const std::string &m : scene.materials) {
+    // Used, or defined by the scene itself (its model given: a palette the command line may pick
+    // from), or wholly the table's: nothing the user set is lost.
+    if (used.count(m) || !TableOptions().count("mat_" + m + "_model")) continue;
+    const std::string prefix = "mat_" + m + "_";
+    for (const std::string &name : names) {
+      if (!StartsWith(name, prefix.c_str()) || TableOptions().count(name)) continue;
+      // A longer material name with this one as its prefix (mat_soft_ductile_x vs mat_soft_...).
+      if (std::any_of(scene.materials.begin(), scene.materials.end(), [&](const std::string &o) {
+            return o.size() > m.size() && StartsWith(name, ("mat_" + o + "_").c_str());
+          }))
+        continue;
+      PetscCheck(false, comm, PETSC_ERR_USER_INPUT,
+                 "-%s has no effect: no particle is made of material '%s' (the particles are made of %s)",
+                 name.c_str(), m.c_str(), Join(std::vector<std::string>(used.begin(), used.end()), ", ").c_str());
     }
   }
   PetscFunctionReturn(0);

@@ -10,6 +10,8 @@
 
 namespace compax {
 
+struct Scene;
+
 // Before PetscInitialize: every -options_file_yaml file on the command line must exist and be a
 // YAML mapping PETSc can read. On failure returns false with a one-line reason in msg.
 bool PrevalidateArgs(int argc, char **argv, std::string &msg);
@@ -31,6 +33,11 @@ PetscErrorCode CheckUnknownOptions(MPI_Comm comm, const std::vector<std::string>
 // materials table supplied are exempt: a scene may give a table material another model.
 template <int dim>
 PetscErrorCode CheckMaterialParameters(MPI_Comm comm, const std::vector<std::string> &materialNames);
+// A parameter the scene or command line sets on a materials-table material that no particle is
+// made of (-mat_glass_fracture_energy where the brittle particles are 'brazilian_brittle') would
+// be read and ignored: refused. A material the scene defines itself (its model given) may stay
+// unused, as a palette the command line picks from.
+PetscErrorCode CheckUnusedMaterialParameters(MPI_Comm comm, const Scene &scene);
 PetscErrorCode ReportUnusedOptions(MPI_Comm comm);
 
 }  // namespace compax

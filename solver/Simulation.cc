@@ -17,6 +17,7 @@
 #include "solver/scene/Scene.hh"
 #include "utils/Format.hh"
 #include "utils/Options.hh"
+#include "solver/output/CheckpointWriter.hh"
 #include "utils/StopSignals.hh"
 
 namespace compax {
@@ -121,6 +122,35 @@ PetscErrorCode CompleteLoad(MPI_Comm comm, const Model<dim> &model, LoadSettings
   PetscFunctionReturn(0);
 }
 
+// -restart DIR: the checkpoint of the run in DIR, which must have been written with the same
+// options (options_hash); the run continues in DIR.
+PetscErrorCode ReadRestart(MPI_Comm comm, const std::string &hash, OutputSettings &output, StateArchive &a)
+{
+  char dir[PETSC_MAX_PATH_LEN] = "";
+  PetscBool set = PETSC_FALSE, outputSet = PETSC_FALSE;
+  PetscFunctionBeginUser;
+  PetscOptionsBegin(comm, "", "Restart", "compax");
+  PetscCall(PetscOptionsString("-restart",
+                               "Continue the run in output directory DIR from its checkpoint.h5 (-checkpoint_every), "
+                               "with the same options; its output goes on in DIR",
+                               nullptr, dir, dir, sizeof(dir), &set));
+  PetscOptionsEnd();
+  if (!set || !dir[0]) PetscFunctionReturn(0);
+  PetscCall(PetscOptionsHasName(nullptr, nullptr, "-output_dir", &outputSet));
+  PetscCheck(!outputSet || output.dir == dir, comm, PETSC_ERR_USER_INPUT,
+             "-restart %s continues the run in that directory: -output_dir %s names another", dir, output.dir.c_str());
+  output.dir = dir;
+  output.restart = true;
+  const std::string path = output.dir + "/checkpoint.h5";
+  PetscCall(ReadArchive(path, a));
+  std::string written;
+  PetscCall(a.get("run.options_hash", written));
+  PetscCheck(written == hash, comm, PETSC_ERR_USER_INPUT,
+             "-restart %s: its checkpoint was written with other options (options_hash %s, these %s): restart with "
+             "the options of that run", dir, written.c_str(), hash.c_str());
+  PetscFunctionReturn(0);
+}
+
 // The time split of summary.json (seconds).
 template <int dim>
 std::map<std::string, double> TimeSplit(const Model<dim> &model, const SolverStats &st, const Recorder<dim> &rec,
@@ -139,7 +169,8 @@ std::map<std::string, double> TimeSplit(const Model<dim> &model, const SolverSta
 }
 
 template <int dim>
-PetscErrorCode Run(MPI_Comm comm, const Scene &scene, RunSettings &settings, PetscLogDouble start)
+PetscErrorCode Run(MPI_Comm comm, const Scene &scene, RunSettings &settings, PetscLogDouble start,
+                   const StateArchive *restart)
 {
   Model<dim> model;
   StageController<dim> solver;
@@ -148,7 +179,11 @@ PetscErrorCode Run(MPI_Comm comm, const Scene &scene, RunSettings &settings, Pet
   PetscFunctionBeginUser;
   PetscCall(CheckInitialPlacement<dim>(comm, scene, settings));
   PetscCall(CheckDie<dim>(comm, scene, settings.die));
+  // The wall-time limit counts from start-up and covers meshing and set-up (utils/StopSignals.hh).
+  SetWallTimeLimit(start, settings.load.max_wall_time);
   PetscCall(model.setup(comm, scene, settings.model()));
+  PetscCheck(!WallTimeLimitPassed(), comm, PETSC_ERR_USER_INPUT, "%s during set-up: nothing was written",
+             WallTimeLimitText().c_str());
   LoadSettings &ld = settings.load;
   PetscCall(CompleteLoad(comm, model, ld));
   double E = 0.0, L = 0.0;
@@ -184,6 +219,13 @@ PetscErrorCode Run(MPI_Comm comm, const Scene &scene, RunSettings &settings, Pet
     PetscCall(PetscPrintf(comm, "compax: random bed (seed %llu): initial density %.6g of the region, top of the bed at %s = %.6g\n",
                           (unsigned long long)scene.packing.seed, scene.packing.initialDensity,
                           scene.dim == 2 ? "y" : "z", scene.packing.top));
+  if (restart) {
+    PetscCall(solver.restore(*restart));
+    PetscCall(recorder.load(*restart));
+    PetscCall(PetscPrintf(comm, "compax: restarting from %s/checkpoint.h5 at step %d, t = %s\n",
+                          settings.output.dir.c_str(), solver.stats().steps,
+                          FormatReals({model.committedTime()}).c_str()));
+  }
   // From here on a stop signal ends the run cleanly after its step (utils/StopSignals.hh).
   InstallStopSignals();
   // A failed run still writes its summary and the fields of its last accepted step.
@@ -242,11 +284,15 @@ PetscErrorCode RunSimulation(MPI_Comm comm, const std::string &sceneName)
   PetscCall(scene.setFromOptions(comm));
   if (scene.dim == 2) PetscCall(CheckMaterialParameters<2>(comm, scene.materials));
   else PetscCall(CheckMaterialParameters<3>(comm, scene.materials));
+  PetscCall(CheckUnusedMaterialParameters(comm, scene));
   RunSettings settings;
   PetscCall(settings.setFromOptions(comm, scene));
   settings.output.optionsHash = hash;
-  if (scene.dim == 2) PetscCall(Run<2>(comm, scene, settings, start));
-  else PetscCall(Run<3>(comm, scene, settings, start));
+  StateArchive restart;
+  PetscCall(ReadRestart(comm, hash, settings.output, restart));
+  const StateArchive *from = settings.output.restart ? &restart : nullptr;
+  if (scene.dim == 2) PetscCall(Run<2>(comm, scene, settings, start, from));
+  else PetscCall(Run<3>(comm, scene, settings, start, from));
   PetscFunctionReturn(0);
 }
 

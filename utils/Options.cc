@@ -100,7 +100,7 @@ PetscErrorCode CheckNonNegative(MPI_Comm comm, const char *opt, double v, const 
 PetscErrorCode EffectiveOptionsHash(std::string &hash)
 {
   static const char *ignored[] = {"output_dir", "options_file_yaml", "options_file", "log_view", "help",
-                                  "options_hash", "options_left"};
+                                  "options_hash", "options_left", "restart"};
   char *all = nullptr;
   PetscFunctionBeginUser;
   PetscCall(PetscOptionsGetAll(nullptr, &all));

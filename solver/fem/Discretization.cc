@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "meshing/CohesiveSplitter.hh"
+#include "utils/StopSignals.hh"
 #include "meshing/DiscMesher.hh"
 #include "meshing/ClosedSpline.hh"
 #include "meshing/ContourMesher.hh"
@@ -51,6 +52,10 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, co
   PetscLogDouble t0, t1;
   PetscCall(PetscTime(&t0));
   for (int k = 0; k < numParticles_; ++k) {
+    // The wall-time limit covers meshing too: one gmsh call cannot be interrupted, so it is checked
+    // between particles (identical ones come from the cache at no cost).
+    PetscCheck(!WallTimeLimitPassed(), comm, PETSC_ERR_USER_INPUT, "%s while meshing particle %d of %d: nothing was written",
+               WallTimeLimitText().c_str(), k + 1, numParticles_);
     if (const TemplateMesh *T = scene.particles[k].mesh) {
       PetscCheck(T->dim == dim && T->order == order_ && T->numCells() > 0, comm, PETSC_ERR_USER_INPUT,
                  "particle %d: its prebuilt mesh (dim %d, order %d, %d cells) does not match the "

@@ -471,6 +471,43 @@ void CohesiveZone<dim>::fragmentSizes(std::vector<std::pair<int, double>> &out) 
   std::sort(out.begin(), out.end(), [](const auto &a, const auto &b) { return a.second > b.second; });
 }
 
+template <int dim>
+void CohesiveZone<dim>::save(StateArchive &a) const
+{
+  a.put("cohesive.k", kOld_);
+  a.put("cohesive.shear", shearOld_);
+  a.put("cohesive.stored", linkStoredOld_);
+  a.put("cohesive.failed", failed_);
+  a.put("cohesive.released", released_);
+  a.put("cohesive.turned", turned_);
+  a.put("cohesive.turned_dissipation", turnedDissipation_);
+  a.put("cohesive.fragment", fragment_);
+  a.put("cohesive.scalars", std::vector<double>{dissipationN_, storedN_, trialStored_});
+  a.put("cohesive.counts", std::vector<int>{failedCount_, brittlePieces_, brokenParticles_});
+}
+
+template <int dim>
+PetscErrorCode CohesiveZone<dim>::load(const StateArchive &a)
+{
+  std::vector<double> s;
+  std::vector<int> c;
+  PetscFunctionBeginUser;
+  PetscCall(a.get("cohesive.k", kOld_, kOld_.size()));
+  PetscCall(a.get("cohesive.shear", shearOld_, shearOld_.size()));
+  PetscCall(a.get("cohesive.stored", linkStoredOld_, linkStoredOld_.size()));
+  kNew_ = kOld_, shearNew_ = shearOld_, linkStoredNew_ = linkStoredOld_;
+  PetscCall(a.get("cohesive.failed", failed_, failed_.size()));
+  PetscCall(a.get("cohesive.released", released_, released_.size()));
+  PetscCall(a.get("cohesive.turned", turned_, turned_.size()));
+  PetscCall(a.get("cohesive.turned_dissipation", turnedDissipation_));
+  PetscCall(a.get("cohesive.fragment", fragment_, fragment_.size()));
+  PetscCall(a.get("cohesive.scalars", s, 3));
+  dissipationN_ = s[0], storedN_ = s[1], trialStored_ = s[2];
+  PetscCall(a.get("cohesive.counts", c, 3));
+  failedCount_ = c[0], brittlePieces_ = c[1], brokenParticles_ = c[2];
+  PetscFunctionReturn(0);
+}
+
 template class CohesiveZone<2>;
 template class CohesiveZone<3>;
 

@@ -33,6 +33,7 @@
 
 #include <vector>
 
+#include "utils/StateArchive.hh"
 #include "materials/CohesiveLaw.hh"
 #include "solver/fem/Discretization.hh"
 #include "solver/fracture/SurfaceListener.hh"
@@ -65,6 +66,10 @@ class CohesiveZone {
   // step. Failed links that are open hand their faces to contact if the surface listener, told of
   // them, finds the state still admissible.
   void commit(const double *x, int &newlyFailed);
+  // The links' committed state, the failures and fragments (a checkpoint; StateArchive.hh). The
+  // trial arrays equal the committed ones after a commit.
+  void save(StateArchive &a) const;
+  PetscErrorCode load(const StateArchive &a);
 
   // Committed quantities.
   double dissipation() const { return dissipationN_; }

@@ -10,6 +10,7 @@
 #include "solver/fem/CellScatter.hh"
 #include "solver/fem/Discretization.hh"
 #include "solver/model/ResidualTerm.hh"
+#include "utils/StateArchive.hh"
 
 namespace compax {
 
@@ -25,6 +26,25 @@ class CellTerm : public ResidualTerm {
   PetscErrorCode assembled(Mat K) override;
   // Accepts the trial history of the last evaluation.
   void commit() { points_.histOld = points_.histNew; }
+  // The point history and the last evaluation's stresses and totals (a checkpoint).
+  void save(StateArchive &a) const
+  {
+    a.put("cells.hist_old", points_.histOld);
+    a.put("cells.hist_new", points_.histNew);
+    a.put("cells.stress", points_.stress);
+    a.put("cells.yielded", points_.yielded);
+    a.put("cells.totals", totals_);
+  }
+  PetscErrorCode load(const StateArchive &a)
+  {
+    PetscFunctionBeginUser;
+    PetscCall(a.get("cells.hist_old", points_.histOld, points_.histOld.size()));
+    PetscCall(a.get("cells.hist_new", points_.histNew, points_.histNew.size()));
+    PetscCall(a.get("cells.stress", points_.stress, points_.stress.size()));
+    PetscCall(a.get("cells.yielded", points_.yielded, points_.yielded.size()));
+    PetscCall(a.get("cells.totals", totals_));
+    PetscFunctionReturn(0);
+  }
 
   const PointStorage &points() const { return points_; }
   const CellTotals &totals() const { return totals_; }  // of the last evaluation

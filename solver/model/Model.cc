@@ -225,6 +225,64 @@ double Model<dim>::energyScale() const
   return E * L * L;
 }
 
+template <int dim>
+PetscErrorCode Model<dim>::save(StateArchive &a) const
+{
+  PetscFunctionBeginUser;
+  PetscCall(a.putVec("model.un", Un_));
+  a.put("model.times", std::vector<double>{time_, timeN_});
+  a.put("model.force", forceN_);
+  a.put("model.particle_force", particleForceN_);
+  a.put("model.last_failed", lastFailed_);
+  a.put("model.xn", xn_);
+  a.put("model.ledger", ledger_);
+  a.put("model.springs", std::vector<char>{springs_.stabilized(), springs_.regularization()});
+  cells_.save(a);
+  rigid_.save(a);
+  if (particles_.active()) particles_.save(a);
+  if (cohesive_.active()) {
+    cohesive_.save(a);
+    // The surface fracture changed: the faces joined to contact and the bodies (pieces) they belong to.
+    a.put("surface.active", disc_.surface().active);
+    a.put("surface.face_body", disc_.surface().faceBody);
+  }
+  sparsity_.save(a);
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode Model<dim>::load(const StateArchive &a)
+{
+  std::vector<double> times;
+  std::vector<char> springs;
+  PetscFunctionBeginUser;
+  PetscCall(a.getVec("model.un", Un_));
+  PetscCall(a.get("model.times", times, 2));
+  time_ = times[0], timeN_ = times[1];
+  PetscCall(a.get("model.force", forceN_, forceN_.size()));
+  PetscCall(a.get("model.particle_force", particleForceN_, particleForceN_.size()));
+  PetscCall(a.get("model.last_failed", lastFailed_));
+  PetscCall(a.get("model.xn", xn_, xn_.size()));
+  PetscCall(a.get("model.ledger", ledger_));
+  PetscCall(a.get("model.springs", springs, 2));
+  springs_.setStabilized(springs[0]);
+  springs_.setRegularization(springs[1]);
+  PetscCall(cells_.load(a));
+  PetscCall(rigid_.load(a));
+  if (particles_.active()) PetscCall(particles_.load(a));
+  if (cohesive_.active()) {
+    std::vector<char> active;
+    std::vector<int> body;
+    PetscCall(cohesive_.load(a));
+    PetscCall(a.get("surface.active", active, disc_.surface().active.size()));
+    for (size_t f = 0; f < active.size(); ++f) disc_.setFaceActive((int)f, active[f]);
+    PetscCall(a.get("surface.face_body", body));
+    disc_.setFaceBodies(std::move(body));
+  }
+  PetscCall(sparsity_.load(a));
+  PetscFunctionReturn(0);
+}
+
 template class Model<2>;
 template class Model<3>;
 

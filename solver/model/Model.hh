@@ -11,6 +11,7 @@
 #include <memory>
 #include <vector>
 
+#include "utils/StateArchive.hh"
 #include "contact/ParticleContact.hh"
 #include "contact/RigidContact.hh"
 #include "materials/Material.hh"
@@ -78,6 +79,9 @@ class Model : private SurfaceListener {
   // saves one evaluation per step).
   PetscErrorCode commit(Vec U, bool reevaluate = true);
   Vec committed() const { return Un_; }
+  // The committed state of every part (a checkpoint at an accepted static step; StateArchive.hh).
+  PetscErrorCode save(StateArchive &a) const;
+  PetscErrorCode load(const StateArchive &a);
   double committedTime() const { return timeN_; }
 
   // Results of the last residual evaluation.

@@ -39,6 +39,7 @@ class NodeSprings : public ResidualTerm {
   PetscErrorCode evaluate(const TermInput &in, double *R, Mat K) override;
 
   void setRegularization(bool on) { regularize_ = on; }
+  bool regularization() const { return regularize_; }
   // η of the dashpots (0: none), and whether they act (the hybrid's stabilized stages switch them).
   void setStabilization(double eta);
   void setStabilized(bool on) { stabilized_ = on && !coef_.empty(); }

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "utils/StateArchive.hh"
 #include "contact/ParticleContact.hh"
 #include "solver/fem/Discretization.hh"
 
@@ -32,6 +33,20 @@ class Sparsity {
   // grow to hold them (matrices must then be made anew).
   void updateContactPattern(const double *x, bool &changed);
   PetscErrorCode createMatrix(Mat *K) const;
+  // The pairs held (a checkpoint: the pattern only grows, and when it grows decides when the
+  // Newton matrix is recreated).
+  void save(StateArchive &a) const
+  {
+    a.put("sparsity.pairs", pairs_);
+    a.put("sparsity.margin", pairMargin_);
+  }
+  PetscErrorCode load(const StateArchive &a)
+  {
+    PetscFunctionBeginUser;
+    PetscCall(a.get("sparsity.pairs", pairs_));
+    PetscCall(a.get("sparsity.margin", pairMargin_));
+    PetscFunctionReturn(0);
+  }
 
  private:
   PetscErrorCode attachRigidBodyModes(Mat K) const;

@@ -54,6 +54,9 @@ class StateMeasures {
   PetscErrorCode setup(MPI_Comm comm, const std::vector<std::string> &walls, const Model<dim> &model,
                        double energyScale);
   bool hasDie() const { return hasDie_; }
+  // The largest work so far (the energy error's floor): a checkpoint carries it.
+  double maxWork() const { return maxWork_; }
+  void setMaxWork(double w) { maxWork_ = w; }
   PetscErrorCode compute(const Model<dim> &model, const StageEnergies &stage, Values &v);
   // floor: the energy below which neither side counts as work done.
   static EnergyBalance Balance(const Model<dim> &model, const StageEnergies &stage, double floor);

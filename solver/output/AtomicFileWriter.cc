@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <cerrno>
+#include <filesystem>
 #include <cstdio>
 #include <cstring>
 
@@ -43,7 +44,7 @@ PetscErrorCode MakeDirectories(const std::string &dir)
 PetscErrorCode RemoveEarlierRun(const std::string &dir)
 {
   static const char *outputs[] = {"history.csv", "summary.json", "packing.csv", "fields.xdmf", "fields.h5",
-                                  "force_displacement.png", "von_mises.png"};
+                                  "checkpoint.h5", "force_displacement.png", "von_mises.png"};
   PetscFunctionBeginUser;
   for (const char *name : outputs)
     for (const char *suffix : {"", ".tmp"}) {
@@ -51,6 +52,12 @@ PetscErrorCode RemoveEarlierRun(const std::string &dir)
       PetscCheck(std::remove(path.c_str()) == 0 || errno == ENOENT, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE,
                  "cannot remove '%s' left by an earlier run: %s", path.c_str(), std::strerror(errno));
     }
+  // The data files the index fields.h5 links to (XdmfWriter.hh).
+  std::error_code ec;
+  const std::string data = dir + "/fields.d";
+  std::filesystem::remove_all(data, ec);
+  PetscCheck(!ec, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot remove '%s' left by an earlier run: %s",
+             data.c_str(), ec.message().c_str());
   PetscFunctionReturn(0);
 }
 

@@ -13,7 +13,7 @@ PetscErrorCode WriteFileAtomically(const std::string &path, const std::string &c
 // mkdir -p
 PetscErrorCode MakeDirectories(const std::string &dir);
 // Removes what an earlier run wrote in dir (history.csv, summary.json, packing.csv, fields.xdmf,
-// fields.h5, their temporaries, and the plots of python/plot_history.py and plot_fields.py's
+// fields.h5, checkpoint.h5, their temporaries, the data directory fields.d, and the plots of python/plot_history.py and plot_fields.py's
 // default), so that nothing stale sits beside the new run's files: a study script that finds
 // summary.json knows it is this run's. Called after every input is checked, before the first step.
 PetscErrorCode RemoveEarlierRun(const std::string &dir);

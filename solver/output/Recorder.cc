@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "solver/output/AtomicFileWriter.hh"
+#include "solver/output/CheckpointWriter.hh"
 #include "solver/output/PackingWriter.hh"
 #include "utils/StopSignals.hh"
 
@@ -50,7 +51,8 @@ PetscErrorCode Recorder<dim>::setup(const Scene &scene, const OutputSettings &ou
   tEnd_ = tEnd;
   dir_ = output.dir;
   PetscCall(MakeDirectories(dir_));
-  PetscCall(RemoveEarlierRun(dir_));
+  // A restart continues the directory's run (load), a new run clears it.
+  if (!output.restart) PetscCall(RemoveEarlierRun(dir_));
   PetscCall(WritePacking(dir_, scene));
   columns_ = {"step", "time", "newton_its"};
   // Per body: displacement and force components, and the contact width (2D, per unit thickness)
@@ -93,6 +95,7 @@ PetscErrorCode Recorder<dim>::setup(const Scene &scene, const OutputSettings &ou
   csv_.clear();
   for (size_t i = 0; i < columns_.size(); ++i) csv_ += (i ? "," : "") + columns_[i];
   csv_ += "\n";
+  frames_ = FieldFrames(output.fields_every, output.fields_frames, tEnd);
   PetscCall(PetscTime(&start_));
   PetscFunctionReturn(0);
 }
@@ -171,12 +174,8 @@ PetscErrorCode Recorder<dim>::record(const SolverStats &st, const typename State
   historyPending_ = true;
   if (last || t0 - lastHistoryWrite_ >= 1.0) PetscCall(flushHistory(t0));
 
-  fieldsWrittenLast_ = false;
-  if (++stepsSinceFields_ >= output_.fields_every || last) {
-    PetscCall(writeFields(U));
-    stepsSinceFields_ = 0;
-    fieldsWrittenLast_ = true;
-  }
+  fieldsWrittenLast_ = frames_.due(t, last);
+  if (fieldsWrittenLast_) PetscCall(writeFields(U));
   PetscCall(PetscTime(&t1));
   outputTime_ += t1 - t0;
   const double frac = t / tEnd_, elapsed = t1 - start_;
@@ -205,6 +204,59 @@ PetscErrorCode Recorder<dim>::flushHistory(double now)
 }
 
 template <int dim>
+PetscErrorCode Recorder<dim>::openFields(int keepFrames, const std::string &frames)
+{
+  const Discretization<dim> &d = model_->disc();
+  const int nc = d.numCells(), nen = d.nodesPerCell();
+  PetscFunctionBeginUser;
+  std::vector<std::int64_t> conn(d.cellNodes().begin(), d.cellNodes().end());
+  // XDMF (and VTK, meshio) order a 10-node tetrahedron's last two edge nodes (1,3), (2,3); gmsh
+  // and compax order them (2,3), (1,3).
+  if (dim == 3 && nen == 10)
+    for (int c = 0; c < nc; ++c) std::swap(conn[(size_t)c * 10 + 8], conn[(size_t)c * 10 + 9]);
+  if (keepFrames < 0) PetscCall(xdmf_.open(dir_, dim, d.X(), d.xdmfTopology(), nen, conn));
+  else PetscCall(xdmf_.resume(dir_, dim, d.X(), d.xdmfTopology(), nen, conn, keepFrames, frames));
+  fieldsOpen_ = true;
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode Recorder<dim>::checkpoint(StateArchive &a)
+{
+  PetscFunctionBeginUser;
+  a.put("run.options_hash", output_.optionsHash);
+  a.put("recorder.csv", csv_);
+  a.put("recorder.ints", std::vector<int>{rows_, quasiStaticRows_, fieldsOpen_, fieldsWrittenLast_,
+                                          fieldsOpen_ ? xdmf_.numSteps() : 0});
+  a.put("recorder.densities", std::vector<double>{firstDensity_, lastDensity_});
+  a.put("recorder.frames", frames_);
+  a.put("recorder.xdmf", fieldsOpen_ ? xdmf_.steps() : std::string());
+  PetscCall(WriteArchive(a, dir_ + "/checkpoint.h5"));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode Recorder<dim>::load(const StateArchive &a)
+{
+  std::vector<int> ints;
+  std::vector<double> densities;
+  std::string frames;
+  PetscFunctionBeginUser;
+  PetscCall(a.get("recorder.csv", csv_));
+  PetscCall(a.get("recorder.ints", ints, 5));
+  rows_ = ints[0], quasiStaticRows_ = ints[1], fieldsWrittenLast_ = ints[3];
+  PetscCall(a.get("recorder.densities", densities, 2));
+  firstDensity_ = densities[0], lastDensity_ = densities[1];
+  PetscCall(a.get("recorder.frames", frames_));
+  PetscCall(a.get("recorder.xdmf", frames));
+  if (ints[2]) PetscCall(openFields(ints[4], frames));
+  // The rows after the checkpoint, which the interrupted run may have written, go.
+  historyPending_ = true;
+  PetscCall(flushHistory(start_));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
 PetscErrorCode Recorder<dim>::writeFields(Vec U)
 {
   const Model<dim> &m = *model_;
@@ -212,15 +264,7 @@ PetscErrorCode Recorder<dim>::writeFields(Vec U)
   const int nn = d.numNodes(), nc = d.numCells(), nqp = d.quadraturePoints(), nen = d.nodesPerCell();
   const PointStorage &ps = m.cells().points();
   PetscFunctionBeginUser;
-  if (!fieldsOpen_) {
-    std::vector<std::int64_t> conn(d.cellNodes().begin(), d.cellNodes().end());
-    // XDMF (and VTK, meshio) order a 10-node tetrahedron's last two edge nodes (1,3), (2,3); gmsh
-    // and compax order them (2,3), (1,3).
-    if (dim == 3 && nen == 10)
-      for (int c = 0; c < nc; ++c) std::swap(conn[(size_t)c * 10 + 8], conn[(size_t)c * 10 + 9]);
-    PetscCall(xdmf_.open(dir_, dim, d.X(), d.xdmfTopology(), nen, conn));
-    fieldsOpen_ = true;
-  }
+  if (!fieldsOpen_) PetscCall(openFields(-1, ""));
   std::vector<double> x;
   PetscCall(m.currentCoordinates(U, x));
   // Cell means of the Gauss-point values, then volume-weighted nodal averages of the cell means.
@@ -326,6 +370,7 @@ PetscErrorCode Recorder<dim>::finish(const SolverStats &st, Vec U,
   j << "  \"element_order\": " << m.disc().order() << ",\n";
   j << "  \"explicit_steps\": " << st.explicitSteps << ",\n  \"dynamic_steps\": " << st.dynamicSteps << ",\n";
   j << "  \"stage_switches\": " << st.stageSwitches << ",\n";
+  j << "  \"checkpoints\": " << st.checkpoints << ",\n  \"checkpoint_time\": " << Num(st.checkpointTime) << ",\n";
   // Every change of stage by transition, so that history.csv's stage column and the log agree.
   j << "  \"stage_changes\": {";
   bool firstChange = true;

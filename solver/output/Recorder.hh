@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "solver/model/Model.hh"
+#include "solver/output/FieldFrames.hh"
 #include "solver/output/OutputSettings.hh"
 #include "solver/output/XdmfWriter.hh"
 #include "solver/stages/StepObserver.hh"
@@ -26,6 +27,10 @@ class Recorder : public StepObserver<dim> {
                        const Model<dim> *model);
   // A recorded state: the model's committed one.
   PetscErrorCode record(const SolverStats &st, const typename StateMeasures<dim>::Values &v, bool last) override;
+  // Adds the rows and frames written so far to the archive and writes it as <dir>/checkpoint.h5;
+  // load: continues them (history.csv rewritten with the checkpoint's rows, later frames removed).
+  PetscErrorCode checkpoint(StateArchive &a) override;
+  PetscErrorCode load(const StateArchive &a) override;
   // Summary of the run; timings in seconds.
   PetscErrorCode finish(const SolverStats &st, Vec U, const std::map<std::string, double> &timeSplit,
                         double wallTime);
@@ -37,6 +42,7 @@ class Recorder : public StepObserver<dim> {
 
  private:
   PetscErrorCode writeFields(Vec U);
+  PetscErrorCode openFields(int keepFrames, const std::string &frames);  // keepFrames < 0: a new series
   PetscErrorCode flushHistory(double now);  // writes history.csv if rows were added since
 
   const Scene *scene_ = nullptr;
@@ -51,7 +57,7 @@ class Recorder : public StepObserver<dim> {
   bool hasDie_ = false;
   bool fieldsOpen_ = false, fieldsWrittenLast_ = false, hasParticleContact_ = false;
   bool hasFracture_ = false;  // brittle particles: fracture columns, fields and summary
-  int stepsSinceFields_ = 0;
+  FieldFrames frames_;
   double outputTime_ = 0.0, start_ = 0.0, lastHistoryWrite_ = 0.0;
   double lastDensity_ = 0.0;   // relative density of the last row (the progress line)
   double firstDensity_ = 0.0;  // and of the first

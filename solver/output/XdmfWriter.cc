@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <set>
 
 namespace compax {
@@ -16,6 +17,7 @@ namespace fs = std::filesystem;
 
 const char *const kXdmfName = "fields.xdmf";
 const char *const kH5Name = "fields.h5";
+const char *const kDataDir = "fields.d";  // the data files the index fields.h5 links to
 
 // HDF5 prints its own error stack on every failed call. Failures are reported through PETSc with
 // a message naming the file instead, so the stack is silenced for the duration of our calls and
@@ -108,24 +110,75 @@ bool writeDataset(hid_t file, const std::string &path, bool isInt, int rank, con
   return ok;
 }
 
+// Writes one whole HDF5 file: created as `dest`.tmp, filled, closed and renamed to `dest`, so no
+// reader (and no kill) ever meets it half-written. "" or what went wrong, naming the file.
+std::string writeHdf5File(const std::string &dest, const std::function<bool(hid_t)> &fill) {
+  const std::string tmp = dest + ".tmp";
+  QuietHdf5 quiet;
+  errno = 0;
+  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  const int createErrno = errno;  // set by the open(2) inside HDF5's default file driver
+  if (file < 0)
+    return "cannot create HDF5 file '" + tmp + "' (" +
+           (createErrno ? std::strerror(createErrno) : "HDF5 error") + ")";
+  const bool filled = fill(file);
+  const bool closed = H5Fclose(file) >= 0;
+  if (!filled || !closed) {
+    std::remove(tmp.c_str());
+    return "cannot write '" + tmp + "' (disk full?)";
+  }
+  if (std::rename(tmp.c_str(), dest.c_str()) != 0) {
+    const int err = errno;
+    std::remove(tmp.c_str());
+    return "cannot rename '" + tmp + "' to '" + dest + "' (" + std::strerror(err) + ")";
+  }
+  return "";
+}
+
+std::string stepFileName(int k) { return "step_" + std::to_string(k) + ".h5"; }
+
 }  // namespace
 
 XdmfWriter::~XdmfWriter() {
-  // A destructor cannot report errors; whatever was flushed is still renamed into place so the
-  // XDMF already on disk finds its data.
+  // A destructor cannot report errors; every step written is already readable.
   finish();
 }
 
-std::string XdmfWriter::path(const char *name, bool tmp) const {
-  return (fs::path(dir_) / (std::string(name) + (tmp ? ".tmp" : ""))).string();
+std::string XdmfWriter::path(const std::string &name, bool tmp) const {
+  return (fs::path(dir_) / (name + (tmp ? ".tmp" : ""))).string();
 }
 
 PetscErrorCode XdmfWriter::open(const std::string &dir, int gdim, const std::vector<double> &X,
                                 const std::string &topology, int nodesPerCell,
                                 const std::vector<std::int64_t> &conn) {
+  return openSeries(dir, gdim, X, topology, nodesPerCell, conn, -1);
+}
+
+PetscErrorCode XdmfWriter::resume(const std::string &dir, int gdim, const std::vector<double> &X,
+                                  const std::string &topology, int nodesPerCell,
+                                  const std::vector<std::int64_t> &conn, int numSteps, const std::string &xml) {
   PetscFunctionBeginUser;
-  PetscCheck(h5_ < 0, PETSC_COMM_SELF, PETSC_ERR_ORDER,
-             "XdmfWriter: open() called while '%s' is still open", path(kH5Name, true).c_str());
+  PetscCheck(numSteps >= 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "XdmfWriter: resume at %d frames",
+             numSteps);
+  PetscCall(openSeries(dir, gdim, X, topology, nodesPerCell, conn, numSteps));
+  xml_ = xml;
+  if (numSteps_ > 0) {
+    const std::string why = writeIndex();
+    PetscCheck(why.empty(), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "XdmfWriter: %s", why.c_str());
+    const std::string listed = writeXdmf();
+    PetscCheck(listed.empty(), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "XdmfWriter: %s", listed.c_str());
+  }
+  PetscFunctionReturn(0);
+}
+
+// keep < 0: a new series (an earlier run's files removed); keep >= 0: the first `keep` frames of
+// the series in dir are kept and any later ones removed.
+PetscErrorCode XdmfWriter::openSeries(const std::string &dir, int gdim, const std::vector<double> &X,
+                                      const std::string &topology, int nodesPerCell,
+                                      const std::vector<std::int64_t> &conn, int keep) {
+  PetscFunctionBeginUser;
+  PetscCheck(!open_, PETSC_COMM_SELF, PETSC_ERR_ORDER,
+             "XdmfWriter: open() called while the series in '%s' is still open", dir_.c_str());
   PetscCheck(gdim == 2 || gdim == 3, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
              "XdmfWriter: gdim must be 2 or 3, got %d", gdim);
   const int expected = nodesPerCellOf(topology);
@@ -155,53 +208,41 @@ PetscErrorCode XdmfWriter::open(const std::string &dir, int gdim, const std::vec
   numSteps_ = 0;
   xml_.clear();
 
-  const std::string tmp = path(kH5Name, true);
   std::error_code ec;
   PetscCheck(fs::is_directory(dir_, ec), PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN,
-             "XdmfWriter: cannot create '%s': directory '%s' does not exist", tmp.c_str(),
-             dir_.c_str());
-  int createErrno;
-  {
-    QuietHdf5 quiet;
-    errno = 0;
-    h5_ = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    createErrno = errno;  // set by the open(2) inside HDF5's default file driver
+             "XdmfWriter: cannot create '%s': directory '%s' does not exist",
+             path(kDataDir, false).c_str(), dir_.c_str());
+  const std::string data = path(kDataDir, false);
+  if (keep < 0) {
+    // Files of an earlier run in the same directory would pair with the new ones, so they go first.
+    for (const char *name : {kXdmfName, kH5Name, kDataDir}) {
+      const std::string old = path(name, false);
+      fs::remove_all(old, ec);
+      PetscCheck(!ec, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE,
+                 "XdmfWriter: cannot remove '%s' left by an earlier run (%s)", old.c_str(),
+                 ec.message().c_str());
+    }
+  } else {
+    for (int k = 0; k < keep; ++k)
+      PetscCheck(fs::is_regular_file(fs::path(data) / stepFileName(k), ec), PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN,
+                 "XdmfWriter: cannot continue the series in '%s': frame '%s' is missing", dir_.c_str(),
+                 (fs::path(data) / stepFileName(k)).c_str());
+    // Frames written after the checkpoint, by the run that was interrupted.
+    for (int k = keep; fs::exists(fs::path(data) / stepFileName(k), ec); ++k) fs::remove(fs::path(data) / stepFileName(k), ec);
+    numSteps_ = keep;
   }
-  PetscCheck(h5_ >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN,
-             "XdmfWriter: cannot create HDF5 file '%s' in directory '%s' (%s)", tmp.c_str(),
-             dir_.c_str(), createErrno ? std::strerror(createErrno) : "HDF5 error");
-  // On any later failure open() leaves nothing behind and the writer closed.
-  const auto abandon = [&]() {
-    QuietHdf5 quiet;
-    H5Fclose(h5_);
-    h5_ = -1;
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-  };
-
-  bool ok;
-  {
-    QuietHdf5 quiet;
+  fs::create_directory(data, ec);
+  PetscCheck(!ec, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN,
+             "XdmfWriter: cannot create directory '%s' (%s)", data.c_str(), ec.message().c_str());
+  const std::string why = writeHdf5File((fs::path(data) / "mesh.h5").string(), [&](hid_t f) {
     const hsize_t xdims[2] = {(hsize_t)numNodes_, (hsize_t)gdim_};
     const hsize_t cdims[2] = {(hsize_t)numCells_, (hsize_t)nodesPerCell_};
-    ok = writeDataset(h5_, "/mesh/geometry", false, 2, xdims, X.data()) &&
-         writeDataset(h5_, "/mesh/topology", true, 2, cdims, conn.data()) &&
-         H5Fflush(h5_, H5F_SCOPE_LOCAL) >= 0;
-  }
-  if (!ok) abandon();
-  PetscCheck(ok, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE,
-             "XdmfWriter: cannot write the mesh to '%s' (disk full?)", tmp.c_str());
-
-  // Files of an earlier run in the same directory would pair the new XDMF with the old data until
-  // close() renames the new HDF5 file into place, so they go now.
-  for (const char *name : {kXdmfName, kH5Name}) {
-    const std::string old = path(name, false);
-    fs::remove(old, ec);
-    if (ec) abandon();
-    PetscCheck(!ec, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE,
-               "XdmfWriter: cannot remove '%s' left by an earlier run (%s)", old.c_str(),
-               ec.message().c_str());
-  }
+    return writeDataset(f, "/geometry", false, 2, xdims, X.data()) &&
+           writeDataset(f, "/topology", true, 2, cdims, conn.data());
+  });
+  if (!why.empty()) fs::remove_all(data, ec);
+  PetscCheck(why.empty(), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "XdmfWriter: %s", why.c_str());
+  open_ = true;
 
   const std::string nn = std::to_string(numNodes_), nc = std::to_string(numCells_);
   meshXml_ = "    <Grid Name=\"mesh\" GridType=\"Uniform\">\n"
@@ -220,7 +261,7 @@ PetscErrorCode XdmfWriter::writeStep(double time, const std::vector<double> &x,
                                      const std::vector<OutputField> &pointFields,
                                      const std::vector<OutputField> &cellFields) {
   PetscFunctionBeginUser;
-  PetscCheck(h5_ >= 0, PETSC_COMM_SELF, PETSC_ERR_ORDER,
+  PetscCheck(open_, PETSC_COMM_SELF, PETSC_ERR_ORDER,
              "XdmfWriter: writeStep() without a successful open() (or after close())");
   PetscCheck(x.size() == static_cast<std::size_t>(numNodes_ * gdim_), PETSC_COMM_SELF,
              PETSC_ERR_ARG_SIZ, "XdmfWriter: %zu deformed coordinates, expected %lld", x.size(),
@@ -253,13 +294,13 @@ PetscErrorCode XdmfWriter::writeStep(double time, const std::vector<double> &x,
                      "          " + dataItem(false, nn + " " + std::to_string(gdim_), group + "/geometry") +
                      "\n        </Geometry>\n"
                      "        <Time Value=\"" + formatDouble(time) + "\"/>\n";
-  bool ok;
-  {
-    QuietHdf5 quiet;
+  std::string attributes;
+  const std::string file = (fs::path(path(kDataDir, false)) / stepFileName(numSteps_)).string();
+  const std::string why = writeHdf5File(file, [&](hid_t h5) {
     const hsize_t xdims[2] = {(hsize_t)numNodes_, (hsize_t)gdim_};
-    ok = writeDataset(h5_, group + "/geometry", false, 2, xdims, x.data());
+    if (!writeDataset(h5, "/geometry", false, 2, xdims, x.data())) return false;
     std::vector<double> padded;
-    for (int pass = 0; pass < 2 && ok; ++pass) {
+    for (int pass = 0; pass < 2; ++pass) {
       const std::int64_t count = pass == 0 ? numNodes_ : numCells_;
       for (const OutputField &f : pass == 0 ? pointFields : cellFields) {
         const int nc = storedComponents(f.ncomp);
@@ -270,31 +311,32 @@ PetscErrorCode XdmfWriter::writeStep(double time, const std::vector<double> &x,
             for (int c = 0; c < f.ncomp; ++c) padded[i * nc + c] = f.data[i * f.ncomp + c];
           data = padded.data();
         }
-        const std::string dset = group + (pass == 0 ? "/point/" : "/cell/") + f.name;
+        const std::string sub = (pass == 0 ? "/point/" : "/cell/") + f.name;
         const hsize_t dims[2] = {(hsize_t)count, (hsize_t)nc};
         // Scalars are 1-D so readers get shape (n,), as meshio itself writes them.
-        ok = writeDataset(h5_, dset, false, nc == 1 ? 1 : 2, dims, data);
-        if (!ok) break;
+        if (!writeDataset(h5, sub, false, nc == 1 ? 1 : 2, dims, data)) return false;
         const std::string dimText =
             std::to_string(count) + (nc == 1 ? "" : " " + std::to_string(nc));
-        grid += "        <Attribute Name=\"" + f.name + "\" AttributeType=\"" +
-                attributeType(f.ncomp) + "\" Center=\"" + (pass == 0 ? "Node" : "Cell") +
-                "\">\n          " + dataItem(false, dimText, dset) + "\n        </Attribute>\n";
+        attributes += "        <Attribute Name=\"" + f.name + "\" AttributeType=\"" +
+                      attributeType(f.ncomp) + "\" Center=\"" + (pass == 0 ? "Node" : "Cell") +
+                      "\">\n          " + dataItem(false, dimText, group + sub) +
+                      "\n        </Attribute>\n";
       }
     }
-    ok = ok && H5Fflush(h5_, H5F_SCOPE_LOCAL) >= 0;
-    // A half-written step would block the next attempt at the same group name.
-    if (!ok) H5Ldelete(h5_, group.c_str(), H5P_DEFAULT);
-  }
-  PetscCheck(ok, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE,
-             "XdmfWriter: cannot write step %d to '%s' (disk full?)", numSteps_,
-             path(kH5Name, true).c_str());
+    return true;
+  });
+  PetscCheck(why.empty(), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "XdmfWriter: step %d: %s",
+             numSteps_, why.c_str());
+  grid += attributes;
   grid += "      </Grid>\n";
-  xml_ += grid;
   ++numSteps_;
-
-  const std::string why = writeXdmf();
-  PetscCheck(why.empty(), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "XdmfWriter: %s", why.c_str());
+  // The index first: the XDMF file never lists a step the index cannot reach.
+  std::string indexed = writeIndex();
+  if (!indexed.empty()) --numSteps_;
+  PetscCheck(indexed.empty(), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "XdmfWriter: %s", indexed.c_str());
+  xml_ += grid;
+  const std::string listed = writeXdmf();
+  PetscCheck(listed.empty(), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "XdmfWriter: %s", listed.c_str());
   PetscFunctionReturn(0);
 }
 
@@ -306,19 +348,28 @@ PetscErrorCode XdmfWriter::close() {
 }
 
 std::string XdmfWriter::finish() {
-  if (h5_ < 0) return "";
-  const std::string tmp = path(kH5Name, true), dest = path(kH5Name, false);
-  herr_t status;
-  {
-    QuietHdf5 quiet;
-    status = H5Fclose(h5_);
-  }
-  h5_ = -1;
-  if (status < 0) return "cannot close HDF5 file '" + tmp + "' (disk full?)";
-  if (std::rename(tmp.c_str(), dest.c_str()) != 0)
-    return "cannot rename '" + tmp + "' to '" + dest + "' (" + std::strerror(errno) + ")";
-  // With no step written there is no XDMF file yet; one with an empty series still shows the mesh.
-  return numSteps_ == 0 ? writeXdmf() : "";
+  if (!open_) return "";
+  open_ = false;
+  // With no step written there is no index nor XDMF file yet; an empty series still shows the mesh.
+  if (numSteps_ > 0) return "";
+  const std::string why = writeIndex();
+  return why.empty() ? writeXdmf() : why;
+}
+
+std::string XdmfWriter::writeIndex() const {
+  // Link targets are relative to the index's directory (HDF5 looks next to the parent file), so a
+  // run directory can be moved or copied whole.
+  return writeHdf5File(path(kH5Name, false), [&](hid_t h5) {
+    const hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+    bool ok = lcpl >= 0 && H5Pset_create_intermediate_group(lcpl, 1) >= 0;
+    const std::string dir = std::string(kDataDir) + "/";
+    ok = ok && H5Lcreate_external((dir + "mesh.h5").c_str(), "/", h5, "/mesh", lcpl, H5P_DEFAULT) >= 0;
+    for (int k = 0; k < numSteps_ && ok; ++k)
+      ok = H5Lcreate_external((dir + stepFileName(k)).c_str(), "/", h5,
+                              ("/steps/" + std::to_string(k)).c_str(), lcpl, H5P_DEFAULT) >= 0;
+    if (lcpl >= 0) H5Pclose(lcpl);
+    return ok;
+  });
 }
 
 std::string XdmfWriter::writeXdmf() const {

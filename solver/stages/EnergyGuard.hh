@@ -32,6 +32,7 @@ class EnergyGuard {
   void check(double energyError, bool explicitStage, double t, StopReason &stop);
   double tolerance() const { return tol_; }
   bool armed() const { return armed_; }
+  void setArmed(bool on) { armed_ = on; }  // a restart
 
  private:
   double tol_ = 0.1;

@@ -333,6 +333,36 @@ PetscErrorCode ExplicitSolver<dim>::step(double tEnd, StepResult &result)
   PetscFunctionReturn(0);
 }
 
+template <int dim>
+PetscErrorCode ExplicitSolver<dim>::save(StateArchive &a) const
+{
+  PetscFunctionBeginUser;
+  a.put("explicit.mass", m_);
+  a.put("explicit.scalars", std::vector<double>{scale_, dtPrev_, dtStable_, kinetic_, budget_, lastRatio_,
+                                                holdDamping_});
+  a.put("explicit.counters", std::vector<long long>{sinceEstimate_, sinceShrink_, bounded_, hold_,
+                                                    (long long)lastSignature_});
+  PetscCall(stable_.save(a));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode ExplicitSolver<dim>::load(const StateArchive &a)
+{
+  std::vector<double> s;
+  std::vector<long long> c;
+  PetscFunctionBeginUser;
+  PetscCall(a.get("explicit.mass", m_, m_.size()));
+  PetscCall(a.get("explicit.scalars", s, 7));
+  scale_ = s[0], dtPrev_ = s[1], dtStable_ = s[2], kinetic_ = s[3], budget_ = s[4], lastRatio_ = s[5];
+  holdDamping_ = s[6];
+  PetscCall(a.get("explicit.counters", c, 5));
+  sinceEstimate_ = (int)c[0], sinceShrink_ = (int)c[1], bounded_ = c[2], hold_ = c[3];
+  lastSignature_ = (std::uint64_t)c[4];
+  PetscCall(stable_.load(*model_, a));
+  PetscFunctionReturn(0);
+}
+
 template class ExplicitSolver<2>;
 template class ExplicitSolver<3>;
 

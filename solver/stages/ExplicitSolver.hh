@@ -68,6 +68,11 @@ class ExplicitSolver {
   // diverges (energy out of bounds, NaN) or no increment respects a barrier.
   PetscErrorCode step(double tEnd, StepResult &result);
   PetscErrorCode end();  // leaves the stage: restores the static solver's settings in the model
+  // What carries over from one stage to the next (the scaled masses, the estimate's memory): a
+  // checkpoint is taken between stages.
+  PetscErrorCode save(StateArchive &a) const;
+  PetscErrorCode load(const StateArchive &a);
+  PetscErrorCode dropMatrix() { return stable_.dropMatrix(); }
 
   double kineticEnergy() const { return kinetic_; }
   // |R|_2 of the static residual at the current state (the unbalanced force).

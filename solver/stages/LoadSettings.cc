@@ -34,8 +34,8 @@ PetscErrorCode LoadSettings::setFromOptions(MPI_Comm comm)
                             "Accepted load steps after which the run stops, all output written", nullptr,
                             max_steps, &max_steps, nullptr));
   PetscCall(PetscOptionsReal("-load_max_wall_time",
-                             "Wall time (s) after which the run stops at the end of the step, all output "
-                             "written (0: off)", nullptr, max_wall_time, &max_wall_time, nullptr));
+                             "Wall time (s) from start-up after which the run stops, within a Newton iteration or "
+                             "an explicit sub-step, all output of the last accepted state written (0: off)", nullptr, max_wall_time, &max_wall_time, nullptr));
   PetscCall(PetscOptionsReal("-load_entry_factor",
                              "Shorten a step whose predicted penetration ratio exceeds this multiple "
                              "of the last accepted one (0: off)",

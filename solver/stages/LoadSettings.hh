@@ -14,7 +14,7 @@ struct LoadSettings {
   double t_end = 0.0, dt = 0.0, dt_min = 0.0, dt_max = 0.0;
   double grow = 1.5, cutback = 0.5;
   int easy_its = 4, max_steps = 100000;
-  double max_wall_time = 0.0;  // s; a run stops cleanly after the first step past it (0: off)
+  double max_wall_time = 0.0;  // s from start-up; the run stops cleanly as it passes (0: off)
   double regularization = 1e-8;
   // Viscous stabilisation of quasi-static steps, η (0: off): Model's node dashpots.
   double stabilization = 0.0;

@@ -2,6 +2,7 @@
 
 #include <petsctime.h>
 
+#include "utils/StopSignals.hh"
 #include "utils/Options.hh"
 
 #include <cmath>
@@ -85,6 +86,14 @@ PetscErrorCode QuasiStaticSolver<dim>::Converged(SNES snes, PetscInt it, PetscRe
   PetscFunctionBeginUser;
   PetscCall(SNESGetTolerances(snes, &atol, &rtol, &stol, &maxit, &maxf));
   *reason = SNES_CONVERGED_ITERATING;
+  // A stop request (a signal, the wall-time limit) abandons the solve at once: one Newton iteration
+  // of a large model can take many seconds, a step with its cut-backs minutes. The controller
+  // sees the request and stops at the last accepted state instead of cutting the step (the reason
+  // is only what SNES reports; no message shows it).
+  if (StopRequested()) {
+    *reason = SNES_DIVERGED_MAX_IT;
+    PetscFunctionReturn(0);
+  }
   const std::uint64_t sig = self->model_->activeSignature();
   if (it == 0) self->fnorm0_ = fnorm;
   Vec u;
@@ -435,6 +444,8 @@ PetscErrorCode QuasiStaticSolver<dim>::equilibrate()
   PetscFunctionBeginUser;
   // Shortening a load step cannot make an initial imbalance easier: it gets ten times the budget.
   PetscCall(solveAtCommittedTime(10, ok, norm, reason));
+  // Abandoned for a stop request (the controller stops before the first step).
+  if (!ok && StopRequested()) PetscFunctionReturn(0);
   PetscCheck(ok, PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED,
              "the initial state is out of balance (residual %g N/mm, e.g. a particle starting inside a "
              "halo) and Newton could not equilibrate it (%s)",
@@ -497,6 +508,36 @@ PetscErrorCode QuasiStaticSolver<dim>::step(double t, double dt, StepResult &res
   dtPrev_ = dt;
   PetscCall(noteResidual());
   result.converged = true;
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::save(StateArchive &a) const
+{
+  PetscFunctionBeginUser;
+  PetscCall(a.putVec("newton.du_prev", dUprev_));
+  a.put("newton.scalars", std::vector<double>{dtPrev_, committedRatio_, residualSum_, (double)kmax_});
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::load(const StateArchive &a)
+{
+  std::vector<double> s;
+  PetscFunctionBeginUser;
+  PetscCall(a.getVec("newton.du_prev", dUprev_));
+  PetscCall(a.get("newton.scalars", s, 4));
+  dtPrev_ = s[0], committedRatio_ = s[1], residualSum_ = s[2], kmax_ = s[3];
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::rebuildMatrix()
+{
+  PetscFunctionBeginUser;
+  PetscCall(MatDestroy(&K_));
+  PetscCall(model_->createMatrix(&K_));
+  PetscCall(SNESSetJacobian(snes_, K_, K_, FormJacobian, this));
   PetscFunctionReturn(0);
 }
 

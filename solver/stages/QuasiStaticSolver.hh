@@ -13,6 +13,7 @@
 
 #include <string>
 
+#include "utils/StateArchive.hh"
 #include "solver/model/Model.hh"
 #include "solver/stages/LoadSettings.hh"
 #include "solver/stages/SolverStats.hh"
@@ -40,6 +41,14 @@ class QuasiStaticSolver {
   // After another stage moved the model: the next predictor starts from its state, without an
   // increment to extrapolate.
   PetscErrorCode restartPredictor();
+  // The predictor, entry control and round-off floor's memory of the last steps (a checkpoint).
+  PetscErrorCode save(StateArchive &a) const;
+  PetscErrorCode load(const StateArchive &a);
+  // A fresh Newton matrix from the model's pattern: its structure then depends on the pattern
+  // alone, not on every entry inserted since it was created (explicit zeros of contacts gone),
+  // and its factorization starts with a fresh analysis. Done at every checkpoint, by the run that
+  // writes it and by the run that restarts from it, so both continue bit for bit.
+  PetscErrorCode rebuildMatrix();
   // A bound of the 1-norm of the residual Newton left at the last committed state: √n ‖R‖₂.
   double residualSumBound() const { return residualSum_; }
   // The last accepted increment and its step (0: none): the velocity a dynamic stage starts with.

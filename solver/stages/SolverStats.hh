@@ -54,13 +54,13 @@ struct StepResult {
   std::string reason;      // the diagnosis of a step that failed
 };
 
-struct SolverStats {
+// The numbers (plain data: a checkpoint saves them as they are), and the stop reason.
+struct SolverCounts {
   int steps = 0, newtonIts = 0, linearIts = 0, cutbacks = 0;
   int entryReductions = 0;  // steps shortened before solving because a contact entered too deep
   int lastNewtonIts = 0, lastLinearIts = 0;
   double lastDt = 0.0;
   double solveTime = 0.0;  // seconds in linear solves (factorisation + triangular solves)
-  StopReason stop;
   Stage stage = Stage::Implicit;
   int explicitSteps = 0, stageSwitches = 0, explicitRejections = 0;
   int dynamicSteps = 0;  // accepted steps of implicit dynamic stages
@@ -77,6 +77,12 @@ struct SolverStats {
   // and damping (explicit). The measure of whether a state is quasi-static (StateMeasures).
   double unbalancedForce = 0.0;
   double maxKineticRatio = 0.0;      // largest E_kin / (E_strain + E_contact) of the explicit rows
+  int checkpoints = 0;               // written by this run
+  double checkpointTime = 0.0;       // seconds writing them
+};
+
+struct SolverStats : SolverCounts {
+  StopReason stop;
 };
 
 }  // namespace compax

@@ -111,6 +111,32 @@ PetscErrorCode StableTimeStep<dim>::rowAbsSums(std::vector<double> &rows) const
   PetscFunctionReturn(0);
 }
 
+template <int dim>
+PetscErrorCode StableTimeStep<dim>::save(StateArchive &a) const
+{
+  PetscFunctionBeginUser;
+  a.put("stable.seed", seed_);
+  a.put("stable.has_x", (bool)x_);
+  if (x_) PetscCall(a.putVec("stable.x", x_));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode StableTimeStep<dim>::load(Model<dim> &model, const StateArchive &a)
+{
+  bool hasX;
+  PetscFunctionBeginUser;
+  PetscCall(a.get("stable.seed", seed_));
+  PetscCall(a.get("stable.has_x", hasX));
+  if (hasX && !x_) {
+    PetscCall(model.createVector(&x_));
+    PetscCall(model.createVector(&y_));
+    PetscCall(model.createVector(&s_));
+  }
+  if (hasX) PetscCall(a.getVec("stable.x", x_));
+  PetscFunctionReturn(0);
+}
+
 template class StableTimeStep<2>;
 template class StableTimeStep<3>;
 

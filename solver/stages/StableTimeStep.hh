@@ -14,6 +14,7 @@
 
 #include <vector>
 
+#include "utils/StateArchive.hh"
 #include "solver/model/Model.hh"
 
 namespace compax {
@@ -32,6 +33,12 @@ class StableTimeStep {
   int lastIterations() const { return its_; }
   // Per dof: Σ_j |K_ij| of the tangent of the last estimate (for per-node mass scaling).
   PetscErrorCode rowAbsSums(std::vector<double> &rows) const;
+  // The power iteration's warm start and random state (a checkpoint); dropMatrix: the probe's
+  // tangent is recreated from the model's pattern at the next estimate (see
+  // QuasiStaticSolver::rebuildMatrix).
+  PetscErrorCode save(StateArchive &a) const;
+  PetscErrorCode load(Model<dim> &model, const StateArchive &a);
+  PetscErrorCode dropMatrix() { return K_ ? MatDestroy(&K_) : 0; }
 
  private:
   Mat K_ = nullptr;

@@ -103,6 +103,15 @@ PetscErrorCode StageController<dim>::setFromOptions(MPI_Comm comm)
              hy_.advanceSteps);
   PetscCall(ExplicitSolver<dim>::ReadSettings(comm, exSet_));
   PetscCall(guard_.setFromOptions(comm));
+  PetscOptionsBegin(comm, "checkpoint_", "Checkpoints for -restart", "solver");
+  PetscCall(PetscOptionsInt("-every", "Write <output dir>/checkpoint.h5 every N accepted steps, at the start of the "
+                            "next static step (0: off)", nullptr, ck_.every, &ck_.every, nullptr));
+  PetscCall(PetscOptionsReal("-wall_time", "... or after this many seconds of wall time since the last one (0: off)",
+                             nullptr, ck_.wallTime, &ck_.wallTime, nullptr));
+  PetscOptionsEnd();
+  PetscCheck(ck_.every >= 0, comm, PETSC_ERR_USER_INPUT, "-checkpoint_every = %d must be non-negative",
+             (int)ck_.every);
+  PetscCall(CheckNonNegative(comm, "-checkpoint_wall_time", ck_.wallTime));
   PetscFunctionReturn(0);
 }
 
@@ -118,9 +127,13 @@ PetscErrorCode StageController<dim>::setup(Model<dim> *model, const LoadSettings
   PetscCheck(mode_ == SolverMode::Explicit || v0 == 0.0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT,
              "-particles_velocity has no effect unless -solver_mode explicit (implicit and hybrid runs start at "
              "rest)");
+  PetscCheck(!(ck_.every > 0 || ck_.wallTime > 0.0) || mode_ != SolverMode::Explicit, PETSC_COMM_SELF,
+             PETSC_ERR_USER_INPUT, "-checkpoint_every and -checkpoint_wall_time have no effect with -solver_mode explicit "
+             "(checkpoints are taken at static load steps)");
   model_ = model;
   load_ = load;
   stopSet_ = stop;
+  SetWallTimeLimit(stop.start, load.max_wall_time);
   PetscCall(qs_.setup(model, load, forceScale, &stats_));
   // Stabilised stages, unless -solver_stabilization already keeps the dashpots on throughout. In a
   // scene with brittle particles only when -hybrid_stabilization is given: by default the energy a
@@ -169,17 +182,29 @@ PetscErrorCode StageController<dim>::runStatic()
 {
   const double tEnd = load_.t_end;
   PetscFunctionBeginUser;
-  ls_ = LoadStep();
-  ls_.t = model_->committedTime();
-  ls_.dt = ls_.dtGood = load_.dt;
-  PetscCall(qs_.begin());
-  PetscCall(qs_.equilibrate());
+  PetscCall(PetscTime(&ckTime_));
+  if (!restored_) {
+    ls_ = LoadStep();
+    ls_.t = model_->committedTime();
+    ls_.dt = ls_.dtGood = load_.dt;
+    PetscCall(qs_.begin());
+    PetscCall(qs_.equilibrate());
+    if (StopRequested()) {
+      requestedStop(", before the first load step");
+      PetscFunctionReturn(0);
+    }
+  }
   while (ls_.t < tEnd * (1.0 - 1e-12)) {
+    PetscCall(checkpoint());
     PetscCheck(stats_.steps - stats_.explicitSteps < load_.max_steps, PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED,
                "stopped after -load_max_steps = %d accepted steps at t = %g", load_.max_steps, ls_.t);
     ls_.dt = std::min(ls_.dt, tEnd - ls_.t);
     StepResult r;
     PetscCall(qs_.step(ls_.t, ls_.dt, r));
+    if (!r.converged && StopRequested()) {
+      requestedStop(", the load step to t = " + FormatReals({ls_.t + ls_.dt}) + " abandoned");
+      PetscFunctionReturn(0);
+    }
     if (r.shrink > 0.0) {
       stats_.entryReductions++;
       ls_.dt = std::max(ls_.dt * r.shrink, load_.dt_min);
@@ -412,6 +437,12 @@ PetscErrorCode StageController<dim>::dynamicStage(const std::string &why, double
   while (ls_.t < tEnd * (1.0 - 1e-12)) {
     bool ok;
     PetscCall(dynamicStep(dt, ok));
+    if (!ok && StopRequested()) {
+      dyn_.end();
+      setStage(Stage::Implicit);
+      requestedStop(", the dynamic step to t = " + FormatReals({ls_.t + dt}) + " abandoned");
+      PetscFunctionReturn(0);
+    }
     if (!ok) {
       dt *= 0.25;
       if (dt >= dtMin) continue;
@@ -500,7 +531,8 @@ PetscErrorCode StageController<dim>::explicitStage(const std::string &why, doubl
   int total = 0;
   auto recordEvery = [&](bool force) -> PetscErrorCode {
     PetscFunctionBeginUser;
-    if (force || total % exSet_.outputEvery == 0) PetscCall(record());
+    // A stop request is met at the sub-step it arrives in: the state is recorded and the stop rules stop the run.
+    if (force || total % exSet_.outputEvery == 0 || StopRequested()) PetscCall(record());
     PetscFunctionReturn(0);
   };
   // The increment of the stage: the first span (the step Newton could not take) in about
@@ -568,6 +600,10 @@ PetscErrorCode StageController<dim>::explicitStage(const std::string &why, doubl
     bool ok;
     lastSpan_ = span;
     PetscCall(qs_.resume(ok));
+    if (!ok && StopRequested()) {
+      requestedStop(", the hand-back to Newton abandoned");
+      PetscFunctionReturn(0);
+    }
     if (ok) {
       handbackAt_ = implicitSteps_;
       PetscCall(PetscPrintf(comm, "compax: t = %.6g: settled after %d explicit steps, back to Newton\n",
@@ -613,7 +649,7 @@ PetscErrorCode StageController<dim>::runExplicit()
   while (model_->committedTime() < tEnd * (1.0 - 1e-12)) {
     PetscCall(explicitStep(tEnd));
     const bool last = model_->committedTime() >= tEnd * (1.0 - 1e-12);
-    if (stats_.explicitSteps % exSet_.outputEvery == 0 || last) {
+    if (stats_.explicitSteps % exSet_.outputEvery == 0 || last || StopRequested()) {
       PetscCall(record());
       if (stats_.stop.set()) PetscFunctionReturn(0);
     }
@@ -662,20 +698,95 @@ PetscErrorCode StageController<dim>::applyStopRules()
   if (!stop.set() && stopSet_.targetFragments > 0 && model_->fracture().active() && pieces >= stopSet_.targetFragments)
     stop = {StopReason::Kind::Completed, "brittle particles in " + std::to_string(pieces) +
                                              " pieces reached -stop_fragments " + std::to_string(stopSet_.targetFragments)};
-  // A stop signal (utils/StopSignals.hh): the step is finished, everything is written.
-  if (!stop.set() && StopSignal())
-    stop = {StopReason::Kind::Interrupted, std::string(SignalName(StopSignal())) + " at t = " + FormatReals({t})};
-  // User limits: a clean stop at the end of this step, everything written (status "stopped").
-  PetscLogDouble now;
-  PetscCall(PetscTime(&now));
-  if (!stop.set() && load_.max_wall_time > 0.0 && now - stopSet_.start > load_.max_wall_time)
-    stop = {StopReason::Kind::Stopped, "wall time " + FormatReals({now - stopSet_.start}) +
-                                         " s passed -load_max_wall_time " + FormatReals({load_.max_wall_time}) +
-                                         " at t = " + FormatReals({t})};
+  if (!stop.set()) requestedStop("");
   if (!stop.set() && stats_.stage == Stage::Implicit && stats_.steps - stats_.explicitSteps >= load_.max_steps)
     stop = {StopReason::Kind::Stopped,
             "-load_max_steps " + std::to_string(load_.max_steps) + " accepted steps at t = " + FormatReals({t})};
   PetscFunctionReturn(0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Checkpoints and restarts.
+
+// At the start of a static load step, when -checkpoint_every accepted steps or -checkpoint_wall_time
+// seconds have passed since the last one: the state of every component, then fresh matrices (see
+// QuasiStaticSolver::rebuildMatrix: the restarted run makes the same ones).
+template <int dim>
+PetscErrorCode StageController<dim>::checkpoint()
+{
+  PetscLogDouble now, t1;
+  PetscFunctionBeginUser;
+  if (stats_.steps == ckSteps_ || (ck_.every <= 0 && ck_.wallTime <= 0.0)) PetscFunctionReturn(0);
+  PetscCall(PetscTime(&now));
+  const bool due = (ck_.every > 0 && stats_.steps - ckSteps_ >= ck_.every) ||
+                   (ck_.wallTime > 0.0 && now - ckTime_ >= ck_.wallTime);
+  if (!due) PetscFunctionReturn(0);
+  StateArchive a;
+  PetscCall(model_->save(a));
+  PetscCall(qs_.save(a));
+  PetscCall(ex_.save(a));
+  a.put("controller.load_step", ls_);
+  a.put("controller.pending", pending_);
+  a.put("controller.ints", std::vector<int>{implicitSteps_, handbackAt_, stabSteps_, stabMin_, plainSince_});
+  a.put("controller.last_span", lastSpan_);
+  a.put("controller.values", values_);
+  a.put("controller.stats", static_cast<const SolverCounts &>(stats_));
+  a.put("controller.guard_armed", guard_.armed());
+  a.put("controller.max_work", measures_.maxWork());
+  PetscCall(observer_->checkpoint(a));
+  PetscCall(qs_.rebuildMatrix());
+  PetscCall(ex_.dropMatrix());
+  ckSteps_ = stats_.steps;
+  PetscCall(PetscTime(&t1));
+  ckTime_ = t1;
+  stats_.checkpoints++;
+  stats_.checkpointTime += t1 - now;
+  PetscCall(PetscInfo(nullptr, "checkpoint at step %d, t = %g: %zu bytes in %g s\n", stats_.steps, ls_.t, a.bytes(),
+                      t1 - now));
+  PetscFunctionReturn(0);
+}
+
+template <int dim>
+PetscErrorCode StageController<dim>::restore(const StateArchive &a)
+{
+  std::vector<int> ints;
+  bool armed;
+  double maxWork;
+  PetscFunctionBeginUser;
+  PetscCheck(mode_ != SolverMode::Explicit, PETSC_COMM_SELF, PETSC_ERR_SUP,
+             "-restart continues static stages only: an explicit run (-solver_mode explicit) has no checkpoints");
+  PetscCall(model_->load(a));
+  PetscCall(qs_.load(a));
+  PetscCall(ex_.load(a));
+  PetscCall(a.get("controller.load_step", ls_));
+  PetscCall(a.get("controller.pending", pending_));
+  PetscCall(a.get("controller.ints", ints, 5));
+  implicitSteps_ = ints[0], handbackAt_ = ints[1], stabSteps_ = ints[2], stabMin_ = ints[3], plainSince_ = ints[4];
+  PetscCall(a.get("controller.last_span", lastSpan_));
+  PetscCall(a.get("controller.values", values_));
+  SolverCounts &counts = stats_;
+  PetscCall(a.get("controller.stats", counts));
+  PetscCall(a.get("controller.guard_armed", armed));
+  guard_.setArmed(armed);
+  PetscCall(a.get("controller.max_work", maxWork));
+  measures_.setMaxWork(maxWork);
+  // The matrices the writing run made right after its checkpoint.
+  PetscCall(qs_.rebuildMatrix());
+  PetscCall(ex_.dropMatrix());
+  ckSteps_ = stats_.steps;
+  restored_ = true;
+  PetscFunctionReturn(0);
+}
+
+// A stop signal (utils/StopSignals.hh: status "interrupted") or the wall-time limit (a user limit:
+// "stopped"), after the last recorded state; `abandoned` says what was left unfinished. Everything
+// recorded is written.
+template <int dim>
+void StageController<dim>::requestedStop(const std::string &abandoned)
+{
+  const std::string at = " at t = " + FormatReals({model_->committedTime()}) + abandoned;
+  if (StopSignal()) stats_.stop = {StopReason::Kind::Interrupted, std::string(SignalName(StopSignal())) + at};
+  else if (WallTimeLimitPassed() > 0.0) stats_.stop = {StopReason::Kind::Stopped, WallTimeLimitText() + at};
 }
 
 template class StageController<2>;

@@ -84,6 +84,15 @@ struct HybridSettings {
   PetscBool stabilizedHandback = PETSC_TRUE;  // a settled state plain Newton cannot balance goes to a stabilised stage
 };
 
+// Checkpoints (-checkpoint_every, -checkpoint_wall_time): written at the start of a static load
+// step, where the whole state is in the components (an explicit or dynamic stage keeps its loop's
+// state on the stack: a run killed inside one restarts from the checkpoint before it and takes the
+// stage again, the same way).
+struct CheckpointSettings {
+  PetscInt every = 0;     // accepted steps between checkpoints (0: off)
+  double wallTime = 0.0;  // wall-time seconds between checkpoints (0: off)
+};
+
 // What the stop rules need beyond the load settings.
 struct StopSettings {
   double targetDensity = 0.0;        // -stop_relative_density (0: off)
@@ -113,6 +122,9 @@ class StageController {
     if (mode_ == SolverMode::Hybrid) pending_ = why;
   }
   const SolverStats &stats() const { return stats_; }
+  void setCheckpoints(const CheckpointSettings &c) { ck_ = c; }
+  // After setup: the state of a checkpoint (StateArchive.hh), from which run() continues.
+  PetscErrorCode restore(const StateArchive &a);
   Vec solution() const { return model_->committed(); }
   SolverMode mode() const { return mode_; }
   void setMode(SolverMode m) { mode_ = m; }  // before setup
@@ -149,6 +161,8 @@ class StageController {
   PetscErrorCode settled(bool &yes);
   PetscErrorCode record();
   PetscErrorCode applyStopRules();
+  PetscErrorCode checkpoint();
+  void requestedStop(const std::string &abandoned);
 
   Model<dim> *model_ = nullptr;
   StepObserver<dim> *observer_ = nullptr;
@@ -174,6 +188,10 @@ class StageController {
   int stabSteps_ = 0;        // accepted steps of the current stabilised stage
   int stabMin_ = kStabMinSteps;  // its minimum length
   int plainSince_ = -1;      // accepted plain steps since the last stabilised stage ended (-1: none)
+  CheckpointSettings ck_;
+  int ckSteps_ = 0;          // stats_.steps at the last checkpoint (or restart)
+  double ckTime_ = 0.0;      // PetscTime of the last checkpoint (or the start)
+  bool restored_ = false;    // run() continues a checkpoint
 };
 
 }  // namespace compax

@@ -67,9 +67,37 @@ def materials(tmp_path):
     return path
 
 
-def compax(*args, timeout=60):
-    return subprocess.run([str(EXE), *map(str, args)], capture_output=True, text=True, timeout=timeout,
-                          cwd=ROOT)
+def is_option(token):
+    return len(token) > 1 and token[0] == "-" and token[1].isalpha() and token.lower() not in ("-inf", "-nan")
+
+
+def merged(args):
+    """The arguments with each option once: a later value replaces an earlier one in place (the
+    cases override the base scene's options, and compax refuses an option given twice)."""
+    out, where = [], {}
+    i = 0
+    while i < len(args):
+        token = args[i]
+        has_value = is_option(token) and i + 1 < len(args) and not is_option(args[i + 1])
+        if is_option(token) and token in where and not token.startswith("-options_file"):
+            if has_value:
+                out[where[token] + 1] = args[i + 1]
+            i += 2 if has_value else 1
+            continue
+        if is_option(token):
+            where[token] = len(out)
+        out.append(token)
+        if has_value:
+            out.append(args[i + 1])
+            i += 1
+        i += 1
+    return out
+
+
+def compax(*args, timeout=60, merge=True):
+    args = [str(a) for a in args]
+    return subprocess.run([str(EXE), *(merged(args) if merge else args)], capture_output=True, text=True,
+                          timeout=timeout, cwd=ROOT)
 
 
 def assert_untouched(outdir):
@@ -78,9 +106,9 @@ def assert_untouched(outdir):
         assert (outdir / name).read_bytes() == data, f"{name} was modified"
 
 
-def assert_refused(outdir, args, message):
+def assert_refused(outdir, args, message, merge=True):
     """compax with -output_dir outdir and args (which may override it) stops with exactly `message`."""
-    r = compax("-output_dir", outdir, *args)
+    r = compax("-output_dir", outdir, *args, merge=merge)
     assert r.stderr == f"compax: error: {message}\n", r.stderr
     assert r.returncode == 1, (r.returncode, r.stderr)
     assert not re.search(r"^step\s", r.stdout, re.M), "a load step was taken"
@@ -228,6 +256,12 @@ def test_sub_solver_options_are_accepted(tmp_path, materials):
     (["-load_t_end", "-1"], "-load_t_end = -1 must be non-negative and finite (0: automatic)"),
     (["-load_max_steps", "0"], "-load_max_steps = 0 must be at least 1"),
     (["-load_max_wall_time", "-5"], "-load_max_wall_time = -5 must be non-negative and finite"),
+    (["-output_fields_every", "0"], "-output_fields_every = 0 must be >= 1"),
+    (["-contact_halo", "1.5"], "-contact_halo = 1.5 must be at most 1 (one surface element, -mesh_h_surface): a "
+     "thicker halo pushes across gaps wider than the mesh resolves the surfaces"),
+    (["-output_fields_frames", "0"], "-output_fields_frames = 0 must be >= 1"),
+    (["-output_fields_every", "2", "-output_fields_frames", "5"],
+     "-output_fields_frames has no effect with -output_fields_every (clear the scene's with -output_fields_every '')"),
     (["-contact_quadrature", "1000"], "-contact_quadrature = 1000 must be 0 (automatic) or 1..6"),
     (["-mesh_grading_distance", "-1"],
      "-mesh_grading_distance = -1 must be non-negative and finite (0: R/2)"),
@@ -261,7 +295,7 @@ def test_sub_solver_options_are_accepted(tmp_path, materials):
     (["-particles_velocity", "1,2,3"],
      "-particles_velocity has 3 numbers for 1 particles (give 2, or 2 per particle)"),
 ], ids=["not_a_number", "not_an_integer", "not_a_boolean", "array_item", "nan_in_array", "infinite_time",
-        "negative_time", "no_steps", "negative_wall_time", "quadrature", "grading", "order", "diagonal_without_symmetric",
+        "negative_time", "no_steps", "negative_wall_time", "fields_every_zero", "halo_above_one_element", "fields_frames_zero", "fields_every_and_frames", "quadrature", "grading", "order", "diagonal_without_symmetric",
         "elist", "empty_output_dir",
         "negative_damping", "infinite_damping", "negative_tangent_regularization", "solver_mode",
         "explicit_safety", "explicit_dt", "local_damping", "energy_tolerance_one", "energy_tolerance_negative", "dt_estimate", "advance_steps", "span_growth", "recurrence_steps",
@@ -597,6 +631,19 @@ def test_duplicate_yaml_key(tmp_path, outdir, materials):
                    "once")
 
 
+def test_option_given_twice_on_the_command_line(outdir):
+    """The same option twice on the command line is refused with both positions (PETSc would keep the
+    last silently: a script appending an override to its base list runs something else than it shows);
+    negative numbers and -inf are values, not options, and option files may repeat."""
+    assert_refused(outdir, ["-options_file_yaml", HERTZ, "-mesh_order", "1", "-load_dt_min", "-inf",
+                            "-mesh_order", "2"],
+                   "option -mesh_order is given twice on the command line (arguments 5 and 9): give it once",
+                   merge=False)
+    r = compax("-output_dir", outdir, "-options_file_yaml", HERTZ, "-options_file_yaml", HERTZ, *COARSE,
+               "-rigid_top_uy", "0,-0.005", "-options_hash", merge=False)
+    assert r.returncode == 0 and r.stderr == "", r.stderr
+
+
 def test_unreachable_particle_is_a_warning(tmp_path):
     """A particle that no rigid body and no loaded particle can reach (here 10 mm beside a 2x2 die
     whose punch travels 0.3 mm) runs, with a warning on stdout that names it, kept in summary.json;
@@ -651,6 +698,18 @@ def test_option_without_effect(outdir, materials, args, message):
     """An option that is read but cannot act in this scene is refused with the reason (issue 27:
     each of these ran silently)."""
     assert_refused(outdir, hertz(*args, materials=materials), message)
+
+
+def test_parameter_of_a_material_no_particle_uses(outdir, tmp_path):
+    """A parameter set on a materials-table material no particle is made of is refused (issue 27:
+    a fracture energy for an unused material ran silently); a material the scene defines itself may
+    stay unused (a palette), its parameters accepted."""
+    assert_refused(outdir, hertz("-mat_brittle_fracture_energy", "0.5"),
+                   "-mat_brittle_fracture_energy has no effect: no particle is made of material 'brittle' (the "
+                   "particles are made of steel_elastic)")
+    r = compax(*hertz("-mat_spare_model", "elastic", "-mat_spare_E", "1e3", "-mat_spare_nu", "0.3",
+                      "-mat_spare_density", "1e-9", "-load_max_steps", "1"), "-output_dir", tmp_path / "run")
+    assert r.returncode == 0, r.stderr
 
 
 def test_table_material_may_change_model(tmp_path):

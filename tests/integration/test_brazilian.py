@@ -26,7 +26,8 @@ FINE = ["-mesh_h_surface", "0.0075", "-mesh_h_interior", "0.015"]
 @pytest.fixture(scope="module")
 def run(tmp_path_factory):
     out = tmp_path_factory.mktemp("brazilian")
-    proc = compax_run.run(SCENE, out)
+    # Fields at every row: the tests read the damage of given rows (the default is 100 frames).
+    proc = compax_run.run(SCENE, out, "-output_fields_every", "1")
     return out, compax_run.history(out), compax_run.summary(out), proc.stdout
 
 
@@ -37,7 +38,7 @@ def fine_run(tmp_path_factory):
     stage's stable increment there (9.4e-7) would take about an hour for the rest of the travel, so
     the run ends at t = 0.8045, 0.6% of travel past the peak (measured peak at t = 0.803)."""
     out = tmp_path_factory.mktemp("brazilian_fine")
-    proc = compax_run.run(SCENE, out, *FINE, "-load_t_end", "0.8045")
+    proc = compax_run.run(SCENE, out, *FINE, "-load_t_end", "0.8045", "-output_fields_every", "1")
     return out, compax_run.history(out), compax_run.summary(out), proc.stdout
 
 

@@ -82,8 +82,8 @@ OPTIONS = [
     ("load_cutback", "Step reduction factor after a failed step", "0.5"),
     ("load_easy_its", "Newton iterations at or below which a step is easy", "4"),
     ("load_max_steps", "Accepted load steps after which the run stops, all output written", "100000"),
-    ("load_max_wall_time", "Wall time (s) after which the run stops at the end of the step, all output "
-     "written (0: off)", "0."),
+    ("load_max_wall_time", "Wall time (s) from start-up after which the run stops, within a Newton iteration or "
+     "an explicit sub-step, all output of the last accepted state written (0: off)", "0."),
     ("load_entry_factor", "Shorten a step whose predicted penetration ratio exceeds this multiple "
      "of the last accepted one (0: off)", "3"),
     ("load_entry_floor", "Predicted penetration ratio always allowed by the entry control", "0.005"),
@@ -152,7 +152,10 @@ OPTIONS = [
     ("explicit_energy_tolerance", "Stop when an explicit stage's energy_error exceeds this (after it has once "
      "been at most half of it; 0: no check)", "0.1"),
     ("output_dir", "Directory for results", "out/hertz_disc"),
-    ("output_fields_every", "Write fields every N recorded steps (history rows) and at the last", "1"),
+    ("output_fields_every", "Write fields every N recorded steps (history rows) and at the last (default: "
+     "-output_fields_frames)", "0"),
+    ("output_fields_frames", "Write at most this many field frames, one as the load time passes each of N equal "
+     "intervals, plus the last (unless -output_fields_every is given)", "100"),
     ("output_particle_forces", "history.csv: each rigid body's force and contact width (area in 3D) on each "
      "particle, columns <body>_p<k>_f<x|y|z> and <body>_p<k>_contact_width|area", "false"),
     ("contact_weighting", "Particle-particle half-passes: balanced (each loads both surfaces, "

@@ -56,7 +56,9 @@ def test_signal_ends_the_run_cleanly(tmp_path, case, sig):
     name = signal.Signals(sig).name
     s = compax_run.summary(tmp_path)
     assert s["status"] == "interrupted" and s["signal"] == name
-    assert re.fullmatch(rf"interrupted: {name} at t = \S+", s["stop_reason"]), s["stop_reason"]
+    # A Newton solve in progress is abandoned (named); an explicit run stops at its sub-step.
+    assert re.fullmatch(rf"interrupted: {name} at t = \S+(, the load step to t = \S+ abandoned)?",
+                        s["stop_reason"]), s["stop_reason"]
     assert f"compax: {s['stop_reason']}, every output written" in stdout
     h = compax_run.history(tmp_path)
     assert len(h["step"]) == s["rows"] >= 3
@@ -70,10 +72,12 @@ def test_signal_ends_the_run_cleanly(tmp_path, case, sig):
 
 
 def test_rerun_removes_the_earlier_runs_outputs(tmp_path):
-    """Outputs an earlier run left (a summary of 120 steps, plots, an interrupted run's fields.h5.tmp)
-    are gone once the new run is in its loop, before it writes a summary of its own: killed then
-    (kill -9), the directory holds only the new run's files."""
-    for name in ("summary.json", "force_displacement.png", "von_mises.png", "fields.h5.tmp", "history.csv"):
+    """Outputs an earlier run left (a summary of 120 steps, plots, an interrupted run's fields.h5.tmp,
+    its field data) are gone once the new run is in its loop, before it writes a summary of its own:
+    killed then (kill -9), the directory holds only the new run's files."""
+    (tmp_path / "fields.d").mkdir()
+    for name in ("summary.json", "force_displacement.png", "von_mises.png", "fields.h5.tmp", "history.csv",
+                 "fields.d/step_999.h5"):
         (tmp_path / name).write_text("from an earlier run\n")
     proc = start(HERTZ, tmp_path, "-load_dt_max", "1e-3")
     wait_for_rows(proc, tmp_path, 3)
@@ -82,7 +86,56 @@ def test_rerun_removes_the_earlier_runs_outputs(tmp_path):
     names = {p.name for p in tmp_path.iterdir()}
     assert not names & {"summary.json", "force_displacement.png", "von_mises.png"}, names
     assert "from an earlier run" not in (tmp_path / "history.csv").read_text()
+    assert not (tmp_path / "fields.d" / "step_999.h5").exists()
     assert (tmp_path / "packing.csv").is_file()
+
+
+def check_readable(out):
+    """Every file under its final name reads completely: the CSV files row by row (each row as long
+    as the header), summary.json if there is one, and the field series through meshio (each step's
+    displacement, at increasing times) and through fields.h5's links with h5py. Returns the number of
+    field steps."""
+    import csv
+    import h5py
+    for name in ("history.csv", "packing.csv"):
+        if (out / name).exists():
+            rows = list(csv.reader((out / name).open()))
+            assert rows and all(len(r) == len(rows[0]) for r in rows), name
+    if (out / "summary.json").exists():
+        json.loads((out / "summary.json").read_text())
+    if not (out / "fields.xdmf").exists():
+        return 0
+    with meshio.xdmf.TimeSeriesReader(out / "fields.xdmf") as r:
+        points, _ = r.read_points_cells()
+        times = []
+        for k in range(r.num_steps):
+            t, data, _ = r.read_data(k)
+            assert data["displacement"].shape[0] == points.shape[0]
+            times.append(t)
+    assert times == sorted(times)
+    with h5py.File(out / "fields.h5", "r") as f:
+        assert len(f["steps"]) >= len(times)
+        for k in f["steps"]:
+            assert f[f"steps/{k}/point/displacement"][()].shape[0] == points.shape[0]
+    return len(times)
+
+
+def test_kill9_at_any_moment_leaves_every_file_readable(tmp_path):
+    """Requirement (issue 27, item 2): a run killed with -9 at any moment leaves every file under its
+    final name readable, and fields.h5 holds every step the XDMF file lists. Three moments drawn at
+    random (a fixed seed, so a failure can be replayed) over the first seconds of a run that writes
+    fields at every step (each kill lands in a write with a probability of about the output's share
+    of the run time)."""
+    import random
+    rng = random.Random(27)
+    for i in range(3):
+        out = tmp_path / f"kill{i}"
+        proc = start(HERTZ, out, "-load_dt_max", "1e-3", "-output_fields_every", "1")
+        wait_for_rows(proc, out, 1)
+        time.sleep(rng.uniform(0.0, 4.0))
+        proc.kill()
+        proc.communicate(timeout=60)
+        assert check_readable(out) >= 1
 
 
 def options_hash(*options):

@@ -2,6 +2,8 @@
 -load_max_steps or -load_max_wall_time stops cleanly at the end of a step: exit status 0, summary
 status stopped with the limit named, and all output (history, fields, summary) written up to that
 step"."""
+import re
+
 import pytest
 
 import compax_run
@@ -58,3 +60,44 @@ def test_energy_guard_stops_a_run_whose_balance_is_lost(tmp_path):
     assert len(h["step"]) >= 2 and h["time"][-1] < 3.5e-5
     assert max(h["energy_error"][:-1]) <= 2e-4 < h["energy_error"][-1]
     assert (tmp_path / "fields.xdmf").is_file() and not list(tmp_path.glob("*.tmp"))
+
+
+def test_wall_time_limit_inside_a_newton_step(tmp_path):
+    """-load_max_wall_time is met inside a long Newton solve (issue 27, item 6): a step whose Newton
+    is damped to 1% per iteration (100000 iterations allowed) would run for many minutes; the run
+    stops within one iteration (0.15 s here; 1.5 s allowed for a loaded machine) of the 3 s limit,
+    status stopped, the step abandoned and named."""
+    proc = compax_run.run(SCENE, tmp_path, "-load_max_wall_time", "3", "-snes_linesearch_type", "basic",
+                          "-snes_linesearch_damping", "0.01", "-snes_max_it", "100000", timeout=120)
+    s = compax_run.summary(tmp_path)
+    assert s["status"] == "stopped" and s["steps"] == 0
+    assert re.fullmatch(r"stopped: wall time \S+ s passed -load_max_wall_time 3 at t = 0, the load step to t = \S+ "
+                        r"abandoned", s["stop_reason"]), s["stop_reason"]
+    assert 3.0 <= s["wall_time"] <= 4.5
+    assert f"compax: {s['stop_reason']}" in proc.stdout
+
+
+def test_wall_time_limit_inside_an_explicit_output_interval(tmp_path):
+    """... and at the explicit sub-step it passes, not at the next recorded row: the bouncing disc,
+    recording every 10^6 sub-steps (its whole run is about 27000), stops within 1 s of the 2 s limit
+    with the state it reached recorded."""
+    proc = compax_run.run(compax_run.scene("verification/bouncing_disc.yaml"), tmp_path, "-load_max_wall_time", "2",
+                          "-explicit_output_every", "1000000", timeout=120)
+    s = compax_run.summary(tmp_path)
+    assert s["status"] == "stopped" and 2.0 <= s["wall_time"] <= 3.0
+    assert s["stop_reason"].startswith("stopped: wall time ") and s["steps"] >= 1
+    h = compax_run.history(tmp_path)
+    assert len(h["step"]) == 1 and h["step"][0] == s["steps"] and 0.0 < h["time"][0] < 3.5e-5
+
+
+def test_wall_time_limit_covers_meshing(tmp_path):
+    """... and meshing (checked between particles: the 200 distinct discs of the polydisperse bed take
+    about 0.7 s): one error line naming the particle, a non-zero exit, the output directory untouched."""
+    (tmp_path / "summary.json").write_text("earlier run\n")
+    proc = compax_run.run(compax_run.scene("random_polydisperse_2d.yaml"), tmp_path, "-load_max_wall_time", "0.05",
+                          check=False, timeout=120)
+    assert proc.returncode != 0
+    assert re.fullmatch(r"compax: error: wall time \S+ s passed -load_max_wall_time 0.05 while meshing particle "
+                        r"\d+ of 200: nothing was written", proc.stderr.strip()), proc.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["summary.json"]
+    assert (tmp_path / "summary.json").read_text() == "earlier run\n"

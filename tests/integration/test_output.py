@@ -219,9 +219,30 @@ def test_packing_table(run):
 
 def test_no_temporary_files_remain(run):
     """After the run no *.tmp file is left: every output was renamed into place."""
-    assert sorted(p.name for p in run.iterdir()) == ["fields.h5", "fields.xdmf", "history.csv",
+    assert sorted(p.name for p in run.iterdir()) == ["fields.d", "fields.h5", "fields.xdmf", "history.csv",
                                                       "packing.csv", "summary.json"]
-    assert not list(run.glob("*.tmp"))
+    assert not list(run.glob("**/*.tmp"))
+
+
+def test_default_field_output_is_bounded(tmp_path):
+    """Issue 27, item 7: by default a run writes at most 100 field frames plus the last, whatever its
+    step count, one as the load time passes each hundredth of the load: the Hertz disc in 1002
+    steps (of at most 1e-3 of the load) writes exactly 100 (its last state ends the 100th interval),
+    at times within one step (1e-3) above k/100; -output_fields_frames 7 writes 7."""
+    import meshio
+    for frames in (None, 7):
+        out = tmp_path / str(frames)
+        opts = ["-mesh_h_surface", 0.02, "-mesh_h_interior", 0.05, "-mesh_order", 1, "-load_dt_max", "1e-3"]
+        compax_run.run(HERTZ, out, *opts, *(["-output_fields_frames", frames] if frames else []), timeout=300)
+        n = frames or 100
+        with meshio.xdmf.TimeSeriesReader(out / "fields.xdmf") as r:
+            r.read_points_cells()
+            times = [r.read_data(k)[0] for k in range(r.num_steps)]
+        assert len(times) == n, len(times)
+        t_end = 1.0
+        for k, t in enumerate(times, start=1):
+            assert k * t_end / n - 1e-12 <= t <= k * t_end / n + 1e-3 + 1e-12, (k, t)
+        assert len(compax_run.history(out)["step"]) >= 1000
 
 
 @pytest.mark.parametrize("script,png", [("plot_history.py", "force_displacement.png"),

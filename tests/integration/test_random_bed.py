@@ -248,9 +248,9 @@ def test_shipped_polydisperse_scene_builds_its_bed(tmp_path):
     the die's top, with the reported density (its compaction is not carried yet: docs/benchmarks.md,
     "Random beds"; here the run stops after its first step)."""
     out = tmp_path / "run"
-    r = compax_run.run(compax_run.scene("random_polydisperse_2d.yaml"), out, "-load_max_wall_time", "0.01",
+    r = compax_run.run(compax_run.scene("random_polydisperse_2d.yaml"), out, "-load_max_steps", "1",
                        timeout=300)
-    assert "stopped: wall time" in r.stdout
+    assert "stopped: -load_max_steps 1" in r.stdout
     rows = packing(out)
     x, y, r = ([float(p[k]) for p in rows] for k in ("x", "y", "radius"))
     assert len(rows) == 200 and all(p["material"] == "soft_ductile" for p in rows)
@@ -301,9 +301,9 @@ def test_shipped_irregular_mixture_builds_its_bed(tmp_path):
     (πab; Steiner's formula, written here) over the die's 30 mm² (to 1e-6). Its compaction is
     not carried yet (docs/benchmarks.md, "Random beds"); here the run stops after its first step."""
     out = tmp_path / "run"
-    r = compax_run.run(compax_run.scene("irregular_mixture_2d.yaml"), out, "-load_max_wall_time", "0.01",
+    r = compax_run.run(compax_run.scene("irregular_mixture_2d.yaml"), out, "-load_max_steps", "1",
                        timeout=300)
-    assert "stopped: wall time" in r.stdout
+    assert "stopped: -load_max_steps 1" in r.stdout
     rows = packing(out)
     assert len(rows) == 100 and {p["shape"] for p in rows} == {"ellipse", "polygon"}
     assert abs(sum(p["shape"] == "ellipse" for p in rows) - 50) <= 20

@@ -39,9 +39,10 @@ class TempDir {
     std::error_code ec;
     fs::remove_all(path, ec);
   }
-  std::vector<std::string> files() const {
+  // Names in the directory (or in its subdirectory `sub`), sorted.
+  std::vector<std::string> files(const std::string &sub = "") const {
     std::vector<std::string> names;
-    for (const auto &e : fs::directory_iterator(path)) names.push_back(e.path().filename());
+    for (const auto &e : fs::directory_iterator(path / sub)) names.push_back(e.path().filename());
     std::sort(names.begin(), names.end());
     return names;
   }
@@ -204,8 +205,13 @@ void roundTrip(int gdim, const std::vector<double> &X, const std::string &topolo
       expectArray(st.cell.at(f.name), {nc}, f.data, f.name + at);
     }
   }
-  // Requirement: a completed run leaves exactly the two final files, no temporaries.
-  EXPECT_EQ(tmp.files(), (std::vector<std::string>{"fields.h5", "fields.xdmf"}));
+  // Requirement: a completed run leaves exactly the final files (the XDMF file, the index and one
+  // data file per step besides the mesh's), no temporaries.
+  EXPECT_EQ(tmp.files(), (std::vector<std::string>{"fields.d", "fields.h5", "fields.xdmf"}));
+  std::vector<std::string> data = {"mesh.h5"};
+  for (int k = 0; k < steps; ++k) data.push_back("step_" + std::to_string(k) + ".h5");
+  std::sort(data.begin(), data.end());
+  EXPECT_EQ(tmp.files("fields.d"), data);
 }
 
 // Requirement: a two-cell quadratic triangle mesh round-trips exactly through meshio.
@@ -231,33 +237,37 @@ TEST(XdmfWriter, TetrahedronRoundTrip) {
 const std::vector<double> kX = {0, 0, 1, 0, 0, 1};
 const std::vector<std::int64_t> kConn = {0, 1, 2};
 
-// Requirement: open() removes an earlier run's files; while a run is in progress the XDMF file
-// lists every step written so far and the data stay under the temporary HDF5 name; close()
-// renames it and is safe to call twice.
+// Requirement: open() removes an earlier run's files; while a run is in progress the files under
+// their final names are complete and read through meshio with every step written so far (what a
+// kill -9 would leave); close() is safe to call twice.
 TEST(XdmfWriter, FilesDuringAndAfterRun) {
   TempDir tmp;
   std::ofstream(tmp.path / "fields.h5") << "old run";
   std::ofstream(tmp.path / "fields.xdmf") << "old run";
+  fs::create_directory(tmp.path / "fields.d");
+  std::ofstream(tmp.path / "fields.d" / "step_7.h5") << "old run";
   XdmfWriter w;
   ASSERT_EQ(w.open(tmp.path.string(), 2, kX, "Triangle", 3, kConn), 0) << lastError;
-  EXPECT_EQ(tmp.files(), std::vector<std::string>{"fields.h5.tmp"});
+  EXPECT_EQ(tmp.files(), std::vector<std::string>{"fields.d"});
+  EXPECT_EQ(tmp.files("fields.d"), std::vector<std::string>{"mesh.h5"});
   for (int k = 1; k <= 2; ++k) {
-    ASSERT_EQ(w.writeStep(k, kX, {{"von_mises", 1, {1, 2, 3}}}, {}), 0) << lastError;
-    EXPECT_EQ(tmp.files(), (std::vector<std::string>{"fields.h5.tmp", "fields.xdmf"}));
-    std::ifstream f(tmp.path / "fields.xdmf");
-    const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-    int grids = 0;
-    for (std::size_t p = 0; (p = text.find("<Grid Name=\"step_", p)) != std::string::npos; ++p) ++grids;
-    EXPECT_EQ(grids, k);
-    EXPECT_NE(text.find("fields.h5:/steps/" + std::to_string(k - 1) + "/point/von_mises"),
-              std::string::npos);
+    ASSERT_EQ(w.writeStep(k, kX, {{"von_mises", 1, {1.0 * k, 2, 3}}}, {}), 0) << lastError;
+    EXPECT_EQ(tmp.files(), (std::vector<std::string>{"fields.d", "fields.h5", "fields.xdmf"}));
+    EXPECT_EQ(tmp.files("fields.d").size(), std::size_t(k + 1));
+    const Series s = readBack(tmp.path / "fields.xdmf");
+    ASSERT_EQ(s.steps.size(), std::size_t(k));
+    for (int j = 0; j < k; ++j) {
+      EXPECT_EQ(s.steps[j].time, j + 1.0);
+      EXPECT_EQ(s.steps[j].point.at("von_mises").v, (std::vector<double>{j + 1.0, 2, 3}));
+    }
   }
   EXPECT_EQ(w.close(), 0);
   EXPECT_EQ(w.close(), 0);
-  EXPECT_EQ(tmp.files(), (std::vector<std::string>{"fields.h5", "fields.xdmf"}));
+  EXPECT_EQ(tmp.files(), (std::vector<std::string>{"fields.d", "fields.h5", "fields.xdmf"}));
+  EXPECT_EQ(tmp.files("fields.d"), (std::vector<std::string>{"mesh.h5", "step_0.h5", "step_1.h5"}));
 }
 
-// Requirement: a writer destroyed without close() still leaves the final, readable file pair.
+// Requirement: a writer destroyed without close() still leaves the final, readable files.
 TEST(XdmfWriter, DestructorCloses) {
   TempDir tmp;
   {
@@ -265,7 +275,7 @@ TEST(XdmfWriter, DestructorCloses) {
     ASSERT_EQ(w.open(tmp.path.string(), 2, kX, "Triangle", 3, kConn), 0) << lastError;
     ASSERT_EQ(w.writeStep(0.5, kX, {}, {{"particle_id", 1, {7}}}), 0) << lastError;
   }
-  EXPECT_EQ(tmp.files(), (std::vector<std::string>{"fields.h5", "fields.xdmf"}));
+  EXPECT_EQ(tmp.files(), (std::vector<std::string>{"fields.d", "fields.h5", "fields.xdmf"}));
   const Series s = readBack(tmp.path / "fields.xdmf");
   ASSERT_EQ(s.steps.size(), 1u);
   EXPECT_EQ(s.steps[0].cell.at("particle_id").v, std::vector<double>{7});
@@ -289,21 +299,26 @@ TEST(XdmfWriter, MissingDirectoryIsAnError) {
 // tests may run as root).
 TEST(XdmfWriter, UncreatableFilesAreErrors) {
   TempDir tmp;
-  fs::create_directory(tmp.path / "fields.h5.tmp");
   XdmfWriter w;
-  lastError.clear();
-  EXPECT_NE(w.open(tmp.path.string(), 2, kX, "Triangle", 3, kConn), 0);
-  EXPECT_NE(lastError.find("cannot create HDF5 file '" + (tmp.path / "fields.h5.tmp").string() + "'"),
-            std::string::npos) << lastError;
-  EXPECT_NE(lastError.find("Is a directory"), std::string::npos) << lastError;
-
-  fs::remove(tmp.path / "fields.h5.tmp");
-  fs::create_directory(tmp.path / "fields.xdmf.tmp");
   ASSERT_EQ(w.open(tmp.path.string(), 2, kX, "Triangle", 3, kConn), 0) << lastError;
-  lastError.clear();
-  EXPECT_NE(w.writeStep(0, kX, {}, {}), 0);
-  EXPECT_NE(lastError.find("cannot create '" + (tmp.path / "fields.xdmf.tmp").string() + "'"),
-            std::string::npos) << lastError;
+  const auto expectRefused = [&](const fs::path &squatted, const std::string &what) {
+    fs::create_directory(squatted);
+    lastError.clear();
+    EXPECT_NE(w.writeStep(0, kX, {}, {}), 0);
+    EXPECT_NE(lastError.find(what + squatted.string() + "'"), std::string::npos) << lastError;
+    EXPECT_NE(lastError.find("Is a directory"), std::string::npos) << lastError;
+    fs::remove(squatted);
+  };
+  expectRefused(tmp.path / "fields.d" / "step_0.h5.tmp", "cannot create HDF5 file '");
+  expectRefused(tmp.path / "fields.h5.tmp", "cannot create HDF5 file '");
+  expectRefused(tmp.path / "fields.xdmf.tmp", "cannot create '");
+  // A step refused before its index was rewritten leaves no trace; one whose XDMF rewrite failed is
+  // indexed and listed by the next rewrite.
+  ASSERT_EQ(w.writeStep(0.5, kX, {}, {}), 0) << lastError;
+  ASSERT_EQ(w.close(), 0);
+  const Series s = readBack(tmp.path / "fields.xdmf");
+  ASSERT_EQ(s.steps.size(), 2u);
+  EXPECT_EQ(s.steps[1].time, 0.5);
 }
 
 // Requirement: inconsistent input is rejected before anything is written, leaving the series intact.
