@@ -62,6 +62,12 @@ PetscErrorCode checkParameter(MPI_Comm comm, const char *n, const ParameterSpec 
   std::snprintf(value, sizeof(value), "%g", (double)v);
   PetscCheck(std::isfinite(v), comm, PETSC_ERR_USER_INPUT, "material '%s': -mat_%s_%s = %s must be finite", n, n, key,
              value);
+  // No material parameter in N, mm, s, tonne comes near 1e30 (moduli ~1e6 MPa, densities ~1e-8
+  // t/mm^3); beyond it the energies and stable steps, which square the moduli, overflow (E = 1e300
+  // ran into an infinite stable-step bound instead of an error naming E).
+  PetscCheck(std::fabs(v) <= 1e30, comm, PETSC_ERR_USER_INPUT,
+             "material '%s': -mat_%s_%s = %s is beyond 1e30, outside any material in N, mm, s and tonne", n, n, key,
+             value);
   // Comparisons are written so that NaN fails them.
   switch (spec.bound) {
     case Bound::Positive:

@@ -112,6 +112,18 @@ bool CheckYAMLFile(const std::string &file, const char *kind, std::string &msg)
     msg = std::string(kind) + " '" + file + "': " + std::strerror(errno);
     return false;
   }
+  // libyaml reads UTF-16 (by its byte-order mark) but PETSc's loader does not, and failed with a
+  // 17-line traceback: a byte-order mark of UTF-16 or a NUL byte in the first block says so first.
+  unsigned char head[4096];
+  const size_t n = std::fread(head, 1, sizeof(head), fp);
+  const bool utf16 = n >= 2 && ((head[0] == 0xFF && head[1] == 0xFE) || (head[0] == 0xFE && head[1] == 0xFF));
+  if (utf16 || std::memchr(head, 0, n)) {
+    msg = std::string(kind) + " '" + file + "' is not UTF-8 text (" + (utf16 ? "it is UTF-16" : "it holds NUL bytes") +
+          "): save it as UTF-8";
+    std::fclose(fp);
+    return false;
+  }
+  std::rewind(fp);
   yaml_parser_t parser;
   yaml_parser_initialize(&parser);
   yaml_parser_set_input_file(&parser, fp);
@@ -135,6 +147,7 @@ std::string OptionHolding(const std::string &value)
       continue;
     }
     std::istringstream items(tok);
+    if (tok == value && !key.empty()) found = key;
     for (std::string item; std::getline(items, item, ',');)
       if (item == value && !key.empty()) found = key;
   }
@@ -157,7 +170,9 @@ std::string NameUnparsableValue(const std::string &m)
     const size_t end = *f.tail ? m.find(f.tail, h) : m.size();
     if (end == std::string::npos) continue;
     const std::string value = m.substr(h, end - h), option = OptionHolding(value);
-    if (!option.empty()) return "option " + option + ": '" + value + "' is not " + f.what;
+    // A YAML list (or a comma list) where one number is expected arrives as "a,b".
+    const char *list = value.find(',') != std::string::npos ? " (a list where one value is expected)" : "";
+    if (!option.empty()) return "option " + option + ": '" + value + "' is not " + f.what + list;
   }
   return m;
 }

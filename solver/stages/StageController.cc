@@ -264,6 +264,7 @@ PetscErrorCode StageController<dim>::failedStep(const StepResult &r)
   if (lost) {
     std::ostringstream s;
     s << "load step at t = " << ls_.t << " failed " << ls_.fails << " times (" << r.reason << ")";
+    lostPath_ = "t = " + FormatReals({ls_.t}) + ", " + r.reason.substr(0, r.reason.find(':'));
     if (model_->springs().stabilized()) s << " with the dashpots on";
     model_->springs().setStabilized(false);
     ls_.fails = 0;
@@ -681,6 +682,12 @@ PetscErrorCode StageController<dim>::applyStopRules()
   const double t = model_->committedTime();
   PetscFunctionBeginUser;
   guard_.check(values_.energy.error, stats_.stage == Stage::Explicit, t, stop);
+  // The explicit stage the guard stopped was entered where Newton failed; a solver that cannot
+  // converge (-snes_max_it 0, -pc_type jacobi) fails everywhere and sends every step there, so the
+  // message says where and why Newton failed, and which options decide it.
+  if (stop.kind == StopReason::Kind::Failed && !lostPath_.empty())
+    stop.text += "; the explicit stage took over where Newton failed (" + lostPath_ +
+                 "): the solver options (-snes_max_it, -ksp_type, -pc_type) decide where it does";
   if (stop.set()) PetscFunctionReturn(0);
   // A fracture event releases energy the static path cannot follow: hand over to the explicit
   // stage (ignored in other modes and during explicit stages).

@@ -188,6 +188,7 @@ class StageController {
   int stabSteps_ = 0;        // accepted steps of the current stabilised stage
   int stabMin_ = kStabMinSteps;  // its minimum length
   int plainSince_ = -1;      // accepted plain steps since the last stabilised stage ended (-1: none)
+  std::string lostPath_;     // where and why Newton last lost the path (the energy guard's message)
   CheckpointSettings ck_;
   int ckSteps_ = 0;          // stats_.steps at the last checkpoint (or restart)
   double ckTime_ = 0.0;      // PetscTime of the last checkpoint (or the start)

@@ -644,6 +644,34 @@ def test_option_given_twice_on_the_command_line(outdir):
     assert r.returncode == 0 and r.stderr == "", r.stderr
 
 
+def test_poor_messages_name_the_cause(tmp_path, outdir):
+    """Issue 27, finding 9: a UTF-16 scene (was: a 17-line PETSc traceback), a YAML list where one
+    number is expected (was: no option named), a modulus of 1e300 (was: an infinite stable-step
+    bound) each get one line naming the cause."""
+    utf16 = tmp_path / "utf16.yaml"
+    utf16.write_bytes(HERTZ.read_text().encode("utf-16"))
+    assert_refused(outdir, ["-options_file_yaml", utf16],
+                   f"scene file '{utf16}' is not UTF-8 text (it is UTF-16): save it as UTF-8")
+    listed = scene(tmp_path, "mesh_h_surface: [0.01, 0.02]\n", "list.yaml")
+    assert_refused(outdir, ["-options_file_yaml", HERTZ, "-options_file_yaml", listed],
+                   "option -mesh_h_surface: '0.01,0.02' is not a number (a list where one value is expected)")
+    assert_refused(outdir, hertz("-mat_steel_elastic_E", "1e300"),
+                   "material 'steel_elastic': -mat_steel_elastic_E = 1e+300 is beyond 1e30, outside any material in "
+                   "N, mm, s and tonne")
+
+
+def test_a_solver_that_cannot_converge_is_named(tmp_path):
+    """... and a solver that cannot converge (-snes_max_it 0), which sends every step to the explicit
+    stage until the energy guard stops it, says where Newton failed and which options decide it."""
+    r = compax(*hertz("-snes_max_it", "0"), "-output_dir", tmp_path / "run")
+    assert r.returncode == 1
+    assert re.fullmatch(r"compax: error: energy balance lost at t = \S+: energy_error \S+ exceeds "
+                        r"-explicit_energy_tolerance 0.1: work unaccounted for \(the balance's terms are in "
+                        r"history.csv\); the explicit stage took over where Newton failed \(t = \S+, DIVERGED_MAX_IT\): "
+                        r"the solver options \(-snes_max_it, -ksp_type, -pc_type\) decide where it does",
+                        r.stderr.strip()), r.stderr
+
+
 def test_unreachable_particle_is_a_warning(tmp_path):
     """A particle that no rigid body and no loaded particle can reach (here 10 mm beside a 2x2 die
     whose punch travels 0.3 mm) runs, with a warning on stdout that names it, kept in summary.json;

@@ -21,6 +21,11 @@ OPTIONS = [
     ("materials_file", "YAML file of named materials (lowest precedence: scenes and the command line "
      "override it)", str(ROOT / "inputs" / "materials.yaml")),
     ("options_hash", "Print the hash of the effective options (summary.json's options_hash) and exit", "false"),
+    ("restart", "Continue the run in output directory DIR from its checkpoint.h5 (-checkpoint_every), with the same "
+     "options; its output goes on in DIR", ""),
+    ("checkpoint_every", "Write <output dir>/checkpoint.h5 every N accepted steps, at the start of the next static "
+     "step (0: off)", "0"),
+    ("checkpoint_wall_time", "... or after this many seconds of wall time since the last one (0: off)", "0."),
     ("particles_layout", "How particles are placed", "list"),
     ("particles_centers", "layout list: particle centres x0,y0,x1,y1,... (x0,y0,z0,... in 3D) (mm)", "none"),
     ("dimension", "Space dimension: 2 (discs, plane strain) or 3 (spheres)", "2"),
@@ -302,7 +307,8 @@ def test_every_compax_option_is_in_the_list(help_run):
     """No compax option is listed by -help that this test does not know (the list stays complete)."""
     _, lines, _ = help_run
     prefixes = ("particles_", "mesh_", "contact_", "load_", "solver_", "rigid_", "mat_", "output_",
-                "kinematics", "materials_file", "compax_", "die_", "stop_", "n_ductile", "options_hash")
+                "kinematics", "materials_file", "compax_", "die_", "stop_", "n_ductile", "options_hash",
+                "checkpoint_", "restart")
     known = {name for name, _, _ in expected_options()}
     # mat_<package>_ options of PETSc's factorization packages are PETSc's, not compax's.
     listed = {n for n in lines if n.startswith(prefixes)

@@ -10,7 +10,6 @@ import sys
 import time
 
 import h5py
-import pytest
 
 import compax_run
 
@@ -45,6 +44,17 @@ def frames(out):
     with h5py.File(out / "fields.h5", "r") as f:
         walk(f, "")
     return found
+
+
+def last_row(out):
+    """history.csv's last row as {column: text}, or None before the first row (the study tests wait
+    for a stage or a failure with it; the file is flushed at most once a second)."""
+    try:
+        with open(out / "history.csv") as f:
+            table = list(csv.reader(f))
+    except FileNotFoundError:
+        return None
+    return dict(zip(table[0], table[-1])) if len(table) > 1 else None
 
 
 def kill_after_checkpoint(proc, out, condition=lambda: True, timeout=600):
@@ -118,11 +128,11 @@ def test_restart_refusals(tmp_path):
 
 
 def test_3d_restart_is_bitwise(tmp_path):
-    """The same in 3D: the Hertz sphere, coarsened (P1, pole size 0.03) and in steps of at most 1% of
-    the load, a checkpoint every 10 steps."""
-    options = ["-mesh_h_pole", 0.03, "-mesh_order", 1, "-load_dt_max", 0.01, "-checkpoint_every", 10]
-    step, _, s = restart_matches(compax_run.scene("verification/hertz_sphere_3d.yaml"), tmp_path, options)
-    assert step >= 10 and s["steps"] >= 100
+    """The same in 3D: case4_die_cell_3d (two spheres in a die, to density 0.8) with P1 elements in
+    steps of at most 0.4% of the load (168 steps, 9 s), a checkpoint every 20 steps."""
+    options = ["-mesh_order", 1, "-load_dt_max", 0.004, "-checkpoint_every", 20]
+    step, _, s = restart_matches(compax_run.scene("case4_die_cell_3d.yaml"), tmp_path, options)
+    assert step >= 20 and s["steps"] >= 100
 
 
 def test_studies_resume_interrupted_runs_from_their_checkpoints(tmp_path):

@@ -4,7 +4,6 @@ explicit stage runs, continued with -restart, writes the history of the uninterr
 same options, bitwise in every column but wall_time, and the same field frames". Checkpoints are
 taken at static steps only, so the restart takes the explicit stage again from the checkpoint
 before it. About 4 minutes on one core (the uninterrupted run alone is 90 s), hence a study."""
-import csv
 import pathlib
 import sys
 
@@ -16,14 +15,10 @@ CASE1 = compax_run.scene("case1_mesh_very_coarse.yaml")
 
 
 def in_explicit_stage(out):
-    """True once history.csv's last row is an explicit one (flushed at most once a second)."""
+    """True once history.csv's last row is an explicit one."""
     def check():
-        try:
-            with open(out / "history.csv") as f:
-                table = list(csv.reader(f))
-        except FileNotFoundError:
-            return False
-        return len(table) > 1 and table[-1][table[0].index("stage")] == "explicit"
+        row = test_restart.last_row(out)
+        return row is not None and row["stage"] == "explicit"
     return check
 
 
