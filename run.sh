@@ -16,10 +16,13 @@ if [ ! -f "$scene" ]; then
 fi
 name="$(basename "$scene" .yaml)"
 outdir="out/$name"
+given=()
 for ((i = 1; i <= $#; i++)); do
   if [ "${!i}" = "-output_dir" ]; then j=$((i + 1)); outdir="${!j}"; fi
 done
-./build/compax -options_file_yaml "$scene" -output_dir "$outdir" "$@"
+# compax refuses an option given twice: -output_dir only when the command line has none.
+if ! printf '%s\n' "$@" | grep -qx -- "-output_dir"; then given=(-output_dir "$outdir"); fi
+./build/compax -options_file_yaml "$scene" "${given[@]}" "$@"
 /usr/bin/python3 python/plot_history.py "$outdir"
 /usr/bin/python3 python/plot_fields.py "$outdir"
 echo "run.sh: results and plots in $outdir/"
