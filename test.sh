@@ -6,7 +6,10 @@ cd "$(dirname "$0")"
 source .ci/setup.sh
 cd build
 if [ $# -eq 0 ]; then
-  ctest --output-on-failure -LE "study|stress" -j2
+  # One test per core, at least two: the two longest start first, one on each (tests/CMakeLists.txt).
+  jobs=$(nproc 2>/dev/null || echo 2)
+  [ "$jobs" -ge 2 ] || jobs=2
+  ctest --output-on-failure -LE "study|stress" -j"$jobs"
 else
   ctest --output-on-failure "$@"
 fi

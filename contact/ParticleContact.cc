@@ -153,8 +153,9 @@ PetscErrorCode ParticleContact<dim>::evaluateFaces(const double *x, const double
   constexpr int nfn = Face::nfn, nt = Face::nt, nodes = Face::Result::nodes;
   const int nf = surf_->numFaces(), nqp = surf_->nqp;
   PetscFunctionBeginUser;
-  // Detection is interleaved with the laws (one projection per slave point), so its share is
-  // summed call by call (two clock reads per slave point, beside a broad-phase query and projections).
+  // Detection (a broad-phase query and projections per slave point) runs for all points of a face
+  // before their laws, so that its share is timed face by face: timed point by point, the clock
+  // reads alone took 3% of an explicit run.
   using Clock = std::chrono::steady_clock;
   Clock::time_point c0 = Clock::now();
   buildBoxes(x, set_.halo);
@@ -163,29 +164,41 @@ PetscErrorCode ParticleContact<dim>::evaluateFaces(const double *x, const double
   typename Face::Result pr;
   PetscInt idx[nodes];
   const double *xs[nfn], *xm[nfn], *xsn[nfn], *xmn[nfn];
+  std::vector<typename Face::Projection> proj(nqp);
+  std::vector<int> masterOf(nqp);
+  std::vector<double> xqs((size_t)nqp * dim), nss((size_t)nqp * dim), xqns((size_t)nqp * dim);
   // Rows of the slave and master nodes only (a line pair's neighbour nodes have zero rows).
   Eigen::Matrix<double, 2 * nfn * dim, Face::Result::n, Eigen::RowMajor> Kr;
   const int rows = set_.unbiased ? nfn : 2 * nfn;  // nodes that receive force: slave (and master)
+  const auto memoryOf = [&](int q, size_t gq) {
+    PointMemory memory;
+    if constexpr (Face::kFragments) memory = {xn ? &xqns[(size_t)q * dim] : nullptr, xn, (long)gq, &ignNew_[gq * kIgnoredSlots]};
+    return memory;
+  };
   for (int f = 0; f < nf; ++f) {
     if (!surf_->isActive(f)) continue;
     const int *fs = &surf_->faceNodes[(size_t)f * nfn];
     const int ps = surf_->faceParticle[f];
     for (int a = 0; a < nfn; ++a) xs[a] = &x[(size_t)fs[a] * dim], xsn[a] = xn ? &xn[(size_t)fs[a] * dim] : xs[a];
+    c0 = Clock::now();
     for (int q = 0; q < nqp; ++q) {
       const double *N = &surf_->N[(size_t)q * nfn];
-      double xq[dim], ns[dim], xqn[dim] = {};
-      Face::slavePoint(*surf_, q, xs, xq, ns);
-      const size_t gq = (size_t)f * nqp + q;
-      PointMemory memory;
-      if constexpr (Face::kFragments) {
+      double *xq = &xqs[(size_t)q * dim], *xqn = &xqns[(size_t)q * dim];
+      Face::slavePoint(*surf_, q, xs, xq, &nss[(size_t)q * dim]);
+      for (int d = 0; d < dim; ++d) xqn[d] = 0.0;
+      if constexpr (Face::kFragments)
         for (int a = 0; a < nfn && xn; ++a)
           for (int d = 0; d < dim; ++d) xqn[d] += N[a] * xsn[a][d];
-        memory = {xn ? xqn : nullptr, xn, (long)gq, &ignNew_[gq * kIgnoredSlots]};
-      }
-      typename Face::Projection bp;
-      c0 = Clock::now();
-      const int best = findMaster<Face>(f, xq, ns, x, bp, memory);
-      search += Clock::now() - c0;
+      masterOf[q] = findMaster<Face>(f, xq, &nss[(size_t)q * dim], x, proj[q], memoryOf(q, (size_t)f * nqp + q));
+    }
+    search += Clock::now() - c0;
+    for (int q = 0; q < nqp; ++q) {
+      const double *N = &surf_->N[(size_t)q * nfn];
+      const double *xq = &xqs[(size_t)q * dim];
+      const size_t gq = (size_t)f * nqp + q;
+      const PointMemory memory = memoryOf(q, gq);
+      typename Face::Projection &bp = proj[q];
+      const int best = masterOf[q];
       double offset = 0.0;
       if constexpr (Face::kFragments)
         if (best >= 0) offset = startOverlap<Face>(gq, f, best, bp, x, xq, memory);

@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <utility>
 
 namespace compax {
 
@@ -31,7 +32,44 @@ double sinhc(double x) {
 
 }  // namespace
 
+namespace {
+
+// The in-plane block [[a, b], [b, c]] and the decoupled third axis: one Jacobi rotation diagonalises
+// the block in closed form (Golub & Van Loan, Algorithm 8.4.1). Every quantity is formed without
+// cancellation (t = tan θ is the smaller root, |t| <= 1), so the rotation is backward stable also
+// when the two eigenvalues nearly coincide, the regime where the closed-form cubic is not.
+SymmetricSpectrum blockSpectrum(const Eigen::Matrix3d &X) {
+  const double a = X(0, 0), b = X(1, 0), c = X(1, 1);
+  double t = 0.0;
+  if (b != 0.0) {
+    const double tau = (c - a) / (2.0 * b);
+    // sqrt(1 + tau²) rather than hypot (measured: glibc's hypot took 5% of an explicit run); past
+    // 1e150 the 1 is below round-off and tau² would overflow.
+    const double at = std::abs(tau), root = at < 1e150 ? std::sqrt(1.0 + at * at) : at;
+    t = (tau >= 0.0 ? 1.0 : -1.0) / (at + root);
+  }
+  const double cs = 1.0 / std::sqrt(1.0 + t * t), sn = t * cs;
+  const double lam[3] = {a - t * b, c + t * b, X(2, 2)};
+  const double vec[3][3] = {{cs, -sn, 0.0}, {sn, cs, 0.0}, {0.0, 0.0, 1.0}};
+  // Ascending order, as the general solver returns them.
+  int o[3] = {0, 1, 2};
+  if (lam[o[1]] < lam[o[0]]) std::swap(o[0], o[1]);
+  if (lam[o[2]] < lam[o[1]]) std::swap(o[1], o[2]);
+  if (lam[o[1]] < lam[o[0]]) std::swap(o[0], o[1]);
+  SymmetricSpectrum s;
+  for (int k = 0; k < 3; ++k) {
+    s.values(k) = lam[o[k]];
+    for (int i = 0; i < 3; ++i) s.vectors(i, k) = vec[o[k]][i];
+  }
+  return s;
+}
+
+}  // namespace
+
 SymmetricSpectrum spectralDecomposition(const Eigen::Matrix3d &X) {
+  // Plane strain (every 2D state here) leaves the third axis decoupled: measured on the case-2
+  // mixture (explicit, 42500 steps), the general solver took 16% of the run.
+  if (X(2, 0) == 0.0 && X(2, 1) == 0.0) return blockSpectrum(X);
   // The iterative (QR) solver rather than computeDirect(): the closed-form cubic loses accuracy in
   // the eigenvectors when eigenvalues nearly coincide, which is exactly the regime near the
   // undeformed state. Fixed-size, so no allocation.

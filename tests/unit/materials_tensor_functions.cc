@@ -2,6 +2,7 @@
 // derivatives, with emphasis on repeated and nearly repeated eigenvalues.
 #include "materials/TensorFunctions.hh"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 
 #include "PetscTestMain.hh"
@@ -131,4 +132,30 @@ TEST(TensorFunctions, PackRoundTrip) {
   double v[6];
   packSymmetric(S, v);
   EXPECT_EQ(unpackSymmetric(v), S);
+}
+
+// Requirement: a tensor whose third axis is decoupled (every plane-strain state) gets the spectrum
+// of the general solver from the closed-form rotation of its in-plane block: the same ascending
+// eigenvalues, orthonormal vectors, and X Q = Q Λ, also for eigenvalues equal to 1e-12 relative and
+// for a third eigenvalue between the in-plane two. Tolerance 1e-14 relative to |X|: a 2x2 rotation
+// of O(1) numbers rounds a few times at 1e-16; the reference is Eigen's QR solver.
+TEST(TensorFunctions, DecoupledThirdAxisMatchesGeneralSolver) {
+  const double angles[] = {0.0, 0.3, -1.2, 2.5};
+  const Eigen::Vector3d spectra[] = {{0.5, 1.3, 0.9}, {-0.2, -0.2 * (1.0 + 1e-12), 0.4},
+                                     {1e-10, -3e-11, 2e-10}, {2.0, -1.0, 5.0}};
+  for (double th : angles)
+    for (const Eigen::Vector3d &lam : spectra) {
+      Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+      R.topLeftCorner<2, 2>() << std::cos(th), -std::sin(th), std::sin(th), std::cos(th);
+      Eigen::Matrix3d X = rotated(lam, R);
+      X(0, 2) = X(2, 0) = X(1, 2) = X(2, 1) = 0.0;  // exactly decoupled, as plane strain makes it
+      const SymmetricSpectrum s = spectralDecomposition(X);
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> ref(X);
+      const double scale = X.norm();
+      EXPECT_LT((s.values - ref.eigenvalues()).norm(), 1e-14 * scale) << "theta " << th;
+      EXPECT_LT((s.vectors.transpose() * s.vectors - Eigen::Matrix3d::Identity()).norm(), 1e-14);
+      EXPECT_LT((X * s.vectors - s.vectors * s.values.asDiagonal()).norm(), 1e-14 * scale) << "theta " << th;
+      EXPECT_LE(s.values(0), s.values(1));
+      EXPECT_LE(s.values(1), s.values(2));
+    }
 }
