@@ -22,7 +22,7 @@ PetscErrorCode ContactSettings::setFromOptions(MPI_Comm comm, const std::vector<
                              penalty, &penalty, nullptr));
   PetscCall(PetscOptionsReal("-halo", "Halo thickness t relative to the surface element size",
                              nullptr, halo, &halo, nullptr));
-  PetscCall(PetscOptionsInt("-quadrature", "Gauss points per surface face (0: order + 1, exact for the contact mass-like products)", nullptr,
+  PetscCall(OptionsInt(PetscOptionsObject, "-quadrature", "Gauss points per surface face (0: order + 1, exact for the contact mass-like products)", nullptr,
                             quadrature, &quadrature, nullptr));
   PetscCall(PetscOptionsBool("-self", "Faces of one particle may touch each other (fragments)", nullptr,
                              selfFlag, &selfFlag, nullptr));

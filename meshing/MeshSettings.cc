@@ -23,7 +23,7 @@ PetscErrorCode MeshSettings::setFromOptions(MPI_Comm comm, int dim, double rmin)
   PetscCall(PetscOptionsReal("-grading_distance",
                              "Depth over which the size grows from surface to interior (mm; 0: R/2)",
                              nullptr, grading_distance, &grading_distance, nullptr));
-  PetscCall(PetscOptionsInt("-order", "Element order: 1 (linear) or 2 (quadratic)", nullptr, ord,
+  PetscCall(OptionsInt(PetscOptionsObject, "-order", "Element order: 1 (linear) or 2 (quadratic)", nullptr, ord,
                             &ord, nullptr));
   PetscCall(PetscOptionsBool("-symmetric", "Mirror-symmetric particle meshes (quarter mirrored)",
                              nullptr, sym, &sym, nullptr));

@@ -13,11 +13,19 @@ endforeach()
 # Integration tests (pytest on Debian's /usr/bin/python3) drive the compax executable.
 set(PYTEST /usr/bin/python3 -m pytest -q -p no:cacheprovider)
 file(GLOB PY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/test_*.py)
+# A test or parameter marked @pytest.mark.study (a second mesh size, a longer variant) runs only
+# under the label `study`, as study.<name>_marked, so that the default suite stays within its budget.
 foreach(src ${PY_TESTS})
   get_filename_component(name ${src} NAME_WE)
-  add_test(NAME integration.${name} COMMAND ${PYTEST} ${src})
+  add_test(NAME integration.${name} COMMAND ${PYTEST} -m "not study" ${src})
   set_tests_properties(integration.${name} PROPERTIES LABELS "integration"
     ENVIRONMENT "COMPAX_EXE=$<TARGET_FILE:compax>;COMPAX_SOURCE_DIR=${CMAKE_SOURCE_DIR};OMP_NUM_THREADS=1")
+  file(STRINGS ${src} marked REGEX "mark\\.study")
+  if(marked)
+    add_test(NAME study.${name}_marked COMMAND ${PYTEST} -s -m study ${src})
+    set_tests_properties(study.${name}_marked PROPERTIES LABELS "study" TIMEOUT 7200
+      ENVIRONMENT "COMPAX_EXE=$<TARGET_FILE:compax>;COMPAX_SOURCE_DIR=${CMAKE_SOURCE_DIR};OMP_NUM_THREADS=1")
+  endif()
 endforeach()
 # The two longest tests (about 8 and 6 minutes alone) start first, one per core, so that ctest -j2
 # overlaps them with each other and the rest.

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstdlib>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -40,6 +42,28 @@ PetscErrorCode PrintHelpOnce(MPI_Comm comm, const std::string &name, const char 
 std::string FullName(const char *prefix, const char *opt) { return std::string(prefix ? prefix : "") + (opt + 1); }
 
 }  // namespace
+
+PetscErrorCode OptionsInt(PetscOptionItems *PetscOptionsObject, const char *opt, const char *text, const char *man,
+                          PetscInt current, PetscInt *value, PetscBool *set)
+{
+  char buf[256];
+  PetscBool given = PETSC_FALSE;
+  PetscFunctionBeginUser;
+  const char *prefix = PetscOptionsObject->prefix;
+  PetscCall(PetscOptionsGetString(nullptr, prefix, opt, buf, sizeof(buf), &given));
+  if (given) {
+    // Only a plain decimal integer is range-checked here; anything else is PETSc's to refuse.
+    char *end = nullptr;
+    errno = 0;
+    const long long v = std::strtoll(buf, &end, 10);
+    const bool integer = end != buf && *end == '\0';
+    PetscCheck(!integer || (errno != ERANGE && v >= PETSC_MIN_INT && v <= PETSC_MAX_INT), PetscOptionsObject->comm,
+               PETSC_ERR_USER_INPUT, "-%s = %s is out of range: an integer from %d to %d", FullName(prefix, opt).c_str(),
+               buf, (int)PETSC_MIN_INT, (int)PETSC_MAX_INT);
+  }
+  PetscCall(PetscOptionsInt(opt, text, man, current, value, set));
+  PetscFunctionReturn(0);
+}
 
 PetscErrorCode OptionsRealArray(MPI_Comm comm, const char *prefix, const char *opt, const char *text,
                                 const char *man, std::vector<double> &v, PetscBool *set)

@@ -21,6 +21,14 @@ PetscErrorCode OptionsRealArray(MPI_Comm comm, const char *prefix, const char *o
 PetscErrorCode OptionsStringList(MPI_Comm comm, const char *prefix, const char *opt, const char *text,
                                  const char *man, std::vector<std::string> &v, PetscBool *set);
 
+// PetscOptionsInt (call it as OptionsInt(PetscOptionsObject, ...) inside a PetscOptionsBegin/End
+// block), after checking the option's text: PETSc 3.18 converts an integer with atoi, so a value
+// beyond the int range came back wrapped ("-load_max_steps 99999999999999999999" ran as -1). The
+// one error line: "-<prefix><name> = <text> is out of range: an integer from -2147483648 to
+// 2147483647".
+PetscErrorCode OptionsInt(PetscOptionItems *PetscOptionsObject, const char *opt, const char *text, const char *man,
+                          PetscInt current, PetscInt *value, PetscBool *set);
+
 // The one error line of a real option that must be finite and positive (CheckPositive) or not
 // negative (CheckNonNegative): "<opt> = <v> must be positive and finite<note>", note a hint such as
 // " (0: automatic)". opt is the option's full name ("-contact_penalty").

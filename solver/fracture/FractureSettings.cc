@@ -17,7 +17,7 @@ PetscErrorCode FractureSettings::setFromOptions(MPI_Comm comm)
                              nullptr, stiffness, &stiffness, nullptr));
   PetscOptionsEnd();
   PetscOptionsBegin(comm, "", "Fracture: stop rule", "solver");
-  PetscCall(PetscOptionsInt("-stop_fragments",
+  PetscCall(OptionsInt(PetscOptionsObject, "-stop_fragments",
                             "End the run after the first step whose brittle particles are in at least "
                             "this many pieces (0: off; needs brittle particles)",
                             nullptr, stop_fragments, &stop_fragments, nullptr));

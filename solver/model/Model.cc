@@ -237,6 +237,10 @@ PetscErrorCode Model<dim>::save(StateArchive &a) const
   a.put("model.xn", xn_);
   a.put("model.ledger", ledger_);
   a.put("model.springs", std::vector<char>{springs_.stabilized(), springs_.regularization()});
+  // What the last evaluation found of contact, which an explicit step reads before its own
+  // evaluation (ExplicitSolver::step: whether to re-estimate the stable increment).
+  a.put("model.contact_signatures", std::vector<std::uint64_t>{contact_.signature, pcontact_.signature});
+  a.put("model.contact_ratios", std::vector<double>{contact_.maxPenetrationRatio, pcontact_.maxPenetrationRatio});
   cells_.save(a);
   rigid_.save(a);
   if (particles_.active()) particles_.save(a);
@@ -267,6 +271,12 @@ PetscErrorCode Model<dim>::load(const StateArchive &a)
   PetscCall(a.get("model.springs", springs, 2));
   springs_.setStabilized(springs[0]);
   springs_.setRegularization(springs[1]);
+  std::vector<std::uint64_t> signatures;
+  std::vector<double> ratios;
+  PetscCall(a.get("model.contact_signatures", signatures, 2));
+  PetscCall(a.get("model.contact_ratios", ratios, 2));
+  contact_.signature = signatures[0], pcontact_.signature = signatures[1];
+  contact_.maxPenetrationRatio = ratios[0], pcontact_.maxPenetrationRatio = ratios[1];
   PetscCall(cells_.load(a));
   PetscCall(rigid_.load(a));
   if (particles_.active()) PetscCall(particles_.load(a));

@@ -1,5 +1,7 @@
 #include "solver/output/OutputSettings.hh"
 
+#include "utils/Options.hh"
+
 namespace compax {
 
 PetscErrorCode OutputSettings::setFromOptions(MPI_Comm comm, const std::string &sceneName)
@@ -13,11 +15,11 @@ PetscErrorCode OutputSettings::setFromOptions(MPI_Comm comm, const std::string &
   PetscOptionsBegin(comm, "output_", "Output", "solver");
   PetscCall(PetscOptionsString("-dir", "Directory for results", nullptr, defDir.c_str(), path, sizeof(path),
                                nullptr));
-  PetscCall(PetscOptionsInt("-fields_every",
+  PetscCall(OptionsInt(PetscOptionsObject, "-fields_every",
                             "Write fields every N recorded steps (history rows) and at the last (default: "
                             "-output_fields_frames)",
                             nullptr, fields_every, &fields_every, &everySet));
-  PetscCall(PetscOptionsInt("-fields_frames",
+  PetscCall(OptionsInt(PetscOptionsObject, "-fields_frames",
                             "Write at most this many field frames, one as the load time passes each of N equal "
                             "intervals, plus the last (unless -output_fields_every is given)",
                             nullptr, fields_frames, &fields_frames, &framesSet));

@@ -385,6 +385,7 @@ PetscErrorCode Recorder<dim>::finish(const SolverStats &st, Vec U,
   j << "  \"rows\": " << rows_ << ",\n  \"quasi_static_rows\": " << quasiStaticRows_ << ",\n";
   j << "  \"max_kinetic_ratio\": " << Num(st.maxKineticRatio) << ",\n";
   j << "  \"explicit_rejections\": " << st.explicitRejections << ",\n";
+  j << "  \"linear_solver_fallbacks\": " << st.linearFallbacks << ",\n";
   j << "  \"added_mass_percent\": " << Num(st.addedMassPercent) << ",\n";
   j << "  \"explicit_time\": " << Num(st.explicitTime) << ",\n";
   j << "  \"final_time\": " << Num(m.committedTime()) << ",\n";

@@ -89,7 +89,7 @@ PetscErrorCode ApplyMaterialFractions(MPI_Comm comm, int dim, std::vector<Partic
                               nullptr, items, &has));
   PetscCall(PetscOptionsEList("-material_basis", "What -particles_material_fractions are fractions of", nullptr,
                               bases, 2, bases[basis], &basis, &hasBasis));
-  PetscCall(PetscOptionsInt("-material_seed", "Seed of the random assignment of -particles_material_fractions",
+  PetscCall(OptionsInt(PetscOptionsObject, "-material_seed", "Seed of the random assignment of -particles_material_fractions",
                             nullptr, seed, &seed, &hasSeed));
   PetscOptionsEnd();
   set = has;

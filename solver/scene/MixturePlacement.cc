@@ -4,6 +4,7 @@
 #include <string>
 #include <utility>
 
+#include "utils/Options.hh"
 #include "utils/SplitMix64.hh"
 
 namespace compax {
@@ -25,13 +26,13 @@ PetscErrorCode ApplyMixture(MPI_Comm comm, std::vector<ParticleDesc> &particles)
   PetscBool set = PETSC_FALSE, hasMaterial = PETSC_FALSE, hasSeed = PETSC_FALSE;
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, nullptr, "Mixture on the particle lattice", "scene");
-  PetscCall(PetscOptionsInt("-n_ductile",
+  PetscCall(OptionsInt(PetscOptionsObject, "-n_ductile",
                             "Number of particles that take -n_ductile_material, chosen in a fixed "
                             "pseudo-random order of the positions (-1: the scene's materials)",
                             nullptr, count, &count, &set));
   PetscCall(PetscOptionsString("-n_ductile_material", "Material of the -n_ductile particles", nullptr,
                                material, material, sizeof(material), &hasMaterial));
-  PetscCall(PetscOptionsInt("-n_ductile_seed",
+  PetscCall(OptionsInt(PetscOptionsObject, "-n_ductile_seed",
                             "Seed of the order in which positions become ductile (splitmix64)", nullptr,
                             seed, &seed, &hasSeed));
   PetscOptionsEnd();

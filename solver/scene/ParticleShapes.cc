@@ -89,7 +89,7 @@ PetscErrorCode ShapeSettings::setFromOptions(MPI_Comm comm, int dim)
                               nullptr, names, &hasShape));
   PetscCall(PetscOptionsReal("-aspect", "shape ellipse: semi-major over semi-minor axis (>= 1)", nullptr, a, &a,
                              &hasAspect));
-  PetscCall(PetscOptionsInt("-sides", "shape polygon: number of sides (>= 3)", nullptr, n, &n, &hasSides));
+  PetscCall(OptionsInt(PetscOptionsObject, "-sides", "shape polygon: number of sides (>= 3)", nullptr, n, &n, &hasSides));
   PetscCall(PetscOptionsReal("-corner_radius", "shape polygon: radius of the rounded corners (mm), below each radius",
                              nullptr, r, &r, &hasCorner));
   PetscCall(PetscOptionsString("-contour_file",
@@ -103,7 +103,7 @@ PetscErrorCode ShapeSettings::setFromOptions(MPI_Comm comm, int dim)
                              "non-disc shapes: orientations uniform over the shape's period (ellipse 180 degrees, "
                              "n-gon 360/n, contour 360)",
                              nullptr, random, &random, &hasRandom));
-  PetscCall(PetscOptionsInt("-orientation_seed", "Seed of -particles_orientation_random", nullptr, s, &s, &hasSeed));
+  PetscCall(OptionsInt(PetscOptionsObject, "-orientation_seed", "Seed of -particles_orientation_random", nullptr, s, &s, &hasSeed));
   PetscOptionsEnd();
   PetscCheck(dim == 2 || !hasShape, comm, PETSC_ERR_USER_INPUT,
              "-particles_shape sets 2D shapes: 3D particles are spheres");
@@ -157,7 +157,7 @@ PetscErrorCode ShapeSettings::readFractions(MPI_Comm comm)
                              "Number fraction of each -particles_shape (they add up to 1): each particle's shape "
                              "drawn at random",
                              nullptr, fractions, &has));
-  PetscCall(PetscOptionsInt("-shape_seed", "Seed of the draws of -particles_shape_fractions", nullptr, s, &s, &hasSeed));
+  PetscCall(OptionsInt(PetscOptionsObject, "-shape_seed", "Seed of the draws of -particles_shape_fractions", nullptr, s, &s, &hasSeed));
   PetscOptionsEnd();
   PetscCheck(has || !hasSeed, comm, PETSC_ERR_USER_INPUT,
              "-particles_shape_seed has no effect without -particles_shape_fractions");

@@ -121,18 +121,18 @@ PetscErrorCode PackingRequest::setFromOptions(MPI_Comm comm, int dimension)
                              "layout random: the box filled, lower corner then upper corner: x0,y0,x1,y1 "
                              "(x0,y0,z0,x1,y1,z1 in 3D) (mm)",
                              nullptr, region, &hasRegion));
-  PetscCall(PetscOptionsInt("-count", "layout random: number of particles (or -particles_initial_density)",
+  PetscCall(OptionsInt(PetscOptionsObject, "-count", "layout random: number of particles (or -particles_initial_density)",
                             nullptr, n, &n, &hasCount));
   PetscCall(PetscOptionsReal("-initial_density",
                              "layout random: solid fraction of the region to fill (or -particles_count)", nullptr,
                              phi, &phi, &hasDensity));
-  PetscCall(PetscOptionsInt("-seed", "layout random: seed of the bed (splitmix64; the same seed, the same bed)",
+  PetscCall(OptionsInt(PetscOptionsObject, "-seed", "layout random: seed of the bed (splitmix64; the same seed, the same bed)",
                             nullptr, s, &s, nullptr));
   PetscCall(PetscOptionsReal("-clearance",
                              "layout random: smallest surface gap between particles, and to the region's "
                              "sides (mm)",
                              nullptr, c, &c, nullptr));
-  PetscCall(PetscOptionsInt("-placement_attempts", "layout random: random centres tried per particle", nullptr,
+  PetscCall(OptionsInt(PetscOptionsObject, "-placement_attempts", "layout random: random centres tried per particle", nullptr,
                             tries, &tries, nullptr));
   PetscOptionsEnd();
   PetscCheck(hasRegion, comm, PETSC_ERR_USER_INPUT,

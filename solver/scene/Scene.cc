@@ -197,9 +197,9 @@ PetscErrorCode Scene::readParticles(MPI_Comm comm)
   PetscCall(OptionsRealArray(comm, pre, "-radii",
                              "layout list: radius of each particle, or one for all (mm)", nullptr,
                              radii, &hasRadii));
-  PetscCall(PetscOptionsInt("-nx", "layout rect/hex: particles per row", nullptr, nx, &nx, &hasLattice));
-  PetscCall(PetscOptionsInt("-ny", "layout rect/hex: number of rows", nullptr, ny, &ny, &hasNy));
-  PetscCall(PetscOptionsInt("-nz", "layout rect in 3D: number of layers (a simple-cubic lattice)", nullptr, nz, &nz,
+  PetscCall(OptionsInt(PetscOptionsObject, "-nx", "layout rect/hex: particles per row", nullptr, nx, &nx, &hasLattice));
+  PetscCall(OptionsInt(PetscOptionsObject, "-ny", "layout rect/hex: number of rows", nullptr, ny, &ny, &hasNy));
+  PetscCall(OptionsInt(PetscOptionsObject, "-nz", "layout rect in 3D: number of layers (a simple-cubic lattice)", nullptr, nz, &nz,
                             &hasNz));
   PetscCall(PetscOptionsReal("-radius", "layout rect/hex/random: particle radius (mm)", nullptr, radius,
                              &radius, &hasRadius));
@@ -358,7 +358,7 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
   PetscInt dimension = dim;
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, "", "Scene", "scene");
-  PetscCall(PetscOptionsInt("-dimension", "Space dimension: 2 (discs, plane strain) or 3 (spheres)", nullptr,
+  PetscCall(OptionsInt(PetscOptionsObject, "-dimension", "Space dimension: 2 (discs, plane strain) or 3 (spheres)", nullptr,
                             dimension, &dimension, nullptr));
   PetscCall(OptionsStringList(comm, "", "-rigid_bodies", "Names of the rigid bodies", nullptr, rigidBodies,
                               nullptr));

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "utils/Format.hh"
+#include "utils/Options.hh"
 
 namespace compax {
 
@@ -56,9 +57,9 @@ PetscErrorCode ExplicitSolver<dim>::ReadSettings(MPI_Comm comm, ExplicitSettings
                              "Local non-viscous damping beta in [0,1): force -beta |f| sign(v) per dof "
                              "(default 0 with -solver_mode explicit, 0.3 in hybrid explicit stages)",
                              nullptr, s.dampingLocal, &s.dampingLocal, nullptr));
-  PetscCall(PetscOptionsInt("-dt_every", "Re-estimate the stable increment at least every N steps",
+  PetscCall(OptionsInt(PetscOptionsObject, "-dt_every", "Re-estimate the stable increment at least every N steps",
                             nullptr, s.estimateEvery, &s.estimateEvery, nullptr));
-  PetscCall(PetscOptionsInt("-output_every", "Record every N explicit steps (and each stage's last)",
+  PetscCall(OptionsInt(PetscOptionsObject, "-output_every", "Record every N explicit steps (and each stage's last)",
                             nullptr, s.outputEvery, &s.outputEvery, nullptr));
   PetscOptionsEnd();
   PetscCheck(s.safety > 0.0 && s.safety <= 2.0, comm, PETSC_ERR_USER_INPUT,
@@ -338,6 +339,12 @@ PetscErrorCode ExplicitSolver<dim>::save(StateArchive &a) const
 {
   PetscFunctionBeginUser;
   a.put("explicit.mass", m_);
+  // The integrator's vectors as the last step left them: the half-step velocity, and the
+  // acceleration and local damping force at the committed state (an explicit run's checkpoint
+  // comes between two steps; a hybrid run's at a static step, where they are idle).
+  PetscCall(a.putVec("explicit.velocity", V_));
+  PetscCall(a.putVec("explicit.acceleration", A_));
+  PetscCall(a.putVec("explicit.damping_force", Fd_));
   a.put("explicit.scalars", std::vector<double>{scale_, dtPrev_, dtStable_, kinetic_, budget_, lastRatio_,
                                                 holdDamping_});
   a.put("explicit.counters", std::vector<long long>{sinceEstimate_, sinceShrink_, bounded_, hold_,
@@ -353,6 +360,10 @@ PetscErrorCode ExplicitSolver<dim>::load(const StateArchive &a)
   std::vector<long long> c;
   PetscFunctionBeginUser;
   PetscCall(a.get("explicit.mass", m_, m_.size()));
+  PetscCall(a.getVec("explicit.velocity", V_));
+  PetscCall(a.getVec("explicit.acceleration", A_));
+  PetscCall(a.getVec("explicit.damping_force", Fd_));
+  PetscCall(VecCopy(model_->committed(), U_));
   PetscCall(a.get("explicit.scalars", s, 7));
   scale_ = s[0], dtPrev_ = s[1], dtStable_ = s[2], kinetic_ = s[3], budget_ = s[4], lastRatio_ = s[5];
   holdDamping_ = s[6];

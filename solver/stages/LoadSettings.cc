@@ -28,9 +28,9 @@ PetscErrorCode LoadSettings::setFromOptions(MPI_Comm comm)
                              nullptr));
   PetscCall(PetscOptionsReal("-load_cutback", "Step reduction factor after a failed step", nullptr,
                              cutback, &cutback, nullptr));
-  PetscCall(PetscOptionsInt("-load_easy_its", "Newton iterations at or below which a step is easy",
+  PetscCall(OptionsInt(PetscOptionsObject, "-load_easy_its", "Newton iterations at or below which a step is easy",
                             nullptr, easy_its, &easy_its, nullptr));
-  PetscCall(PetscOptionsInt("-load_max_steps",
+  PetscCall(OptionsInt(PetscOptionsObject, "-load_max_steps",
                             "Accepted load steps after which the run stops, all output written", nullptr,
                             max_steps, &max_steps, nullptr));
   PetscCall(PetscOptionsReal("-load_max_wall_time",

@@ -20,6 +20,9 @@ QuasiStaticSolver<dim>::~QuasiStaticSolver()
   if (U_) VecDestroy(&U_);
   if (dUprev_) VecDestroy(&dUprev_);
   if (diag_) VecDestroy(&diag_);
+  if (Upred_) VecDestroy(&Upred_);
+  if (kspIterative_) KSPDestroy(&kspIterative_);
+  if (kspDirect_) KSPDestroy(&kspDirect_);
 }
 
 template <int dim>
@@ -229,7 +232,7 @@ PetscErrorCode QuasiStaticSolver<dim>::setup(Model<dim> *model, const LoadSettin
                               "iterative (CG, or GMRES for unsymmetric tangents, with algebraic multigrid and "
                               "each particle's rigid-body modes as near-null space)",
                               nullptr, linear, 3, linear[mode], &mode, nullptr));
-  PetscCall(PetscOptionsInt("-solver_iterative_min_dofs",
+  PetscCall(OptionsInt(PetscOptionsObject, "-solver_iterative_min_dofs",
                             "-solver_linear auto: smallest 3D scene (dofs) solved iteratively", nullptr, minDofs,
                             &minDofs, nullptr));
   PetscCall(PetscOptionsReal("-solver_roundoff_floor",
@@ -253,6 +256,7 @@ PetscErrorCode QuasiStaticSolver<dim>::setup(Model<dim> *model, const LoadSettin
   PetscCall(model_->createMatrix(&K_));
   PetscCall(model_->createVector(&U_));
   PetscCall(model_->createVector(&dUprev_));
+  if (iterative_) PetscCall(model_->createVector(&Upred_));
   Vec R;
   PetscCall(model_->createVector(&R));
   MPI_Comm comm = PetscObjectComm((PetscObject)U_);
@@ -295,12 +299,65 @@ PetscErrorCode QuasiStaticSolver<dim>::setup(Model<dim> *model, const LoadSettin
   PetscFunctionReturn(0);
 }
 
+// One Newton solve from U_, with its counts and the linear solver's share of the time.
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::newtonSolve(SNESConvergedReason &reason, PetscInt &its)
+{
+  PetscLogDouble t0, t1;
+  PetscInt lits;
+  PetscFunctionBeginUser;
+  const double eval0 = model_->timings().assembly + model_->timings().contact;
+  PetscCall(PetscTime(&t0));
+  PetscCall(SNESSolve(snes_, nullptr, U_));
+  PetscCall(PetscTime(&t1));
+  // What SNESSolve spent outside our residual/tangent evaluations is the linear solver's.
+  stats_->solveTime += (t1 - t0) - (model_->timings().assembly + model_->timings().contact - eval0);
+  PetscCall(SNESGetConvergedReason(snes_, &reason));
+  PetscCall(SNESGetIterationNumber(snes_, &its));
+  PetscCall(SNESGetLinearSolveIterations(snes_, &lits));
+  stats_->lastNewtonIts = (int)its;
+  stats_->lastLinearIts = (int)lits;
+  stats_->newtonIts += (int)its;
+  stats_->linearIts += (int)lits;
+  PetscFunctionReturn(0);
+}
+
+// The direct solver in place of SNES's Krylov solver, or back. SNESSetKSP takes a reference to the
+// one it gets and drops the one it had, so the Krylov solver is kept alive by our own reference.
+// The direct solver reads the options of the prefix fallback_ (-fallback_pc_factor_mat_solver_type).
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::useDirectSolver(bool direct)
+{
+  PetscFunctionBeginUser;
+  if (!direct) {
+    PetscCall(SNESSetKSP(snes_, kspIterative_));
+    PetscFunctionReturn(0);
+  }
+  if (!kspIterative_) {
+    PetscCall(SNESGetKSP(snes_, &kspIterative_));
+    PetscCall(PetscObjectReference((PetscObject)kspIterative_));
+  }
+  if (!kspDirect_) {
+    PC pc;
+    PetscCall(KSPCreate(PetscObjectComm((PetscObject)snes_), &kspDirect_));
+    PetscCall(KSPSetOptionsPrefix(kspDirect_, "fallback_"));
+    PetscCall(KSPSetType(kspDirect_, KSPPREONLY));
+    PetscCall(KSPGetPC(kspDirect_, &pc));
+    PetscCall(PCSetType(pc, model_->symmetricTangent() ? PCCHOLESKY : PCLU));
+    PetscCall(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+    PetscCall(KSPSetFromOptions(kspDirect_));
+    PetscCall(SetMumpsDefaults(pc));
+  }
+  PetscCall(SNESSetKSP(snes_, kspDirect_));
+  PetscFunctionReturn(0);
+}
+
 template <int dim>
 PetscErrorCode QuasiStaticSolver<dim>::trySolve(double t, double dt, bool &ok, double &shrink, std::string &why)
 {
   const double dtPrev = dtPrev_;
   SNESConvergedReason reason;
-  PetscInt its, lits;
+  PetscInt its;
   PetscFunctionBeginUser;
   ok = false;
   shrink = 0.0;
@@ -349,23 +406,29 @@ PetscErrorCode QuasiStaticSolver<dim>::trySolve(double t, double dt, bool &ok, d
       PetscFunctionReturn(0);
     }
   }
-  PetscLogDouble t0, t1;
-  const double eval0 = model_->timings().assembly + model_->timings().contact;
-  PetscCall(PetscTime(&t0));
   // R already holds the residual of the predictor (computed above for its admissibility and the
   // entry control): SNES starts from it instead of evaluating it a second time.
+  if (iterative_) PetscCall(VecCopy(U_, Upred_));
   PetscCall(SNESSetInitialFunction(snes_, R));
-  PetscCall(SNESSolve(snes_, nullptr, U_));
-  PetscCall(PetscTime(&t1));
-  // What SNESSolve spent outside our residual/tangent evaluations is the linear solver's.
-  stats_->solveTime += (t1 - t0) - (model_->timings().assembly + model_->timings().contact - eval0);
-  PetscCall(SNESGetConvergedReason(snes_, &reason));
-  PetscCall(SNESGetIterationNumber(snes_, &its));
-  PetscCall(SNESGetLinearSolveIterations(snes_, &lits));
-  stats_->lastNewtonIts = (int)its;
-  stats_->lastLinearIts = (int)lits;
-  stats_->newtonIts += (int)its;
-  stats_->linearIts += (int)lits;
+  PetscCall(newtonSolve(reason, its));
+  if (reason == SNES_DIVERGED_LINEAR_SOLVE && iterative_) {
+    // A Krylov solve that fails says nothing about the static path (measured on a soft sphere at
+    // 45k dofs: GAMG broke down after 0 iterations twice, and each time the run left for
+    // stabilized stages). The same step again from its predictor, with a factorization.
+    KSP ksp;
+    KSPConvergedReason kreason;
+    PetscCall(SNESGetKSP(snes_, &ksp));
+    PetscCall(KSPGetConvergedReason(ksp, &kreason));
+    PetscCall(PetscPrintf(PetscObjectComm((PetscObject)snes_),
+                          "compax: t = %.6g: the iterative linear solver failed (%s): this load step is solved "
+                          "with the direct solver\n", t + dt, KSPConvergedReasons[kreason]));
+    stats_->linearFallbacks++;
+    PetscCall(useDirectSolver(true));
+    PetscCall(VecCopy(Upred_, U_));
+    const PetscErrorCode ierr = newtonSolve(reason, its);
+    PetscCall(useDirectSolver(false));
+    PetscCall(ierr);
+  }
   ok = reason > 0;
   if (reason == SNES_DIVERGED_LINE_SEARCH) PetscCall(acceptAtFloor(ok));
   if (!ok) {

@@ -70,12 +70,17 @@ class QuasiStaticSolver {
   PetscErrorCode roundOffFloor(Vec u);
   bool stagnant(SNES snes, double fnorm, double atol) const;
   PetscErrorCode acceptAtFloor(bool &ok);
+  PetscErrorCode newtonSolve(SNESConvergedReason &reason, PetscInt &its);
+  PetscErrorCode useDirectSolver(bool direct);
 
   Model<dim> *model_ = nullptr;
   LoadSettings load_;
   SNES snes_ = nullptr;
   Mat K_ = nullptr;
   Vec U_ = nullptr, dUprev_ = nullptr;
+  Vec Upred_ = nullptr;          // the step's predictor, kept for a retry with the direct solver
+  KSP kspIterative_ = nullptr;   // SNES's own Krylov solver (a reference held while the direct one stands in)
+  KSP kspDirect_ = nullptr;      // the direct solver a failed iterative solve falls back to (made at the first)
   SolverStats *stats_ = nullptr;
   std::uint64_t lastSignature_ = 0;
   double fnorm0_ = 0.0;

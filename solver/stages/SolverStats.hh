@@ -77,6 +77,7 @@ struct SolverCounts {
   // and damping (explicit). The measure of whether a state is quasi-static (StateMeasures).
   double unbalancedForce = 0.0;
   double maxKineticRatio = 0.0;      // largest E_kin / (E_strain + E_contact) of the explicit rows
+  int linearFallbacks = 0;           // load steps an iterative linear solver failed and the direct one solved
   int checkpoints = 0;               // written by this run
   double checkpointTime = 0.0;       // seconds writing them
 };

@@ -28,7 +28,7 @@ PetscErrorCode StageController<dim>::setFromOptions(MPI_Comm comm)
                               "implicit (quasi-static Newton only), explicit (central differences only) "
                               "or hybrid (Newton, explicit where the static path is lost)",
                               nullptr, modes, 3, modes[mode], &mode, nullptr));
-  PetscCall(PetscOptionsInt("-hybrid_max_cutbacks",
+  PetscCall(OptionsInt(PetscOptionsObject, "-hybrid_max_cutbacks",
                             "Failed attempts of one load step before the hybrid controller switches to "
                             "the explicit stage", nullptr, hy_.maxCutbacks, &hy_.maxCutbacks, nullptr));
   PetscCall(PetscOptionsReal("-hybrid_kinetic_tol",
@@ -37,23 +37,23 @@ PetscErrorCode StageController<dim>::setFromOptions(MPI_Comm comm)
   PetscCall(PetscOptionsReal("-hybrid_residual_tol",
                              "... and the static residual below this fraction of the rigid-body forces",
                              nullptr, hy_.residualTol, &hy_.residualTol, nullptr));
-  PetscCall(PetscOptionsInt("-hybrid_advance_steps",
+  PetscCall(OptionsInt(PetscOptionsObject, "-hybrid_advance_steps",
                             "Explicit steps over which a hybrid stage advances the load across the "
                             "failed step (sets its mass scaling)", nullptr, hy_.advanceSteps,
                             &hy_.advanceSteps, nullptr));
-  PetscCall(PetscOptionsInt("-hybrid_min_explicit_steps",
+  PetscCall(OptionsInt(PetscOptionsObject, "-hybrid_min_explicit_steps",
                             "Settling steps at fixed load before a hand-back to Newton is tried", nullptr,
                             hy_.minSteps, &hy_.minSteps, nullptr));
   PetscCall(PetscOptionsReal("-hybrid_settle_damping",
                              "Mass-proportional damping of the settling phase, as a fraction of omega_max",
                              nullptr, hy_.settleDamping, &hy_.settleDamping, nullptr));
-  PetscCall(PetscOptionsInt("-hybrid_retry_every",
+  PetscCall(OptionsInt(PetscOptionsObject, "-hybrid_retry_every",
                             "Try Newton every N settling steps even when the motion has not decayed",
                             nullptr, hy_.retryEvery, &hy_.retryEvery, nullptr));
-  PetscCall(PetscOptionsInt("-hybrid_max_explicit_steps",
+  PetscCall(OptionsInt(PetscOptionsObject, "-hybrid_max_explicit_steps",
                             "Settling steps of one stage before the run stops", nullptr, hy_.maxSteps,
                             &hy_.maxSteps, nullptr));
-  PetscCall(PetscOptionsInt("-hybrid_recurrence_steps",
+  PetscCall(OptionsInt(PetscOptionsObject, "-hybrid_recurrence_steps",
                             "A path lost again within this many implicit steps of a hand-back continues "
                             "the previous explicit stage's instability", nullptr, hy_.recurrenceSteps,
                             &hy_.recurrenceSteps, nullptr));
@@ -104,8 +104,8 @@ PetscErrorCode StageController<dim>::setFromOptions(MPI_Comm comm)
   PetscCall(ExplicitSolver<dim>::ReadSettings(comm, exSet_));
   PetscCall(guard_.setFromOptions(comm));
   PetscOptionsBegin(comm, "checkpoint_", "Checkpoints for -restart", "solver");
-  PetscCall(PetscOptionsInt("-every", "Write <output dir>/checkpoint.h5 every N accepted steps, at the start of the "
-                            "next static step (0: off)", nullptr, ck_.every, &ck_.every, nullptr));
+  PetscCall(OptionsInt(PetscOptionsObject, "-every", "Write <output dir>/checkpoint.h5 every N accepted steps, at the start of the "
+                            "next static step (explicit runs: every N explicit steps) (0: off)", nullptr, ck_.every, &ck_.every, nullptr));
   PetscCall(PetscOptionsReal("-wall_time", "... or after this many seconds of wall time since the last one (0: off)",
                              nullptr, ck_.wallTime, &ck_.wallTime, nullptr));
   PetscOptionsEnd();
@@ -127,9 +127,6 @@ PetscErrorCode StageController<dim>::setup(Model<dim> *model, const LoadSettings
   PetscCheck(mode_ == SolverMode::Explicit || v0 == 0.0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT,
              "-particles_velocity has no effect unless -solver_mode explicit (implicit and hybrid runs start at "
              "rest)");
-  PetscCheck(!(ck_.every > 0 || ck_.wallTime > 0.0) || mode_ != SolverMode::Explicit, PETSC_COMM_SELF,
-             PETSC_ERR_USER_INPUT, "-checkpoint_every and -checkpoint_wall_time have no effect with -solver_mode explicit "
-             "(checkpoints are taken at static load steps)");
   model_ = model;
   load_ = load;
   stopSet_ = stop;
@@ -644,10 +641,16 @@ PetscErrorCode StageController<dim>::runExplicit()
 {
   const double tEnd = load_.t_end;
   PetscFunctionBeginUser;
-  PetscCall(ex_.begin(V0_));
-  stats_.stage = Stage::Explicit;  // the run's only stage, not a change
-  stats_.initialKinetic = ex_.kineticEnergy();
+  PetscCall(PetscTime(&ckTime_));
+  if (!restored_) {
+    PetscCall(ex_.begin(V0_));
+    stats_.stage = Stage::Explicit;  // the run's only stage, not a change
+    stats_.initialKinetic = ex_.kineticEnergy();
+  }
   while (model_->committedTime() < tEnd * (1.0 - 1e-12)) {
+    // Between two steps (-checkpoint_every counts explicit steps here): the integrator's whole
+    // state is its members then (ExplicitSolver::save).
+    PetscCall(checkpoint());
     PetscCall(explicitStep(tEnd));
     const bool last = model_->committedTime() >= tEnd * (1.0 - 1e-12);
     if (stats_.explicitSteps % exSet_.outputEvery == 0 || last || StopRequested()) {
@@ -715,9 +718,10 @@ PetscErrorCode StageController<dim>::applyStopRules()
 // ---------------------------------------------------------------------------------------------
 // Checkpoints and restarts.
 
-// At the start of a static load step, when -checkpoint_every accepted steps or -checkpoint_wall_time
-// seconds have passed since the last one: the state of every component, then fresh matrices (see
-// QuasiStaticSolver::rebuildMatrix: the restarted run makes the same ones).
+// At the start of a static load step (or of an explicit run's step), when -checkpoint_every accepted
+// steps or -checkpoint_wall_time seconds have passed since the last one: the state of every
+// component, then fresh matrices (see QuasiStaticSolver::rebuildMatrix: the restarted run makes the
+// same ones).
 template <int dim>
 PetscErrorCode StageController<dim>::checkpoint()
 {
@@ -760,8 +764,6 @@ PetscErrorCode StageController<dim>::restore(const StateArchive &a)
   bool armed;
   double maxWork;
   PetscFunctionBeginUser;
-  PetscCheck(mode_ != SolverMode::Explicit, PETSC_COMM_SELF, PETSC_ERR_SUP,
-             "-restart continues static stages only: an explicit run (-solver_mode explicit) has no checkpoints");
   PetscCall(model_->load(a));
   PetscCall(qs_.load(a));
   PetscCall(ex_.load(a));

@@ -20,6 +20,8 @@ SCENE_D1 = compax_run.scene("verification/brazilian_disc_d1.yaml")
 D1, FT1 = 1.0, 10.0
 
 
+# The second mesh size runs under `ctest -L study` (study.test_brazilian_marked), not in the default
+# suite, which must stay within its time budget (.ci/run: under 25 minutes).
 FINE = ["-mesh_h_surface", "0.0075", "-mesh_h_interior", "0.015"]
 
 
@@ -58,7 +60,7 @@ def strip_load_factor(width, diameter=D):
     return (math.sin(2 * alpha) - alpha) / alpha
 
 
-@pytest.mark.parametrize("which", ["run", "fine_run"])
+@pytest.mark.parametrize("which", ["run", pytest.param("fine_run", marks=pytest.mark.study)])
 def test_peak_load_is_the_splitting_load(which, request):
     """The largest load the disc carries (the fixed platen's reaction) is within 2% of the
     splitting load pi D f_t / (2 k), where k is the strip-load correction of the centre stress for
@@ -84,7 +86,7 @@ def test_peak_load_is_the_splitting_load(which, request):
     assert s["status"] == "completed"
 
 
-@pytest.mark.parametrize("which", ["run", "fine_run"])
+@pytest.mark.parametrize("which", ["run", pytest.param("fine_run", marks=pytest.mark.study)])
 def test_crack_forms_along_the_loaded_diameter(which, request):
     """At the last balanced (implicit) state, the peak, the crack is opening along the loaded
     diameter x = 0 (its links carry sigma_xx; the disc mesh is mirror-symmetric, so the diameter is

@@ -6,9 +6,10 @@ The mixture loses the quasi-static path near density 0.80 (README, "Case studies
 explicitly with mass scaling, as its scene sets (scaled to an increment of 2e-5 s, 1.4e-5 s once
 contacts stiffen: 42000 steps over the 0.59 s of load); the soft assembly runs quasi-statically,
 and is also run with the mixture scene's explicit settings to check that those are quasi-static:
-the two soft curves must agree within 3% (test_explicit_settings_are_quasi_static). The scenes'
-mesh (P2, h_surface R/5, as tests/integration/test_assembly.py) is small enough for the default
-suite: about 2 minutes per explicit run.
+the two soft curves must agree within 3% (test_explicit_settings_are_quasi_static, under
+`ctest -L study` as study.test_case2_marked: the default suite runs the mixture and the implicit
+soft assembly). The scenes' mesh (P2, h_surface R/5, as tests/integration/test_assembly.py) takes
+about 2 minutes per explicit run.
 
 Curves are compared as means over density windows of 0.01: the explicit force carries ringing of
 the mass-scaled assembly that a window of this width (about 0.022 mm of punch travel, 3000 explicit
@@ -38,17 +39,25 @@ EXPLICIT = explicit_settings(MIXTURE)
 EDGES = np.arange(0.80, 0.92 + 1e-9, 0.01)
 
 
+RUNS = {"mixture": ("case2_hard_soft.yaml", []), "soft": ("case2_soft.yaml", IMPLICIT),
+        "soft_explicit": ("case2_soft.yaml", EXPLICIT)}
+DEFAULT = ("mixture", "soft")  # the default suite's runs; soft_explicit runs under `ctest -L study`
+
+
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
-    out = {}
+    """runs(name): the history and summary of a run of RUNS, made when a test first asks for it."""
     assert "explicit" in EXPLICIT, EXPLICIT
-    for name, scene, extra in [("mixture", "case2_hard_soft.yaml", []),
-                               ("soft", "case2_soft.yaml", IMPLICIT),
-                               ("soft_explicit", "case2_soft.yaml", EXPLICIT)]:
-        d = tmp_path_factory.mktemp(name)
-        compax_run.run(compax_run.scene(scene), d, *FAST, *extra)
-        out[name] = (compax_run.history(d), compax_run.summary(d))
-    return out
+    made = {}
+
+    def get(name):
+        if name not in made:
+            scene, extra = RUNS[name]
+            d = tmp_path_factory.mktemp(name)
+            compax_run.run(compax_run.scene(scene), d, *FAST, *extra)
+            made[name] = (compax_run.history(d), compax_run.summary(d))
+        return made[name]
+    return get
 
 
 def window_means(h):
@@ -64,21 +73,25 @@ def window_means(h):
 
 def test_both_reach_the_target_density(runs):
     """Both assemblies compact to relative density 0.92 and stop there, completed."""
-    for name, (h, s) in runs.items():
+    for name in DEFAULT:
+        h, s = runs(name)
         assert s["status"] == "completed", name
         assert h["relative_density"][-1] >= 0.92, name
 
 
+@pytest.mark.study
 def test_explicit_settings_are_quasi_static(runs):
     """With the mixture's explicit settings the soft assembly gives the quasi-static force curve:
     window means within 3% of the implicit run's, relative to its largest (issue 5's bound for
     explicit against implicit; measured 2.4%, in the window 0.81-0.82 where the assembly first
     rearranges and rings). The kinetic energy, mostly the bulk motion of the scaled mass behind
     the punch, is printed for the record (measured at most 7.4% of the work past density 0.80)."""
-    imp, exp = window_means(runs["soft"][0]), window_means(runs["soft_explicit"][0])
+    imp, exp = window_means(runs("soft")[0]), window_means(runs("soft_explicit")[0])
     dev = np.abs(exp - imp) / imp.max()
     print("soft explicit vs implicit, per window:", np.round(dev, 4))
-    h = runs["soft_explicit"][0]
+    h, s = runs("soft_explicit")
+    assert s["status"] == "completed" and h["relative_density"][-1] >= 0.92
+    check_energy_balance("soft_explicit", h)
     ke, w, d = np.asarray(h["E_kin"]), np.asarray(h["W_ext"]), np.asarray(h["relative_density"])
     print("max E_kin / W_ext past density 0.80:", (ke[d >= 0.80] / w[d >= 0.80]).max())
     assert dev.max() < 0.03
@@ -89,15 +102,19 @@ def test_mixture_is_stiffer_than_soft(runs):
     density window from 0.80 to 0.92 (the hard particles, yield stress 240 against 50 MPa, carry
     load without flowing). Margin 5%, above the 3% error bound of the explicit settings (measured:
     the mixture needs 1.27 to 1.55 times the soft force)."""
-    mix, soft = window_means(runs["mixture"][0]), window_means(runs["soft"][0])
+    mix, soft = window_means(runs("mixture")[0]), window_means(runs("soft")[0])
     print("mixture / soft per window:", np.round(mix / soft, 3))
     assert np.all(mix > 1.05 * soft)
 
 
+def check_energy_balance(name, h):
+    w = np.asarray(h["W_ext"])
+    err = np.asarray(h["energy_error"])[w > 0.01 * w.max()]
+    print(name, "max energy_error:", err.max())
+    assert err.max() < 0.02, name
+
+
 def test_energy_balance(runs):
     """The energy balance closes within 2% at every record of every run (issue 5)."""
-    for name, (h, _) in runs.items():
-        w = np.asarray(h["W_ext"])
-        err = np.asarray(h["energy_error"])[w > 0.01 * w.max()]
-        print(name, "max energy_error:", err.max())
-        assert err.max() < 0.02, name
+    for name in DEFAULT:
+        check_energy_balance(name, runs(name)[0])

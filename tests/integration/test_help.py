@@ -24,7 +24,7 @@ OPTIONS = [
     ("restart", "Continue the run in output directory DIR from its checkpoint.h5 (-checkpoint_every), with the same "
      "options; its output goes on in DIR", ""),
     ("checkpoint_every", "Write <output dir>/checkpoint.h5 every N accepted steps, at the start of the next static "
-     "step (0: off)", "0"),
+     "step (explicit runs: every N explicit steps) (0: off)", "0"),
     ("checkpoint_wall_time", "... or after this many seconds of wall time since the last one (0: off)", "0."),
     ("particles_layout", "How particles are placed", "list"),
     ("particles_centers", "layout list: particle centres x0,y0,x1,y1,... (x0,y0,z0,... in 3D) (mm)", "none"),

@@ -32,13 +32,15 @@ def test_step_limit(tmp_path):
 
 
 def test_wall_time_limit(tmp_path):
-    """-load_max_wall_time 1 ends a run that needs far longer at the first step past 1 s of wall
-    time (the Hertz disc in 1000 steps of at most 1e-3: about 20 s)."""
-    proc = compax_run.run(SCENE, tmp_path, "-load_max_wall_time", "1", "-load_dt_max", "1e-3")
+    """-load_max_wall_time 3 ends a run that needs far longer once 3 s of wall time have passed (the
+    Hertz disc in 1000 steps of at most 1e-3: about 20 s). 3 s, not 1: set-up and the first steps
+    must fit before the limit on a loaded machine (at 1 s a loaded run stopped inside its first
+    step, with no row to check)."""
+    proc = compax_run.run(SCENE, tmp_path, "-load_max_wall_time", "3", "-load_dt_max", "1e-3")
     h, s = check_stopped(tmp_path, proc, "stopped: wall time ")
-    assert "passed -load_max_wall_time 1 at t = " in s["stop_reason"]
+    assert "passed -load_max_wall_time 3 at t = " in s["stop_reason"]
     assert h["time"][-1] < 1.0
-    assert h["wall_time"][-1] >= 1.0 - 0.5  # wall_time counts from the first step, the limit from start-up
+    assert s["wall_time"] >= 3.0  # summary.json's wall time counts from start-up, as the limit does
 
 
 def test_energy_guard_stops_a_run_whose_balance_is_lost(tmp_path):

@@ -1,8 +1,8 @@
 """Checkpoint and restart (issue 27, item 3): requirement "a run killed with -9 and continued with
 -restart from its last checkpoint writes the history of the uninterrupted run, bitwise in every
 column but wall_time, and the same field frames"; checkpoints are written at the start of static
-load steps (solver/stages/StageController.hh), so a run killed inside an explicit stage takes that
-stage again from the checkpoint before it."""
+load steps (solver/stages/StageController.hh), so a hybrid run killed inside an explicit stage takes
+that stage again from the checkpoint before it, and between two explicit steps of an explicit run."""
 import csv
 import re
 import subprocess
@@ -121,10 +121,6 @@ def test_restart_refusals(tmp_path):
             re.escape(f"compax: error: -restart {run} continues the run in that directory: -output_dir "
                       f"{tmp_path / 'other'} names another"))
     assert {p.name: p.stat().st_mtime_ns for p in run.iterdir()} == before
-    refused(["-options_file_yaml", compax_run.scene("verification/bouncing_disc.yaml"), "-checkpoint_every", 5,
-             "-output_dir", tmp_path / "e"],
-            re.escape("compax: error: -checkpoint_every and -checkpoint_wall_time have no effect with -solver_mode "
-                      "explicit (checkpoints are taken at static load steps)"))
 
 
 def test_3d_restart_is_bitwise(tmp_path):
@@ -151,3 +147,21 @@ def test_studies_resume_interrupted_runs_from_their_checkpoints(tmp_path):
     compax_run.run(PLASTIC, out, *opts, *compax_runs.resume_options(compax_run.EXE, PLASTIC, opts, out))
     assert compax_run.summary(out)["status"] == "completed"
     assert compax_runs.resume_options(compax_run.EXE, PLASTIC, opts, out) == []
+
+
+def test_explicit_restart_after_fracture_is_bitwise(tmp_path):
+    """An explicit run (brittle_impact: a Rankine disc shattering on a wall, -solver_mode explicit)
+    checkpoints every 500 explicit steps and is killed after its first links failed (step 9200):
+    continued from a checkpoint that holds failed links and fragments, its history and frames equal
+    the uninterrupted run's (velocities, mass scaling, cohesive links, crack faces in contact)."""
+    scene = compax_run.scene("verification/brittle_impact.yaml")
+    options = ["-load_t_end", 1.6e-6, "-checkpoint_every", 500]
+
+    def far_enough(out):
+        # The checkpoint at step 9500 or later comes after the first failure; the end is ~13500.
+        return lambda: int((last_row(out) or {"step": 0})["step"]) >= 10000
+    step, _, s = restart_matches(scene, tmp_path, options, far_enough)
+    assert step >= 9500 and s["checkpoints"] >= 20
+    history = {int(r["step"]): r for r in csv.DictReader(open(tmp_path / "uninterrupted" / "history.csv"))}
+    at = max(k for k in history if k <= step)
+    assert float(history[at]["failed_links"]) > 0, history[at]
