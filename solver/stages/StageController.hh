@@ -85,9 +85,9 @@ struct HybridSettings {
 };
 
 // Checkpoints (-checkpoint_every, -checkpoint_wall_time): written at the start of a static load
-// step, where the whole state is in the components (an explicit or dynamic stage keeps its loop's
-// state on the stack: a run killed inside one restarts from the checkpoint before it and takes the
-// stage again, the same way).
+// step, or between two steps of an explicit run, where the whole state is in the components (a
+// hybrid run's explicit or dynamic stage keeps its loop's state on the stack: a run killed inside
+// one restarts from the checkpoint before it and takes the stage again, the same way).
 struct CheckpointSettings {
   PetscInt every = 0;     // accepted steps between checkpoints (0: off)
   double wallTime = 0.0;  // wall-time seconds between checkpoints (0: off)
