@@ -6,7 +6,7 @@ import sys
 
 HERE = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
-STUDIES = ["hertz", "hertz_sphere", "hertz_sphere_richardson", "case4_spheres", "work_precision", "work_precision_plastic", "work_precision_case1", "work_precision_brazilian", "waste", "solvers", "plastic_disc", "vs_calculix", "case1", "hybrid", "yield_sweep", "fracture", "hybrid_reference", "mutations", "scaling"]
+STUDIES = ["hertz", "hertz_sphere", "hertz_sphere_richardson", "case4_spheres", "work_precision", "work_precision_plastic", "work_precision_case1", "work_precision_brazilian", "waste", "solvers", "plastic_disc", "vs_calculix", "case1", "hybrid", "yield_sweep", "fracture", "hybrid_reference", "mutations", "scaling", "symmetry"]
 
 if __name__ == "__main__":
     for name in sys.argv[1:] or STUDIES:

@@ -56,7 +56,22 @@ struct LineFace {
         if (fp >= 0) xp[b][d] = x[(size_t)s.faceNodes[(size_t)fp * nfn + b] * 2 + d];
         if (fq >= 0) xq[b][d] = x[(size_t)s.faceNodes[(size_t)fq * nfn + b] * 2 + d];
       }
-    BuildMasterFace<double, nfn>(xf, fp >= 0 ? xp : nullptr, fq >= 0 ? xq : nullptr, mf);
+    const bool mp = fp < 0 && mirrorFace(s, g, 0, xf, xp), mq = fq < 0 && mirrorFace(s, g, 1, xf, xq);
+    BuildMasterFace<double, nfn>(xf, fp >= 0 || mp ? xp : nullptr, fq >= 0 || mq ? xq : nullptr, mf);
+  }
+
+  // At an open end on a symmetry plane (SurfaceMesh::mirrorEnd), the neighbour there is the face's
+  // own mirror image, oriented as a neighbour is (the body on its left): [R x1, R x0, R x2], which
+  // ends at x0 = R x0 (end 0) or starts at x1 = R x1 (end 1). False at any other open end.
+  static bool mirrorFace(const SurfaceMesh &s, int g, int end, const double (*xf)[2], double (*xo)[2])
+  {
+    const int axis = s.mirrorAxis(g, end);
+    if (axis < 0) return false;
+    static const int from[3] = {1, 0, 2};
+    for (int b = 0; b < nfn; ++b)
+      for (int d = 0; d < 2; ++d)
+        xo[b][d] = d == axis ? 2.0 * s.mirrorOffset[axis] - xf[from[b]][d] : xf[from[b]][d];
+    return true;
   }
 
   // Projection of the point xq on master face g at coordinates x.
@@ -129,15 +144,49 @@ struct LineFace {
       idx[3 * nfn - 1 + k] = fq >= 0 ? s.faceNodes[(size_t)fq * nfn + k + 1] : -1;
     }
   }
-  // One slave point (shape values N, nodes xs, committed xsn) against its master face (xm, xmn,
-  // projection bp), the neighbour nodes taken from the stencil idx.
-  static void evaluate(const double *x, const PetscInt *idx, const double *const *xs, const double *const *xm,
-                       const double *const *xsn, const double *const *xmn, const double *N, const Projection &bp,
-                       const Params &prm, bool wantK, Result &pr)
+  // One slave point (shape values N, nodes xs, committed xsn) against master face g (xm, xmn,
+  // projection bp), the neighbour nodes taken from the stencil idx, or at an open end on a symmetry
+  // plane from g's mirror image (mirrorFace).
+  static void evaluate(const SurfaceMesh &s, int g, const double *x, const PetscInt *idx, const double *const *xs,
+                       const double *const *xm, const double *const *xsn, const double *const *xmn, const double *N,
+                       const Projection &bp, const Params &prm, bool wantK, Result &pr)
   {
-    const double *xe[2 * (nfn - 1)];
-    for (int k = 0; k < 2 * (nfn - 1); ++k) xe[k] = idx[2 * nfn + k] >= 0 ? &x[(size_t)idx[2 * nfn + k] * 2] : nullptr;
+    constexpr int ne = nfn - 1;
+    const double *xe[2 * ne];
+    for (int k = 0; k < 2 * ne; ++k) xe[k] = idx[2 * nfn + k] >= 0 ? &x[(size_t)idx[2 * nfn + k] * 2] : nullptr;
+    double xf[nfn][2], image[2][nfn][2];
+    int axis[2] = {-1, -1};
+    for (int end = 0; end < 2; ++end) {
+      if (xe[end * ne] || s.mirrorAxis(g, end) < 0) continue;
+      for (int b = 0; b < nfn; ++b) xf[b][0] = xm[b][0], xf[b][1] = xm[b][1];
+      mirrorFace(s, g, end, xf, image[end]);
+      axis[end] = s.mirrorAxis(g, end);
+      // The previous face's nodes but its second (its first and P2 middle), the next face's but its first.
+      for (int k = 0; k < ne; ++k) xe[end * ne + k] = image[end][end == 0 ? (k == 0 ? 0 : 2) : k + 1];
+    }
     EvaluatePair<nfn>(xs, xm, xe, xsn, xmn, N, bp, prm, wantK, pr);
+    if (wantK) foldMirrorColumns(axis, pr);
+  }
+
+  // The mirror image's nodes are master nodes reflected: their columns of K (how the smoothed
+  // normal moves with them) are added to those of the master nodes they are images of, with the
+  // sign of the reflection on the plane's normal component (the chain rule of x' = R x).
+  static void foldMirrorColumns(const int axis[2], Result &pr)
+  {
+    constexpr int ne = nfn - 1;
+    // Image node k of each end is the reflection of master node ownerOf[end][k].
+    static const int ownerOf[2][2] = {{1, 2}, {0, 2}};
+    for (int end = 0; end < 2; ++end) {
+      if (axis[end] < 0) continue;
+      for (int k = 0; k < ne; ++k) {
+        const int slot = 2 * nfn + end * ne + k, own = nfn + ownerOf[end][k];
+        for (int d = 0; d < 2; ++d) {
+          const double sign = d == axis[end] ? -1.0 : 1.0;
+          pr.K.col(2 * own + d) += sign * pr.K.col(2 * slot + d);
+          pr.K.col(2 * slot + d).setZero();
+        }
+      }
+    }
   }
   // The committed tangential traction of the parameters, and the trial one of a result (nt each).
   static double *committedTraction(Params &prm) { return &prm.tOld; }

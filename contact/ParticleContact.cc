@@ -226,7 +226,7 @@ PetscErrorCode ParticleContact<dim>::evaluateFaces(const double *x, const double
       typename Face::Params prm = pairParams<Face>(gq, ps, pm, law, dampRate, held);
       prm.penOffset = offset;
       Face::stencil(*surf_, fs, best, idx);
-      Face::evaluate(x, idx, xs, xm, xsn, xmn, N, bp, prm, K != nullptr, pr);
+      Face::evaluate(*surf_, best, x, idx, xs, xm, xsn, xmn, N, bp, prm, K != nullptr, pr);
       if (!pr.admissible) {
         res.admissible = false;
         if constexpr (Face::kFragments)

@@ -76,6 +76,19 @@ class RigidBody {
     for (int k = 0; k < dim - 1; ++k) q += std::min(std::max(d.dot(axes_[k]), lo_[k]), hi_[k]) * axes_[k];
     return (d - q).norm();
   }
+  // The corners of the face in the reference position (2 in 2D, 4 in 3D).
+  std::vector<Vec> corners() const
+  {
+    std::vector<Vec> c;
+    for (int m = 0; m < (1 << (dim - 1)); ++m) {
+      Vec x = o_;
+      for (int k = 0; k < dim - 1; ++k) x += (m >> k & 1 ? hi_[k] : lo_[k]) * axes_[k];
+      c.push_back(x);
+    }
+    return c;
+  }
+  // The prescribed displacements at the times of the history.
+  const std::vector<Vec> &historyDisplacements() const { return disp_; }
   // The times of the displacement history (the motion is linear between them).
   const std::vector<double> &historyTimes() const { return times_; }
 

@@ -18,6 +18,13 @@ struct SurfaceMesh {
   // Neighbours along the boundary loop: facePrev[f] ends at f's first node, faceNext[f] starts at
   // its second (-1 at an open end). They carry the smoothed master normals of the contact.
   std::vector<int> facePrev, faceNext;
+  // 2D, symmetry planes (solver/scene/SymmetryPlanes.hh): per face and end (2f: its first node,
+  // 2f + 1: its second) the axis of the plane that open end lies on, -1 if none (empty: none at
+  // all). There the face's neighbour is its own mirror image (x_axis -> 2 mirrorOffset[axis] −
+  // x_axis), so its smoothed normal is the full model's.
+  std::vector<signed char> mirrorEnd;
+  double mirrorOffset[3] = {0.0, 0.0, 0.0};
+  int mirrorAxis(int f, int end) const { return mirrorEnd.empty() ? -1 : mirrorEnd[2 * (size_t)f + end]; }
 
   // Brittle particles (solver/fracture/CohesiveZone.hh) also list both sides of every interior edge as
   // faces, inactive until the link between them has failed and opened: contact sees a face only

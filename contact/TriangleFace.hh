@@ -88,7 +88,7 @@ struct TriangleFace {
     const int *fm = &s.faceNodes[(size_t)g * nfn];
     for (int a = 0; a < nfn; ++a) idx[a] = fs[a], idx[nfn + a] = fm[a];
   }
-  static void evaluate(const double *, const PetscInt *, const double *const *xs, const double *const *xm,
+  static void evaluate(const SurfaceMesh &, int, const double *, const PetscInt *, const double *const *xs, const double *const *xm,
                        const double *const *xsn, const double *const *xmn, const double *N, const Projection &bp,
                        const Params &prm, bool wantK, Result &pr)
   {

@@ -111,14 +111,17 @@ RawMesh mirrorOctant(const RawMesh &o) {
 
 }  // namespace
 
-std::tuple<double, double, double, double, int, bool, bool> DiscMesher::key(const DiscMeshParams &p) {
-  return {p.radius, p.h_surface, p.h_interior, gradingDistance(p), p.order, p.symmetric, p.diagonal};
+std::tuple<double, double, double, double, int, bool, bool, int> DiscMesher::key(const DiscMeshParams &p) {
+  return {p.radius, p.h_surface, p.h_interior, gradingDistance(p), p.order, p.symmetric, p.diagonal, p.cut};
 }
 
 std::string DiscMesher::invalid(const DiscMeshParams &p) {
   std::string why = GradedSizesProblem(p);
   // The octant is mirrored into the quarter, which the axis mirrors complete.
   if (why.empty() && p.diagonal && !p.symmetric) why = "diagonal symmetry needs symmetric = true";
+  // The part kept of a cut disc is made of whole mirrored quarters.
+  if (why.empty() && p.cut && !p.symmetric) why = "a disc cut by a symmetry plane needs symmetric = true (-mesh_symmetric)";
+  if (why.empty() && (p.cut < 0 || p.cut > 3)) why = "cut must be a mask of bits 0 (x = 0) and 1 (y = 0)";
   return why;
 }
 
@@ -173,8 +176,10 @@ bool DiscMesher::meshWithGmsh(const DiscMeshParams &p, RawMesh &raw, std::string
 
 bool DiscMesher::assemble(RawMesh raw, const DiscMeshParams &p, TemplateMesh &out, std::string &error) {
   if (p.symmetric && p.diagonal) raw = mirrorOctant(raw);
-  if (p.symmetric) raw = MirrorQuarter(raw);
-  return AssembleLoop(p.order, std::move(raw), p.radius, out, error);
+  if (p.symmetric) raw = MirrorQuarter(raw, p.cut);
+  if (!AssembleLoop(p.order, std::move(raw), p.radius, out, error)) return false;
+  DropFacesOnCuts(out, p.cut);
+  return true;
 }
 
 }  // namespace compax

@@ -30,6 +30,10 @@ struct DiscMeshParams {
   // square packing; equal x and y loads then give bitwise-symmetric responses). Requires
   // symmetric.
   bool diagonal = false;
+  // Symmetry planes of the scene through the centre (bit 0: x = 0, bit 1: y = 0): the disc is
+  // meshed as its part on their positive side (the quarter not mirrored about them), and the faces
+  // on them are dropped (ShapeMeshSteps.hh DropFacesOnCuts). Requires symmetric.
+  int cut = 0;
 };
 
 // Meshes discs centred at the origin (validate, build, get: Mesher.hh). gmsh is global state:
@@ -55,7 +59,7 @@ class DiscMesher : public Mesher<DiscMesher, DiscMeshParams> {
   friend class Mesher<DiscMesher, DiscMeshParams>;
   static constexpr const char *kName = "disc mesh";
   static std::string invalid(const DiscMeshParams &p);
-  static std::tuple<double, double, double, double, int, bool, bool> key(const DiscMeshParams &p);
+  static std::tuple<double, double, double, double, int, bool, bool, int> key(const DiscMeshParams &p);
   static bool meshWithGmsh(const DiscMeshParams &p, RawMesh &raw, std::string &error);
   static bool assemble(RawMesh raw, const DiscMeshParams &p, TemplateMesh &out, std::string &error);
 };

@@ -77,7 +77,7 @@ void FlipTriangle(std::int32_t *n, int nodesPerCell) {
   if (nodesPerCell == 6) std::swap(n[3], n[5]);  // n01 <-> n20, n12 stays
 }
 
-RawMesh MirrorQuarter(const RawMesh &q) {
+RawMesh MirrorQuarter(const RawMesh &q, int cut) {
   // Quadrants counter-clockwise: (+,+), (-,+), (-,-), (+,-).
   static const int sx[4] = {1, -1, -1, 1}, sy[4] = {1, 1, -1, -1};
   auto quadrantOf = [](int x, int y) { return y > 0 ? (x > 0 ? 0 : 1) : (x < 0 ? 2 : 3); };
@@ -97,6 +97,7 @@ RawMesh MirrorQuarter(const RawMesh &q) {
   };
   const int npc = q.nodesPerCell;
   for (int k = 0; k < 4; ++k) {
+    if (((cut & 1) && sx[k] < 0) || ((cut & 2) && sy[k] < 0)) continue;
     for (int c = 0; c < q.numCells(); ++c) {
       std::int32_t n[6];
       for (int j = 0; j < npc; ++j) n[j] = imageOf(q.cells[npc * c + j], k);
@@ -105,6 +106,24 @@ RawMesh MirrorQuarter(const RawMesh &q) {
     }
   }
   return full;
+}
+
+void DropFacesOnCuts(TemplateMesh &mesh, int cut)
+{
+  if (!cut) return;
+  const int nfn = mesh.nodesPerFace, dim = mesh.dim;
+  std::vector<std::int32_t> kept;
+  kept.reserve(mesh.faces.size());
+  for (int f = 0; f < mesh.numFaces(); ++f) {
+    const std::int32_t *n = &mesh.faces[(size_t)f * nfn];
+    bool onCut = false;
+    for (int k = 0; k < dim && !onCut; ++k) {
+      if (!(cut >> k & 1)) continue;
+      onCut = std::all_of(n, n + nfn, [&](std::int32_t v) { return mesh.X[(size_t)v * dim + k] == 0.0; });
+    }
+    if (!onCut) kept.insert(kept.end(), n, n + nfn);
+  }
+  mesh.faces = std::move(kept);
 }
 
 bool AssembleLoop(int order, RawMesh raw, double lengthScale, TemplateMesh &out, std::string &error) {

@@ -37,7 +37,14 @@ void FlipTriangle(std::int32_t *n, int nodesPerCell);
 // The whole shape from the mesh of its quarter x >= 0, y >= 0, by reflections about x = 0 and
 // y = 0. A node on a mirror line (a coordinate exactly 0) is its own image, so it is created once
 // and shared by the copies on both sides; zeros are never negated, so no -0.0 appears.
-RawMesh MirrorQuarter(const RawMesh &q);
+// cut (bit 0: x = 0, bit 1: y = 0): the lines a symmetry plane of the scene cuts the shape along,
+// about which it is not mirrored (the part on their positive side is kept).
+RawMesh MirrorQuarter(const RawMesh &q, int cut = 0);
+
+// Removes the boundary faces lying in a cut plane (every node's coordinate k exactly 0 for a bit k
+// of cut): they are a symmetry plane's, not the particle's surface, and take no contact. The
+// remaining faces keep their order (in 2D an open chain from one cut line to the other).
+void DropFacesOnCuts(TemplateMesh &mesh, int cut);
 
 // Numbers raw (AssembleTriangles) and lists its boundary as one counter-clockwise loop of faces
 // starting at the node of smallest polar angle in [0, 2π) (on the +x axis for the shapes above).

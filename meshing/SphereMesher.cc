@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "meshing/GmshSession.hh"
+#include "meshing/ShapeMeshSteps.hh"
 
 namespace compax {
 
@@ -151,7 +152,7 @@ void flipCell(std::int32_t *n, int nodesPerCell) {
 
 // Whole sphere from the octant by the 8 combinations of reflections; nodes on a mirror
 // plane are their own images and are shared, zeros are never negated.
-RawMesh mirrorOctant(const RawMesh &q) {
+RawMesh mirrorOctant(const RawMesh &q, int cut) {
   RawMesh full;
   full.dim = 3;
   full.nodesPerCell = q.nodesPerCell;
@@ -173,6 +174,7 @@ RawMesh mirrorOctant(const RawMesh &q) {
   };
   const int npc = q.nodesPerCell;
   for (int o = 0; o < 8; ++o) {
+    if (o & cut) continue;  // not mirrored about a symmetry plane of the scene
     const bool odd = ((o & 1) + (o >> 1 & 1) + (o >> 2 & 1)) % 2 == 1;
     for (int c = 0; c < q.numCells(); ++c) {
       std::int32_t n[10] = {};
@@ -301,14 +303,18 @@ std::string SphereMesher::invalid(const SphereMeshParams &p) {
         << "; <= 0: no pole refinement)";
   } else if (p.h_pole > 0 && !(std::isfinite(p.pole_radius) && p.pole_radius > 0 && p.pole_radius <= 0.5 * p.radius)) {
     msg << "pole_radius must be in (0, radius / 2] with h_pole set (got " << p.pole_radius << ")";
+  } else if (p.cut && !p.symmetric) {
+    msg << "a sphere cut by a symmetry plane needs symmetric = true (-mesh_symmetric)";
+  } else if (p.cut < 0 || p.cut > 7) {
+    msg << "cut must be a mask of bits 0 (x = 0), 1 (y = 0) and 2 (z = 0)";
   }
   return msg.str();
 }
 
-std::tuple<double, double, double, double, int, bool, double, double> SphereMesher::key(const SphereMeshParams &p) {
+std::tuple<double, double, double, double, int, bool, double, double, int> SphereMesher::key(const SphereMeshParams &p) {
   const bool poles = p.h_pole > 0.0 && p.h_pole < p.h_surface;
   return {p.radius, p.h_surface, p.h_interior, gradingDistance(p), p.order, p.symmetric,
-          poles ? p.h_pole : 0.0, poles ? p.pole_radius : 0.0};
+          poles ? p.h_pole : 0.0, poles ? p.pole_radius : 0.0, p.cut};
 }
 
 // Runs gmsh on the unit octant or sphere and extracts used nodes (scaled by the radius)
@@ -366,8 +372,10 @@ bool SphereMesher::meshWithGmsh(const SphereMeshParams &p, RawMesh &raw, std::st
 }
 
 bool SphereMesher::assemble(RawMesh raw, const SphereMeshParams &p, TemplateMesh &out, std::string &error) {
-  if (p.symmetric) raw = mirrorOctant(raw);
-  return assembleTetrahedra(std::move(raw), p, out, error);
+  if (p.symmetric) raw = mirrorOctant(raw, p.cut);
+  if (!assembleTetrahedra(std::move(raw), p, out, error)) return false;
+  DropFacesOnCuts(out, p.cut);
+  return true;
 }
 
 }  // namespace compax

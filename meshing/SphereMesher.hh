@@ -25,6 +25,9 @@ struct SphereMeshParams {
   // pole_radius. h_pole <= 0: no pole refinement.
   double h_pole = 0.0;
   double pole_radius = 0.0;
+  // Symmetry planes of the scene through the centre (bit k: x_k = 0), as DiscMeshParams::cut:
+  // the octant is not mirrored about them and their faces are dropped. Requires symmetric.
+  int cut = 0;
 };
 
 // Meshes spheres centred at the origin (validate, build, get: Mesher.hh). Same guarantees as
@@ -46,7 +49,7 @@ class SphereMesher : public Mesher<SphereMesher, SphereMeshParams> {
   static constexpr const char *kName = "sphere mesh";
   static std::string invalid(const SphereMeshParams &p);
   // Keyed like DiscMesher, pole refinement values dropped where it is off.
-  static std::tuple<double, double, double, double, int, bool, double, double> key(const SphereMeshParams &p);
+  static std::tuple<double, double, double, double, int, bool, double, double, int> key(const SphereMeshParams &p);
   static bool meshWithGmsh(const SphereMeshParams &p, RawMesh &raw, std::string &error);
   static bool assemble(RawMesh raw, const SphereMeshParams &p, TemplateMesh &out, std::string &error);
 };

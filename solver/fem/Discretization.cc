@@ -57,6 +57,8 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, co
     PetscCheck(!WallTimeLimitPassed(), comm, PETSC_ERR_USER_INPUT, "%s while meshing particle %d of %d: nothing was written",
                WallTimeLimitText().c_str(), k + 1, numParticles_);
     if (const TemplateMesh *T = scene.particles[k].mesh) {
+      PetscCheck(!scene.particles[k].cut, comm, PETSC_ERR_USER_INPUT,
+                 "particle %d: a symmetry plane cuts its prebuilt mesh: planes may cut meshed discs and spheres only", k);
       PetscCheck(T->dim == dim && T->order == order_ && T->numCells() > 0, comm, PETSC_ERR_USER_INPUT,
                  "particle %d: its prebuilt mesh (dim %d, order %d, %d cells) does not match the "
                  "scene (dim %d, order %d)", k, T->dim, T->order, T->numCells(), dim, order_);
@@ -72,6 +74,7 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, co
       p.grading_distance = mesh.grading_distance;
       p.order = mesh.order;
       p.symmetric = mesh.symmetric;
+      p.cut = scene.particles[k].cut;
     };
     if constexpr (dim == 2) {
       // Each shape in its reference frame: the particle's orientation turns it where it is placed.
@@ -298,6 +301,7 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, co
   const int fq = faceQuadrature > 0 ? faceQuadrature : order_ + 1;
   if constexpr (dim == 2) {
     buildSurfaceLoops();
+    markMirrorEnds(scene);
     if (order_ == 1) computeGeometry<Triangle<3>, Line<2>>(fq);
     else computeGeometry<Triangle<6>, Line<3>>(fq);
   } else {
@@ -311,6 +315,25 @@ PetscErrorCode Discretization<dim>::create(MPI_Comm comm, const Scene &scene, co
     PetscCheck(wdetJ_[c] > 0.0, comm, PETSC_ERR_PLIB, "cell %d is inverted in the reference mesh",
                (int)(c / nqp_));
   PetscFunctionReturn(0);
+}
+
+template <int dim>
+void Discretization<dim>::markMirrorEnds(const Scene &scene)
+{
+  // An open end on a symmetry plane: the face continues into its own mirror image there.
+  const int nf = surface_.numFaces(), nfn = surface_.nfn;
+  surface_.mirrorEnd.clear();
+  for (const SymmetryPlane &p : scene.symmetry.planes()) surface_.mirrorOffset[p.axis] = p.offset;
+  for (int f = 0; f < nf; ++f)
+    for (int end = 0; end < 2; ++end) {
+      if ((end == 0 ? surface_.facePrev[f] : surface_.faceNext[f]) >= 0) continue;
+      const int node = surface_.faceNodes[(size_t)f * nfn + end], cut = scene.particles[surface_.faceParticle[f]].cut;
+      for (const SymmetryPlane &p : scene.symmetry.planes()) {
+        if (!(cut >> p.axis & 1) || X_[(size_t)node * dim + p.axis] != p.offset) continue;
+        if (surface_.mirrorEnd.empty()) surface_.mirrorEnd.assign(2 * (size_t)nf, -1);
+        surface_.mirrorEnd[2 * (size_t)f + end] = (signed char)p.axis;
+      }
+    }
 }
 
 template <int dim>

@@ -81,6 +81,9 @@ class Discretization {
   // The surface loops (SurfaceMesh::facePrev/faceNext) of the active faces: a face's next is the
   // active face starting at (a copy of) its end vertex.
   void buildSurfaceLoops();
+  // The open ends of the surface loops on a symmetry plane that cuts their particle
+  // (SurfaceMesh::mirrorEnd).
+  void markMirrorEnds(const Scene &scene);
 
   DM dm_ = nullptr;
   int order_ = 1, nen_ = 3, nqp_ = 1, numParticles_ = 0;

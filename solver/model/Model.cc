@@ -177,8 +177,19 @@ PetscErrorCode Model<dim>::commit(Vec U, bool reevaluate)
   PetscFunctionBeginUser;
   // Re-evaluate at the converged state so the trial history, stresses and contact results are
   // those of U (the last evaluation may have been a line-search trial).
-  if (reevaluate) PetscCall(evaluate(U, nullptr, nullptr));
+  // With symmetry planes the residual is needed too: its rows on the planes are their reactions.
+  if (reevaluate && symmetry_.active()) {
+    rwork_.assign(disc_.numDofs(), 0.0);
+    PetscCall(evaluate(U, rwork_.data(), nullptr));
+  } else if (reevaluate) PetscCall(evaluate(U, nullptr, nullptr));
   PetscCheck(admissible(), PETSC_COMM_SELF, PETSC_ERR_PLIB, "committing an inadmissible state");
+  int plane;
+  PetscInt dof;
+  PetscCheck(!image_.active() || !symmetry_.crossed(x_.data(), plane, dof), PETSC_COMM_SELF, PETSC_ERR_SUP,
+             "t = %g: particle %d crossed the symmetry plane %c = %g, which it is not cut by: a plane is no contact "
+             "surface for the particles it does not cut (where the full model's particle meets its mirror image); "
+             "put a frictionless rigid wall on it", time_, disc_.nodeParticle()[dof / dim], "xyz"[dof % dim],
+             symmetry_.watchedOffset(plane));
   // The dashpot force (c/Δt)Δu is constant over the step: its work is (c/Δt)Δu², twice the energy.
   ledger_.addDissipation(contact_.dampingDissipation + pcontact_.dampingDissipation, pcontact_.frictionDissipation,
                          2.0 * springs_.stabilizationEnergy());
@@ -189,6 +200,10 @@ PetscErrorCode Model<dim>::commit(Vec U, bool reevaluate)
     forceN_[b] = contact_.bodyForce[b];
   }
   particleForceN_ = contact_.particleForce;
+  for (size_t p = 0; p < planeForceN_.size(); ++p) {
+    planeForceN_[p] = BodyVec::Zero();
+    planeForceN_[p](planeAxis_[p]) = symmetry_.reactions()[p];
+  }
   cells_.commit();
   if (particles_.active()) particles_.commit();
   lastFailed_ = 0;
@@ -233,6 +248,7 @@ PetscErrorCode Model<dim>::save(StateArchive &a) const
   a.put("model.times", std::vector<double>{time_, timeN_});
   a.put("model.force", forceN_);
   a.put("model.particle_force", particleForceN_);
+  if (!planeForceN_.empty()) a.put("model.plane_force", planeForceN_);
   a.put("model.last_failed", lastFailed_);
   a.put("model.xn", xn_);
   a.put("model.ledger", ledger_);
@@ -265,6 +281,7 @@ PetscErrorCode Model<dim>::load(const StateArchive &a)
   time_ = times[0], timeN_ = times[1];
   PetscCall(a.get("model.force", forceN_, forceN_.size()));
   PetscCall(a.get("model.particle_force", particleForceN_, particleForceN_.size()));
+  if (!planeForceN_.empty()) PetscCall(a.get("model.plane_force", planeForceN_, planeForceN_.size()));
   PetscCall(a.get("model.last_failed", lastFailed_));
   PetscCall(a.get("model.xn", xn_, xn_.size()));
   PetscCall(a.get("model.ledger", ledger_));

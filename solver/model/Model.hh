@@ -22,6 +22,8 @@
 #include "solver/model/InertiaTerm.hh"
 #include "solver/model/NodeSprings.hh"
 #include "solver/model/Sparsity.hh"
+#include "solver/model/SymmetryImage.hh"
+#include "solver/model/SymmetryTerm.hh"
 #include "solver/model/ModelSettings.hh"
 #include "solver/scene/Scene.hh"
 
@@ -99,13 +101,20 @@ class Model : private SurfaceListener {
   // particle (body-major: b × particles + k).
   const std::vector<BodyVec> &bodyForce() const { return forceN_; }
   const std::vector<BodyVec> &particleForce() const { return particleForceN_; }
-  // Σ |force| over the rigid bodies (N/mm): the scale of the static residual tolerances.
+  // The committed forces of the symmetry planes on the particles (SymmetryTerm; none without
+  // planes): supports like the rigid bodies, which they balance.
+  const std::vector<BodyVec> &planeForce() const { return planeForceN_; }
+  // Σ |force| over the rigid bodies and symmetry planes (N/mm): the scale of the static residual
+  // tolerances.
   double bodyForceSum() const
   {
     double s = 0.0;
     for (const auto &f : forceN_) s += f.norm();
+    for (const auto &f : planeForceN_) s += f.norm();
     return s;
   }
+  // How the full model is reported from a reduced one (identity without symmetry planes).
+  const SymmetryImage<dim> &image() const { return image_; }
   // Energies of the committed state (N·mm/mm).
   const EnergyLedger &energy() const { return ledger_; }
   double plasticDissipation() const { return cells_.plasticDissipation(); }
@@ -167,6 +176,9 @@ class Model : private SurfaceListener {
   CellTerm<dim> cells_;
   NodeSprings<dim> springs_;
   InertiaTerm inertia_;
+  SymmetryTerm symmetry_;
+  SymmetryImage<dim> image_;
+  std::vector<int> planeAxis_;  // of each symmetry plane
   // The terms evaluate() runs, in order (the ones the scene has); the adaptors among them.
   std::vector<ResidualTerm *> terms_;
   std::vector<std::unique_ptr<ResidualTerm>> ownedTerms_;
@@ -183,7 +195,8 @@ class Model : private SurfaceListener {
   int lastFailed_ = 0;
   Vec Un_ = nullptr;
   double time_ = 0.0, timeN_ = 0.0;
-  std::vector<BodyVec> forceN_, particleForceN_;
+  std::vector<BodyVec> forceN_, particleForceN_, planeForceN_;
+  std::vector<double> rwork_;  // scratch: the residual of a commit with symmetry planes
 };
 
 }  // namespace compax

@@ -19,6 +19,10 @@ PetscErrorCode ModelBuilder<dim>::Build(MPI_Comm comm, const Scene &scene, const
   PetscCall(Materials(comm, scene, m));
   PetscCall(Particles(comm, scene, settings, m, brittle));
   Springs(scene, settings, m);
+  std::vector<char> brittleParticles(scene.particles.size(), 0);
+  for (size_t k = 0; k < brittleParticles.size(); ++k)
+    brittleParticles[k] = fracturing(*m.materials_[m.particleMaterial_[k]]) != nullptr;
+  PetscCall(Symmetry(comm, scene, brittleParticles, m));
   Terms(m);
   PetscCall(InitialState(comm, scene, settings, m));
   PetscFunctionReturn(0);
@@ -167,6 +171,48 @@ void ModelBuilder<dim>::Terms(Model<dim> &m)
   for (size_t i = 0; i < mass.size(); ++i) mass[i] = nodal[i / dim];
   m.inertia_.setup(std::move(mass));
   m.terms_.push_back(&m.inertia_);
+  // Last: it takes the planes' reactions from the whole residual, and clears the assembled K.
+  if (m.symmetry_.active()) m.terms_.push_back(&m.symmetry_);
+}
+
+template <int dim>
+PetscErrorCode ModelBuilder<dim>::Symmetry(MPI_Comm comm, const Scene &scene, const std::vector<char> &brittle,
+                                           Model<dim> &m)
+{
+  PetscFunctionBeginUser;
+  const std::vector<SymmetryPlane> &planes = scene.symmetry.planes();
+  PetscCall(m.image_.setup(comm, scene.symmetry, m.bodies_));
+  for (size_t k = 0; k < scene.particles.size(); ++k)
+    PetscCheck(!(brittle[k] && scene.particles[k].cut), comm, PETSC_ERR_SUP,
+               "particle %d: brittle particles cannot be cut by a symmetry plane (a crack on the plane would need a "
+               "cohesive law on it)", (int)k);
+  // A node is on a plane when its coordinate is the plane's exactly: the mesh puts the nodes of a
+  // cut exactly at 0 in the particle's frame, and the centre exactly on the plane.
+  std::vector<PetscInt> dofs;
+  std::vector<int> plane;
+  const std::vector<double> &X = m.disc_.X();
+  std::vector<double> copies(planes.empty() ? 0 : m.disc_.numNodes(), (double)scene.symmetry.copies());
+  for (int n = 0; n < m.disc_.numNodes(); ++n) {
+    const int cut = scene.particles[m.disc_.nodeParticle()[n]].cut;
+    for (size_t p = 0; p < planes.size(); ++p)
+      if ((cut >> planes[p].axis & 1) && X[(size_t)n * dim + planes[p].axis] == planes[p].offset) {
+        dofs.push_back((PetscInt)n * dim + planes[p].axis);
+        plane.push_back((int)p);
+        copies[n] *= 0.5;  // its own mirror image
+      }
+  }
+  m.image_.setNodeCopies(std::move(copies));
+  m.symmetry_.setup(std::move(dofs), std::move(plane), (int)planes.size());
+  for (const SymmetryPlane &p : planes) {
+    std::vector<PetscInt> watched;
+    for (int n = 0; n < m.disc_.numNodes(); ++n)
+      if (!(scene.particles[m.disc_.nodeParticle()[n]].cut >> p.axis & 1)) watched.push_back((PetscInt)n * dim + p.axis);
+    m.symmetry_.watch(p.axis, p.offset, std::move(watched));
+  }
+  m.planeAxis_.clear();
+  for (const SymmetryPlane &p : planes) m.planeAxis_.push_back(p.axis);
+  m.planeForceN_.assign(m.symmetry_.active() ? planes.size() : 0, Model<dim>::BodyVec::Zero());
+  PetscFunctionReturn(0);
 }
 
 // The initial configuration must be admissible: nothing may start past a halo barrier.

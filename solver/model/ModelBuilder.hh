@@ -28,6 +28,8 @@ class ModelBuilder {
   static void Contact(const Scene &scene, const ModelSettings &settings, bool brittle, const std::vector<char> &split,
                       Model<dim> &m, double &pairMargin);
   static void Springs(const Scene &scene, const ModelSettings &settings, Model<dim> &m);
+  // The symmetry planes: the constrained dofs, and the check of the rigid bodies against them.
+  static PetscErrorCode Symmetry(MPI_Comm comm, const Scene &scene, const std::vector<char> &brittle, Model<dim> &m);
   static void Terms(Model<dim> &m);
   static PetscErrorCode InitialState(MPI_Comm comm, const Scene &scene, const ModelSettings &settings, Model<dim> &m);
   static bool SymmetricTangent(const Model<dim> &m);

@@ -13,6 +13,8 @@ PetscErrorCode StateMeasures<dim>::setup(MPI_Comm comm, const std::vector<std::s
 {
   PetscFunctionBeginUser;
   hasDie_ = !walls.empty();
+  PetscCheck(!(hasDie_ && model.image().active()), comm, PETSC_ERR_SUP,
+             "-die_walls with -symmetry_planes is not supported: the die region would be bounded by the planes too");
   energyScale_ = energyScale;
   if (hasDie_) PetscCall(die_.setup(comm, walls, model.bodies(), model.committedTime()));
   PetscFunctionReturn(0);
@@ -45,10 +47,12 @@ PetscErrorCode StateMeasures<dim>::compute(const Model<dim> &model, const StageE
   v.energy = Balance(model, stage, std::max(1e-6 * maxWork_, 1e-12 * energyScale_));
   typename Model<dim>::BodyVec sum = Model<dim>::BodyVec::Zero();
   double largest = 0.0;
-  for (const auto &f : model.bodyForce()) {
-    sum += f;
-    largest = std::max(largest, f.norm());
-  }
+  // The symmetry planes are supports too: they balance the bodies of a reduced model.
+  for (const auto *forces : {&model.bodyForce(), &model.planeForce()})
+    for (const auto &f : *forces) {
+      sum += f;
+      largest = std::max(largest, f.norm());
+    }
   v.forceImbalance = largest > 0.0 ? sum.norm() / largest : 0.0;
   // Against the largest rigid-body force, as force_imbalance is: the resultant of the unbalanced
   // forces, which is what unbalances the rigid-body forces, is at most their sum of magnitudes.

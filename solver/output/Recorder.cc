@@ -118,31 +118,34 @@ PetscErrorCode Recorder<dim>::record(const SolverStats &st, const typename State
   int yielded = 0;
   for (unsigned char y : m.cells().points().yielded) yielded += y;
   std::vector<std::string> row = {std::to_string(st.steps), Num(t), std::to_string(st.lastNewtonIts)};
+  // A reduced model reports the full one (SymmetryImage.hh; the identity without planes).
+  const SymmetryImage<dim> &im = m.image();
   for (size_t b = 0; b < m.bodies().size(); ++b) {
     const auto u = m.bodies()[b].displacement(t);
+    const auto f = im.bodyForce(b, m.bodyForce()[b]);
     for (int d = 0; d < dim; ++d) row.push_back(Num(u(d)));
-    for (int d = 0; d < dim; ++d) row.push_back(Num(m.bodyForce()[b](d)));
-    row.push_back(Num(width[b]));
+    for (int d = 0; d < dim; ++d) row.push_back(Num(f(d)));
+    row.push_back(Num(im.bodyMeasure(b, width[b])));
   }
   row.push_back(Num(m.maxPenetrationRatio()));
   row.push_back(Num(st.lastDt));
   row.push_back(std::to_string(st.lastLinearIts));
   row.push_back(Num(t0 - start_));
-  row.push_back(Num(m.energy().strainEnergy()));
-  row.push_back(Num(m.energy().contactEnergy()));
-  row.push_back(Num(m.energy().externalWork()));
-  row.push_back(Num(m.plasticDissipation()));
-  row.push_back(std::to_string(yielded));
-  row.push_back(Num(v.energy.kinetic));
-  row.push_back(Num(v.energy.contactDissipation));
-  row.push_back(Num(v.energy.damping));
+  for (double e : {m.energy().strainEnergy(), m.energy().contactEnergy(), m.energy().externalWork(),
+                   m.plasticDissipation()})
+    row.push_back(Num(im.extensive(e)));
+  row.push_back(std::to_string(im.copies() * yielded));
+  for (double e : {v.energy.kinetic, v.energy.contactDissipation, v.energy.damping}) row.push_back(Num(im.extensive(e)));
   row.push_back(Num(v.energy.error));
   row.push_back(Num(v.forceImbalance));
   row.push_back(v.quasiStatic ? "1" : "0");
   row.push_back(Num(v.kineticRatio));
   rows_++;
   quasiStaticRows_ += v.quasiStatic;
-  for (int d = 0; d < dim; ++d) row.push_back(Num(st.stage == Stage::Explicit ? st.momentum[d] : 0.0));
+  typename SymmetryImage<dim>::Vec momentum = SymmetryImage<dim>::Vec::Zero();
+  for (int d = 0; d < dim && st.stage == Stage::Explicit; ++d) momentum(d) = st.momentum[d];
+  momentum = im.momentum(momentum);
+  for (int d = 0; d < dim; ++d) row.push_back(Num(momentum(d)));
   row.push_back(StageName(st.stage));  // the one text column
   for (size_t i = 0; i < particleWidth.size(); ++i) {
     for (int d = 0; d < dim; ++d) row.push_back(Num(m.particleForce()[i](d)));
@@ -153,12 +156,13 @@ PetscErrorCode Recorder<dim>::record(const SolverStats &st, const typename State
     row.push_back(Num(peak[b]));
   }
   if (hasParticleContact_)
-    row.push_back(Num(m.particleContact().contactWidth(x.data())));
+    row.push_back(Num(im.extensive(m.particleContact().contactWidth(x.data()))));
+  // No plane cuts a brittle particle (ModelBuilder::Symmetry): each piece has its copies.
   if (hasFracture_) {
-    row.push_back(Num(m.fractureDissipation()));
-    row.push_back(std::to_string(m.fracture().numFragments()));
-    row.push_back(std::to_string(m.fracture().brokenParticles()));
-    row.push_back(std::to_string(m.fracture().numFailed()));
+    row.push_back(Num(im.extensive(m.fractureDissipation())));
+    row.push_back(std::to_string(im.copies() * m.fracture().numFragments()));
+    row.push_back(std::to_string(im.copies() * m.fracture().brokenParticles()));
+    row.push_back(std::to_string(im.copies() * m.fracture().numFailed()));
   }
   if (hasDie_) {
     const auto &d = v.die;
@@ -368,6 +372,12 @@ PetscErrorCode Recorder<dim>::finish(const SolverStats &st, Vec U,
   j << "  \"dofs\": " << m.disc().numDofs() << ",\n  \"nodes\": " << m.disc().numNodes() << ",\n";
   j << "  \"cells\": " << m.disc().numCells() << ",\n  \"particles\": " << m.disc().numParticles() << ",\n";
   j << "  \"element_order\": " << m.disc().order() << ",\n";
+  // Dofs, cells, fragments and the particle-wise figures are the reduced model's; history.csv's
+  // columns the full model's (SymmetryImage.hh).
+  j << "  \"symmetry\": {\"planes\": [";
+  for (size_t p = 0; p < scene_->symmetry.planes().size(); ++p)
+    j << (p ? ", " : "") << "\"" << scene_->symmetry.planes()[p].text() << "\"";
+  j << "], \"copies\": " << m.image().copies() << "},\n";
   j << "  \"explicit_steps\": " << st.explicitSteps << ",\n  \"dynamic_steps\": " << st.dynamicSteps << ",\n";
   j << "  \"stage_switches\": " << st.stageSwitches << ",\n";
   j << "  \"checkpoints\": " << st.checkpoints << ",\n  \"checkpoint_time\": " << Num(st.checkpointTime) << ",\n";
@@ -401,9 +411,9 @@ PetscErrorCode Recorder<dim>::finish(const SolverStats &st, Vec U,
     // Final fragment size distribution: every piece of a brittle particle, largest first.
     std::vector<std::pair<int, double>> sizes;
     m.fracture().fragmentSizes(sizes);
-    j << "  \"n_fragments\": " << m.fracture().numFragments() << ",\n";
-    j << "  \"n_broken_particles\": " << m.fracture().brokenParticles() << ",\n";
-    j << "  \"D_fracture\": " << Num(m.fractureDissipation()) << ",\n";
+    j << "  \"n_fragments\": " << m.image().copies() * m.fracture().numFragments() << ",\n";
+    j << "  \"n_broken_particles\": " << m.image().copies() * m.fracture().brokenParticles() << ",\n";
+    j << "  \"D_fracture\": " << Num(m.image().extensive(m.fractureDissipation())) << ",\n";
     j << "  \"fragments\": [";
     for (size_t i = 0; i < sizes.size(); ++i)
       j << (i ? ", " : "") << "{\"particle\": " << sizes[i].first << ", \"area\": " << Num(sizes[i].second) << "}";

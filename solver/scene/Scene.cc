@@ -368,6 +368,8 @@ PetscErrorCode Scene::setFromOptions(MPI_Comm comm)
   dim = (int)dimension;
   PetscCall(DefinedMaterials(materials));
   PetscCall(readParticles(comm));
+  PetscCall(symmetry.setFromOptions(comm, dim));
+  PetscCall(symmetry.cutParticles(comm, particles));
   // The particles first: a scene without them lacks more than its rigid bodies.
   PetscCall(checkParticles(comm));
   PetscCall(checkRigidBodies(comm));

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "solver/scene/SymmetryPlanes.hh"
+
 namespace compax {
 
 struct TemplateMesh;
@@ -44,6 +46,9 @@ struct ParticleDesc {
   // still sets the particle's length scale (regularisation, overlap checks): give a circumscribing
   // radius.
   const TemplateMesh *mesh = nullptr;
+  // Symmetry planes through the centre (bit k: the plane normal to e_k; SymmetryPlanes.hh): the
+  // particle is the part on their positive side.
+  int cut = 0;
 
   bool ellipse() const { return shape == ParticleShape::Ellipse; }
   bool round() const { return shape == ParticleShape::Round; }
@@ -77,6 +82,7 @@ struct Scene {
   std::vector<std::string> materials;  // every material defined in the options database
   std::vector<std::string> rigidBodies;
   PackingInfo packing;
+  SymmetryPlanes symmetry;  // -symmetry_planes (empty: the full model)
 
   // Reads and validates the scene; the material parameters and the rigid bodies' geometry and
   // motion are read by their own components (materials/, contact/RigidBody).

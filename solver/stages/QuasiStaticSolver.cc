@@ -98,6 +98,7 @@ PetscErrorCode QuasiStaticSolver<dim>::Converged(SNES snes, PetscInt it, PetscRe
     PetscFunctionReturn(0);
   }
   const std::uint64_t sig = self->model_->activeSignature();
+  if (self->model_->image().active()) PetscCall(self->residualNorm(nullptr, fnorm));
   if (it == 0) self->fnorm0_ = fnorm;
   Vec u;
   PetscCall(SNESGetSolution(snes, &u));
@@ -123,6 +124,24 @@ PetscErrorCode QuasiStaticSolver<dim>::Converged(SNES snes, PetscInt it, PetscRe
   PetscFunctionReturn(0);
 }
 
+// |R|: the 2-norm, or a reduced model's the full model's (SymmetryImage::fullNorm), so that a
+// quarter model converges where the full one does. R: SNES's function vector when null.
+template <int dim>
+PetscErrorCode QuasiStaticSolver<dim>::residualNorm(Vec R, PetscReal &norm) const
+{
+  const PetscScalar *r;
+  PetscFunctionBeginUser;
+  if (!R) PetscCall(SNESGetFunction(snes_, &R, nullptr, nullptr));
+  if (!model_->image().active()) {
+    PetscCall(VecNorm(R, NORM_2, &norm));
+    PetscFunctionReturn(0);
+  }
+  PetscCall(VecGetArrayRead(R, &r));
+  norm = model_->image().fullNorm(r);
+  PetscCall(VecRestoreArrayRead(R, &r));
+  PetscFunctionReturn(0);
+}
+
 // The residual below which Newton cannot go in floating point. A residual component sums the forces
 // of the few cells and contact points at a node; the contact forces come from gaps, differences of
 // coordinates of size L (the extent of the particles plus the displacements), which carry an error
@@ -140,7 +159,9 @@ PetscErrorCode QuasiStaticSolver<dim>::roundOffFloor(Vec u)
   PetscFunctionBeginUser;
   PetscCall(VecNorm(u, NORM_INFINITY, &umax));
   umax_ = umax;
-  const double n = (double)model_->disc().numDofs(), eps = std::numeric_limits<double>::epsilon();
+  const SymmetryImage<dim> &im = model_->image();
+  const double n = im.active() ? im.fullDofs() : (double)model_->disc().numDofs();
+  const double eps = std::numeric_limits<double>::epsilon();
   floor_ = floorFactor_ * eps * std::sqrt(n) * kmax_ * (xmax_ + umax);
   PetscFunctionReturn(0);
 }
@@ -170,6 +191,7 @@ PetscErrorCode QuasiStaticSolver<dim>::acceptAtFloor(bool &ok)
   PetscInt maxit, maxf;
   PetscFunctionBeginUser;
   PetscCall(SNESGetFunctionNorm(snes_, &fnorm));
+  if (model_->image().active()) PetscCall(residualNorm(nullptr, fnorm));
   PetscCall(SNESGetTolerances(snes_, &atol, &rtol, &stol, &maxit, &maxf));
   ok = floorFactor_ > 0.0 && fnorm <= 10.0 * std::max(atol, floor_);
   if (ok) PetscCall(PetscInfo(snes_, "line search at the round-off floor %g (|R| %g): converged\n", floor_, (double)fnorm));
@@ -471,7 +493,7 @@ PetscErrorCode QuasiStaticSolver<dim>::solveAtCommittedTime(int itFactor, bool &
   PetscCall(VecCopy(model_->committed(), U_));
   PetscCall(SNESGetFunction(snes_, &R, nullptr, nullptr));
   PetscCall(model_->residual(U_, R));
-  PetscCall(VecNorm(R, NORM_2, &fn));
+  PetscCall(residualNorm(R, fn));
   norm = fn;
   ok = true;
   reason = SNES_CONVERGED_FNORM_ABS;

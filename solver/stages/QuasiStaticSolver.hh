@@ -67,6 +67,8 @@ class QuasiStaticSolver {
   PetscErrorCode solveAtCommittedTime(int itFactor, bool &ok, double &norm, SNESConvergedReason &reason);
   PetscErrorCode trySolve(double t, double dt, bool &ok, double &shrink, std::string &why);
   PetscErrorCode noteResidual();
+  // |R| as Newton's tolerances read it (R null: SNES's function vector).
+  PetscErrorCode residualNorm(Vec R, PetscReal &norm) const;
   PetscErrorCode roundOffFloor(Vec u);
   bool stagnant(SNES snes, double fnorm, double atol) const;
   PetscErrorCode acceptAtFloor(bool &ok);

@@ -750,3 +750,40 @@ def test_table_material_may_change_model(tmp_path):
     r = compax(*hertz("-particles_material", "soft_ductile", "-mat_soft_ductile_model", "elastic",
                       "-load_max_steps", "1"), "-output_dir", tmp_path / "run")
     assert r.returncode == 0, r.stderr
+
+
+# --- symmetry planes ---------------------------------------------------------------------------
+
+@pytest.mark.parametrize("args,message", [
+    (["-symmetry_planes", "w=0"],
+     "-symmetry_planes: 'w=0' is not a plane: give x=c, y=c (z=c in 3D only) with c a finite number"),
+    (["-symmetry_planes", "x=nan"],
+     "-symmetry_planes: 'x=nan' is not a plane: give x=c, y=c (z=c in 3D only) with c a finite number"),
+    (["-symmetry_planes", "z=0"],
+     "-symmetry_planes: 'z=0' is not a plane: give x=c, y=c (z=c in 3D only) with c a finite number"),
+    (["-symmetry_planes", "x=0,x=1"], "-symmetry_planes: two planes normal to x (x = 0 and x = 1)"),
+    (["-symmetry_planes", "x=0.1"],
+     "particle 0: the symmetry plane x = 0.1 cuts it off its centre: planes may cut discs and spheres only "
+     "through their centres"),
+    (["-symmetry_planes", "x=1"],
+     "particle 0 lies on the far side of the symmetry plane x = 1: a reduced model holds the particles on the "
+     "positive side of its planes"),
+    (["-symmetry_planes", "y=0"],
+     "rigid body 'bottom' lies on the far side of the symmetry plane y = 0: a reduced model keeps the positive "
+     "side (its mirror image there stands for it)"),
+    (["-symmetry_planes", "x=0", "-rigid_top_segment", "0.3,0.25,-0.2,0.25"],
+     "rigid body 'top' is cut by the symmetry plane x = 0 but is not its own mirror image (a body a plane cuts "
+     "needs its normal in the plane, a face symmetric about it, and no motion across it)"),
+    (["-symmetry_planes", "x=0", "-rigid_top_ux", "0,0.001", "-rigid_top_uy", "0,-0.005"],
+     "rigid body 'top' is cut by the symmetry plane x = 0 but is not its own mirror image (a body a plane cuts "
+     "needs its normal in the plane, a face symmetric about it, and no motion across it)"),
+    (["-symmetry_planes", "x=0", "-mesh_symmetric", "false"],
+     "meshing particle 0: disc mesh: a disc cut by a symmetry plane needs symmetric = true (-mesh_symmetric)"),
+], ids=["not_a_plane", "not_finite", "z_in_2d", "two_on_one_axis", "off_centre", "particle_beyond",
+        "body_beyond", "body_asymmetric", "body_moves_across", "mesh_not_symmetric"])
+def test_symmetry_planes_refused(outdir, args, message):
+    """A symmetry plane that cannot bound a reduced model of the scene is refused with the reason:
+    each plane is x=c or y=c (z=c in 3D), one per axis; it cuts a disc through its centre or leaves it
+    on its positive side; a rigid body on its far side is the mirror image of one kept, and one it cuts
+    is its own mirror image; the cut disc's mesh is built from mirrored quarters."""
+    assert_refused(outdir, hertz(*args), message)

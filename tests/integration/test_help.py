@@ -61,6 +61,9 @@ OPTIONS = [
      "of the positions (-1: the scene's materials)", "-1"),
     ("n_ductile_material", "Material of the -n_ductile particles", "soft_ductile"),
     ("n_ductile_seed", "Seed of the order in which positions become ductile (splitmix64)", "1"),
+    ("symmetry_planes", "Planes of mirror symmetry bounding a reduced model, as x=c,y=c (z=c in 3D): the model is "
+     "the part on their positive side; discs and spheres they cut through the centre are meshed as that part and "
+     "held normal to the plane; history.csv reports the full model", "none"),
     ("mesh_h_surface", "Element size on particle surfaces (mm; 0: R/25)", "0"),
     ("mesh_h_interior", "Element size inside particles (mm; 0: R/4)", "0"),
     ("mesh_grading_distance", "Depth over which the size grows from surface to interior (mm; 0: R/2)", "0"),
@@ -308,7 +311,7 @@ def test_every_compax_option_is_in_the_list(help_run):
     _, lines, _ = help_run
     prefixes = ("particles_", "mesh_", "contact_", "load_", "solver_", "rigid_", "mat_", "output_",
                 "kinematics", "materials_file", "compax_", "die_", "stop_", "n_ductile", "options_hash",
-                "checkpoint_", "restart")
+                "checkpoint_", "restart", "symmetry_")
     known = {name for name, _, _ in expected_options()}
     # mat_<package>_ options of PETSc's factorization packages are PETSc's, not compax's.
     listed = {n for n in lines if n.startswith(prefixes)

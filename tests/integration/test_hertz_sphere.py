@@ -12,6 +12,11 @@ rho = F / F_Hertz(d) at the end of the travel over three meshes of one family
 The contact radius is compared with sqrt(R d) (a few % of force is a third as much of d and a
 sixth of a).
 Requirement: issue "Three dimensions", Hertz test; issue 29, item 3.
+
+The full sphere at the scene's mesh takes 136 s, so its tests run under `ctest -L study`; the
+default suite checks the same force and contact radius on the eighth model of the same mesh
+(test_symmetry_planes.py: hertz_sphere_3d_eighth.yaml, 6 s), which equals the full model to 4e-9
+of the force (asserted here, under study: test_eighth_model_equals_the_full_sphere).
 """
 import json
 import math
@@ -54,6 +59,7 @@ def approach(h):
     return 0.5 * (travel - np.asarray(h["top_penetration"]) - np.asarray(h["bottom_penetration"]))
 
 
+@pytest.mark.study
 def test_force_against_the_richardson_reference(run):
     """At the end of the travel (1% of D) the force is within 2% of the converged reference:
     F / F_Hertz(d) within 2% of rho_inf (the Richardson extrapolation; its own error, the grid
@@ -73,6 +79,7 @@ def test_force_against_the_richardson_reference(run):
     assert abs(1.03 / RHO_INF - 1.0) > tol + RHO_ERR / RHO_INF
 
 
+@pytest.mark.study
 def test_contact_radius_follows_hertz(run):
     """From 0.5% to 1% of D compression (a/h_pole from 2.2 to 3.1) the contact radius lies within
     3% of sqrt(R d) (the issue's tolerance)."""
@@ -113,6 +120,7 @@ def test_mesh_convergence_on_coarse_spheres(coarse_runs):
     assert abs(force_ratio(coarse_runs[1.5]) - level["ratio"]) <= 1e-6
 
 
+@pytest.mark.study
 def test_global_equilibrium_at_every_step(run):
     """The two platens' forces balance at every step (quasi-static, no other load), and no lateral
     force arises. Bound as in the 2D test (test_symmetry_equilibrium.py): the sum of the N nodal
@@ -125,6 +133,7 @@ def test_global_equilibrium_at_every_step(run):
     print(f"largest imbalance {worst:.2e} of the bound")
 
 
+@pytest.mark.study
 def test_mirror_symmetric_setup_stays_symmetric(run):
     """Sphere mesh, platens and load are mirror-symmetric about x = 0 and y = 0: so is the
     displacement field of the last step (mirror node pairs found by coordinates; the mesh is an
@@ -149,3 +158,17 @@ def test_mirror_symmetric_setup_stays_symmetric(run):
         print(f"mirror about axis {axis}: largest asymmetry {worst / scale:.2e} of max|u|")
         # Round-off of the solve (iterative, rtol 1e-10, or direct) relative to the field.
         assert worst <= 1e-7 * scale
+
+
+@pytest.mark.study
+def test_eighth_model_equals_the_full_sphere(run, tmp_path):
+    """The eighth model (symmetry planes x, y, z = 0; its mesh the octant the full sphere is mirrored
+    from) gives the full sphere's platen force and contact area to 1e-6 at the end of the travel
+    (measured 4e-9): what lets the default suite check the sphere on the eighth model."""
+    _, h, _, _ = run
+    compax_run.run(compax_run.scene("verification/hertz_sphere_3d_eighth.yaml"), tmp_path,
+                   "-output_fields_every", "100000")
+    e = compax_run.history(tmp_path)
+    for k in ("top_fz", "top_contact_area"):
+        print(f"{k}: eighth {e[k][-1]:.9g}, full {h[k][-1]:.9g}")
+        assert abs(e[k][-1] / h[k][-1] - 1.0) <= 1e-6

@@ -234,6 +234,55 @@ TEST(DiscMesher, MirrorSymmetry) {
   }
 }
 
+// Requirement: a disc cut by symmetry planes (cut = x, y or both) is exactly the part of the full
+// mesh on their positive side: the same nodes and cells (as point sets, bitwise), a half or a
+// quarter of the cells, and boundary faces only on the circle (none on a cut line), as many as
+// the full mesh has there.
+TEST(DiscMesher, CutIsThePartOfTheFullMesh) {
+  for (int order : {1, 2}) {
+    const DiscMeshParams full{1.0, 0.05, 0.2, 0.0, order, true};
+    const TemplateMesh m = buildOrDie(full);
+    for (int cut : {1, 2, 3}) {
+      DiscMeshParams p = full;
+      p.cut = cut;
+      SCOPED_TRACE(describe(p) + " cut=" + std::to_string(cut));
+      const TemplateMesh c = buildOrDie(p);
+      auto kept = [&](const TemplateMesh &t, int i) {
+        return !((cut & 1) && t.X[2 * i] < 0.0) && !((cut & 2) && t.X[2 * i + 1] < 0.0);
+      };
+      auto cellSet = [&](const TemplateMesh &t, bool onlyKept) {
+        std::set<std::vector<Point>> cells;
+        for (int e = 0; e < t.numCells(); ++e) {
+          std::vector<Point> key;
+          bool in = true;
+          for (int a = 0; a < t.nodesPerCell; ++a) {
+            const int n = t.cells[t.nodesPerCell * e + a];
+            key.push_back(node(t, n));
+            in = in && kept(t, n);
+          }
+          std::sort(key.begin(), key.end());
+          if (in || !onlyKept) cells.insert(key);
+        }
+        return cells;
+      };
+      EXPECT_EQ(cellSet(c, false), cellSet(m, true));
+      EXPECT_EQ(c.numCells() * (cut == 3 ? 4 : 2), m.numCells());
+      int onCircle = 0;
+      for (int f = 0; f < m.numFaces(); ++f) {
+        const std::int32_t *n = &m.faces[m.nodesPerFace * f];
+        onCircle += kept(m, n[0]) && kept(m, n[1]);
+      }
+      EXPECT_EQ(c.numFaces(), onCircle);
+      for (int f = 0; f < c.numFaces(); ++f)
+        for (int a = 0; a < c.nodesPerFace; ++a)
+          EXPECT_NEAR(radiusOf(c, c.faces[c.nodesPerFace * f + a]), 1.0, 1e-12);
+    }
+  }
+  DiscMeshParams bad{1.0, 0.05, 0.2, 0.0, 2, false};
+  bad.cut = 1;
+  EXPECT_EQ(DiscMesher::validate(bad), "disc mesh: a disc cut by a symmetry plane needs symmetric = true (-mesh_symmetric)");
+}
+
 // The diagonally symmetric variant (P1 and P2) of each parameter set.
 std::vector<DiscMeshParams> diagonalVariants(double R, double hs, double hi) {
   std::vector<DiscMeshParams> v;

@@ -224,6 +224,50 @@ TEST(SphereMesher, MirrorSymmetry) {
   }
 }
 
+// Requirement: a sphere cut by symmetry planes is exactly the part of the full mesh on their
+// positive side (the same tetrahedra as point sets, bitwise; 1/2, 1/4 or 1/8 of them), and its
+// boundary faces lie on the sphere only (none on a cut plane).
+TEST(SphereMesher, CutIsThePartOfTheFullMesh) {
+  for (int order : {1, 2}) {
+    SphereMeshParams full;
+    full.radius = 1.0, full.h_surface = 0.25, full.h_interior = 0.5, full.order = order;
+    const TemplateMesh m = buildOrDie(full);
+    for (int cut : {1, 4, 7}) {
+      SphereMeshParams p = full;
+      p.cut = cut;
+      SCOPED_TRACE("order " + std::to_string(order) + " cut " + std::to_string(cut));
+      const TemplateMesh c = buildOrDie(p);
+      auto kept = [&](const TemplateMesh &t, int i) {
+        for (int k = 0; k < 3; ++k)
+          if ((cut >> k & 1) && t.X[3 * i + k] < 0.0) return false;
+        return true;
+      };
+      auto cells = [&](const TemplateMesh &t, bool onlyKept) {
+        std::set<std::vector<std::array<double, 3>>> out;
+        for (int e = 0; e < t.numCells(); ++e) {
+          std::vector<std::array<double, 3>> key;
+          bool in = true;
+          for (int a = 0; a < t.nodesPerCell; ++a) {
+            const int n = t.cells[t.nodesPerCell * e + a];
+            key.push_back({t.X[3 * n], t.X[3 * n + 1], t.X[3 * n + 2]});
+            in = in && kept(t, n);
+          }
+          std::sort(key.begin(), key.end());
+          if (in || !onlyKept) out.insert(key);
+        }
+        return out;
+      };
+      EXPECT_EQ(cells(c, false), cells(m, true));
+      EXPECT_EQ(c.numCells() << __builtin_popcount(cut), m.numCells());
+      for (int f = 0; f < c.numFaces(); ++f)
+        for (int a = 0; a < c.nodesPerFace; ++a) {
+          const double *x = &c.X[3 * c.faces[c.nodesPerFace * f + a]];
+          EXPECT_NEAR(std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]), 1.0, 1e-12);
+        }
+    }
+  }
+}
+
 // Requirement: positive Jacobian at corners, edge midpoints, centroid and quadrature
 // points of every cell, and outward boundary normals (right-hand rule).
 TEST(SphereMesher, Orientation) {
