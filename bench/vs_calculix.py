@@ -70,6 +70,9 @@ import benchlib
 ROOT = benchlib.ROOT
 DATA = ROOT / "tests" / "data" / "calculix" / "plastic_disc_soft"
 SCENE = "verification/plastic_disc_soft.yaml"
+QUARTER = "verification/plastic_disc_soft_quarter.yaml"  # the same disc as CalculiX's quarter model
+COMPAX_LEVELS = (0.02, 0.01, 0.005)  # compax's h_surface levels (halving: its Richardson reference)
+PLOT = ROOT / "docs" / "vs_calculix.png"
 H_SURFACE = [0.008, 0.008 / 2 ** 0.5, 0.004, 0.004 / 2 ** 0.5]  # CalculiX mesh family: surface size (mm), ratio sqrt 2
 INTERIOR_RATIO = 8.0                # interior size = 8 h_s
 FREE_RATIO = 2.5                    # size on the arc below CONTACT_ARC_FROM (never in contact)
@@ -370,7 +373,7 @@ def main(argv=None):
     def row(code, mesh_, K, r, dv, note):
         rows.append({"code": code, "mesh": mesh_, "K": K, "nodes": r["nodes"], "increments": r["increments"],
                      "wall": r["wall"], "F_end": r["force"][-1], "dev": dv["pointwise"], "dev10": dv["pointwise10"],
-                     "dev_peak": dv["peak"], "note": note})
+                     "dev_peak": dv["peak"], "dev_cx": float("nan"), "note": note})
 
     def dev(a, b):
         d = deviation(a, b)
@@ -413,22 +416,47 @@ def main(argv=None):
         return float(np.max(np.abs(tr[m] / tb[m] - 1.0))), float(r["force"][-1] / base["force"][-1] - 1.0)
 
     t_pen, t_inc = trend_change(checks[0][2], checks[0][1]), trend_change(checks[1][2], checks[1][1])
-    compax = None
+    compax, compax_runs = None, []
     if not args.no_compax:
-        if args.compax_run:
-            run = pathlib.Path(args.compax_run)
-            h = compax_history(run / "history.csv")
-            summary = __import__("json").loads((run / "summary.json").read_text())
-            wall = summary["wall_time"]
-        else:
-            m = benchlib.measure(SCENE, ["-mesh_h_surface", str(COMPAX_H)])
-            h, summary, wall = m["history"], m["summary"], m["wall"]
-        compax = {"stroke": -np.array(h["top_uy"]), "force": -np.array(h["top_fy"]), "wall": wall,
-                  "nodes": summary["nodes"], "increments": summary["steps"]}
-        dc = dev(ref, compax)
-        dc["trend"] = float(np.max(np.abs(smoothed(compax, grid)[ok] / trend[-1][ok] - 1.0)))
-        row("compax", f"P2 h_surface {COMPAX_H:g}", "halo", compax, dc, "against the reference")
-        print(f"compax: {wall:.1f} s, F_end {compax['force'][-1]:.4f}, deviation {dc}", flush=True)
+        # compax whole and as the quarter model CalculiX solves (-symmetry_planes), at three levels,
+        # one after the other on this machine after the CalculiX runs.
+        for hs in COMPAX_LEVELS:
+            for model, scene, travel in (("full", SCENE, 1.0), ("quarter", QUARTER, 2.0)):
+                if args.compax_run and model == "full" and hs == COMPAX_H:
+                    run = pathlib.Path(args.compax_run)
+                    h = compax_history(run / "history.csv")
+                    summary = __import__("json").loads((run / "summary.json").read_text())
+                    wall = summary["wall_time"]
+                else:
+                    m = benchlib.measure(scene, ["-mesh_h_surface", str(hs), "-output_fields_every", "100000"])
+                    h, summary, wall = m["history"], m["summary"], m["wall"]
+                # the quarter's platen travels half the stroke; both report the whole disc's force
+                c = {"stroke": -travel * np.array(h["top_uy"]), "force": -np.array(h["top_fy"]), "wall": wall,
+                     "nodes": summary["nodes"], "increments": summary["steps"], "hs": hs, "model": model}
+                dc = dev(ref, c)
+                dc["trend"] = float(np.max(np.abs(smoothed(c, grid)[ok] / trend[-1][ok] - 1.0)))
+                compax_runs.append((c, dc))
+                if model == "full" and hs == COMPAX_H:
+                    compax = c
+                    cdc = dc
+                print(f"compax {model} h {hs}: {wall:.1f} s, F_end {c['force'][-1]:.4f}, deviation {dc}", flush=True)
+        # compax's own converged curve: the Richardson extrapolation of the three full-disc levels
+        # (halving h), on the strokes past 10%; every run's error against it too
+        full = [c for c, _ in compax_runs if c["model"] == "full"]
+        own_grid = np.linspace(0.1 * ref["stroke"][-1], ref["stroke"][-1], 271)
+        F = [np.interp(own_grid, c["stroke"], c["force"]) for c in full]
+        d12, d23 = np.max(np.abs(F[0] - F[1])), np.max(np.abs(F[1] - F[2]))
+        q_cx = float(np.log2(d12 / d23)) if d12 > d23 else 1.0
+        F_cx = F[2] + (F[2] - F[1]) / (2.0 ** q_cx - 1.0)
+        def against_compax(c):
+            d = np.interp(own_grid, c["stroke"], c["force"]) / F_cx - 1.0
+            return float(d[np.argmax(np.abs(d))])
+        for r, c in zip(rows, runs + [x[1] for x in checks]):
+            r["dev_cx"] = against_compax(c)
+        for c, dc in compax_runs:
+            row("compax", f"P2 h_surface {c['hs']:g} {c['model']}", "halo", c, dc, "against the reference")
+            rows[-1]["dev_cx"] = against_compax(c)
+        dc = cdc
     # the reference data
     DATA.mkdir(parents=True, exist_ok=True)
     with open(DATA / "force.csv", "w", newline="") as f:
@@ -509,7 +537,8 @@ bench/vs_calculix.py.
     cols = [("code", "code", ""), ("mesh", "mesh", ""), ("K", "penalty (MPa/mm)", ""), ("nodes", "nodes", ""),
             ("increments", "steps", ""), ("wall", "wall (s)", ".1f"), ("F_end", "force at 30% (N/mm)", ".3f"),
             ("dev10", "max deviation past 10% of the stroke", "+.3%"),
-            ("dev", "past 2%", "+.3%"), ("dev_peak", "relative to the peak", ".3%"), ("note", "", "")]
+            ("dev", "past 2%", "+.3%"), ("dev_peak", "relative to the peak", ".3%"),
+            ("dev_cx", "against compax's extrapolation past 10%", "+.3%"), ("note", "", "")]
     notes = f"""Runs on {benchlib.machine()}, partly at the same time as each other and as another test suite:
 the wall times are upper bounds.
 Reference: CalculiX {ccx_version()}, quarter disc, CPE8R h_s {ref['hs']:.4g} mm, node-to-surface penalty
@@ -517,8 +546,57 @@ K = {PENALTY:g} MPa/mm (data, deck and README: tests/data/calculix/plastic_disc_
 max over the reference points past 10% (2%) of the stroke of (F - F_ref)/F_ref, F interpolated on the
 reference strokes; and max |F - F_ref| over the peak force. CalculiX's own error: {own_text}.
 {sens_text} {cmp_text} The test asserts the 10% figure within 1%."""
-    benchlib.write_study("vs_calculix", "Plastic disc against CalculiX (issue 29)", rows, cols, notes)
+    if compax_runs:
+        notes += "\n\n" + speed_text(rows, q_cx)
+        plot(rows)
+    benchlib.write_study("vs_calculix", "Plastic disc against CalculiX (issues 28 and 29)", rows, cols, notes)
     return rows
+
+
+def speed_text(rows, q_cx):
+    """For each CalculiX mesh level but the reference: the fastest compax run with an error at most
+    its own, against each of the two references, and the ratio of their times."""
+    out = [f"Work precision (docs/vs_calculix.png). compax's own reference: the Richardson extrapolation of its "
+           f"three full-disc levels (observed order {q_cx:.2f}). Speed at equal or lower error, each CalculiX mesh "
+           f"level against the fastest compax run (full or quarter) whose error is at most its own:"]
+    cx = [r for r in rows if r["code"] == "compax"]
+    for key, name in (("dev10", "against CalculiX's finest"), ("dev_cx", "against compax's extrapolation")):
+        parts = []
+        # the finest CalculiX mesh is its own reference: it has an error only against compax's
+        ccx = [r for r in rows if r["code"] == "CalculiX" and r["note"] in ("mesh level", "reference") and r[key] != 0.0]
+        for r in ccx:
+            ok = [c for c in cx if abs(c[key]) <= abs(r[key])]
+            if ok:
+                c = min(ok, key=lambda c: c["wall"])
+                parts.append(f"{r['mesh']} ({abs(r[key]):.3%}, {r['wall']:.0f} s) against {c['mesh']} "
+                             f"({abs(c[key]):.3%}, {c['wall']:.1f} s): {r['wall'] / c['wall']:.0f}x")
+            else:
+                parts.append(f"{r['mesh']} ({abs(r[key]):.3%}): no compax run as accurate")
+        out.append(f"{name}: " + "; ".join(parts) + ".")
+    return " ".join(out)
+
+
+def plot(rows):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    for ax, key, title in ((axes[0], "dev10", "error against CalculiX's finest mesh"),
+                           (axes[1], "dev_cx", "error against compax's extrapolation")):
+        for label, sel, style in (("CalculiX (quarter, CPE8R)", lambda r: r["code"] == "CalculiX" and r["note"] in ("mesh level", "reference"), "s-"),
+                                  ("compax full disc (P2)", lambda r: r["code"] == "compax" and r["mesh"].endswith("full"), "o-"),
+                                  ("compax quarter (P2)", lambda r: r["code"] == "compax" and r["mesh"].endswith("quarter"), "^-")):
+            pts = [(abs(r[key]), r["wall"]) for r in rows if sel(r) and np.isfinite(r[key]) and abs(r[key]) > 0]
+            if pts:
+                ax.loglog(*zip(*pts), style, label=label)
+        ax.set_xlabel(f"max |F/F_ref - 1| past 10% of the stroke ({title})")
+        ax.set_ylabel("wall time (s)")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle("Soft plastic disc to 30% of D: run time against error")
+    fig.tight_layout()
+    fig.savefig(PLOT, dpi=110)
+    plt.close(fig)
 
 
 if __name__ == "__main__":

@@ -9,6 +9,7 @@ check is that every history column agrees, column by column.
 """
 import json
 import math
+import re
 
 import numpy as np
 import pytest
@@ -70,11 +71,16 @@ def test_quarter_disc_balances_with_the_planes(disc_runs):
     assert np.all(np.asarray(hq["top_fx"]) == 0.0), "the force along a cutting plane's normal cancels"
 
 
+def scene_run(tmp_path_factory, scene):
+    """History and summary of a scene run at its own settings (no field frames)."""
+    d = tmp_path_factory.mktemp(scene.split("/")[-1].split(".")[0])
+    compax_run.run(compax_run.scene(scene), d, "-output_fields_every", "100000")
+    return compax_run.history(d), compax_run.summary(d)
+
+
 @pytest.fixture(scope="module")
 def stack_run(tmp_path_factory):
-    d = tmp_path_factory.mktemp("stack_half")
-    compax_run.run(compax_run.scene("verification/two_disc_stack_half.yaml"), d, "-output_fields_every", "100000")
-    return compax_run.history(d), compax_run.summary(d)
+    return scene_run(tmp_path_factory, "verification/two_disc_stack_half.yaml")
 
 
 def test_half_two_disc_stack_runs_to_30_percent(stack_run):
@@ -89,8 +95,8 @@ def test_half_two_disc_stack_runs_to_30_percent(stack_run):
     assert qs.sum() > 100
     assert np.all(np.abs(ft + fb)[qs] <= 1e-3 * np.abs(ft)[qs])
     assert np.all(np.asarray(h["top_fx"]) == 0.0)
-    # At 30% the half stack carries the full stack's force (164 N/mm measured, against 164.1 for the
-    # full model, whose path may differ where it buckles): within 5% of it.
+    # At 30% the half stack carries the full stack's force: 164.1 N/mm is the full model's, measured
+    # (two_disc_stack.yaml), whose path may differ where it buckles; the half model measured 164.2.
     assert 0.95 * 164.1 < -ft[-1] < 1.05 * 164.1
 
 
@@ -99,9 +105,7 @@ SPHERE_REF = json.loads((compax_run.SOURCE_DIR / "bench" / "results" / "hertz_sp
 
 @pytest.fixture(scope="module")
 def eighth_run(tmp_path_factory):
-    d = tmp_path_factory.mktemp("hertz_eighth")
-    compax_run.run(compax_run.scene("verification/hertz_sphere_3d_eighth.yaml"), d, "-output_fields_every", "100000")
-    return compax_run.history(d), compax_run.summary(d)
+    return scene_run(tmp_path_factory, "verification/hertz_sphere_3d_eighth.yaml")
 
 
 def test_hertz_sphere_as_an_eighth_model(eighth_run):
@@ -125,9 +129,7 @@ def test_hertz_sphere_as_an_eighth_model(eighth_run):
 
 @pytest.fixture(scope="module")
 def hertz_quarter_run(tmp_path_factory):
-    d = tmp_path_factory.mktemp("hertz_quarter")
-    compax_run.run(compax_run.scene("verification/hertz_disc_quarter.yaml"), d, "-output_fields_every", "100000")
-    return compax_run.history(d)
+    return scene_run(tmp_path_factory, "verification/hertz_disc_quarter.yaml")
 
 
 def test_hertz_disc_as_a_quarter_model(hertz_quarter_run):
@@ -137,7 +139,7 @@ def test_hertz_disc_as_a_quarter_model(hertz_quarter_run):
     twice the platen's travel less its penetration (one contact; the centre held by y = 0), and the
     reported force and contact width are the whole platen's."""
     import hertz
-    h = hertz_quarter_run
+    h, _ = hertz_quarter_run
     R, E, NU = 0.25, 2.0e5, 0.3
     delta = 2.0 * (-np.asarray(h["top_uy"]) - np.asarray(h["top_penetration"]))
     P = -np.asarray(h["top_fy"])
@@ -149,3 +151,23 @@ def test_hertz_disc_as_a_quarter_model(hertz_quarter_run):
     assert worst < 0.02
     assert abs(a / hertz.half_width(P[-1], R, E, NU) - 1.0) < 0.03
     assert abs(h["top_peak_pressure"][-1] / hertz.peak_pressure(P[-1], R, E, NU) - 1.0) < 0.03
+
+
+def test_particle_crossing_a_plane_it_is_not_cut_by_stops_the_run(tmp_path):
+    """A plane is no contact surface for a particle it does not cut (in the full model that particle
+    would meet its mirror image there): a disc tangent to x = -0.25 that bulges across it under the
+    platens stops the run with that reason, exit status 1, and the rows before it kept."""
+    import subprocess
+    hertz = compax_run.scene("verification/hertz_disc.yaml")
+    r = subprocess.run([str(compax_run.EXE), "-options_file_yaml", str(hertz), "-output_dir", str(tmp_path),
+                        "-mesh_h_surface", "0.02", "-mesh_h_interior", "0.05", "-mesh_order", "1",
+                        "-symmetry_planes", "x=-0.25", "-rigid_top_segment", "0.3,0.25,-0.8,0.25",
+                        "-rigid_bottom_segment", "-0.8,-0.25,0.3,-0.25"],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 1
+    last = r.stderr.strip().splitlines()[-1]
+    assert re.fullmatch(r"compax: error: t = [0-9.e-]+: particle 0 crossed the symmetry plane x = -0.25, which it "
+                        r"is not cut by: a plane is no contact surface for the particles it does not cut \(where "
+                        r"the full model's particle meets its mirror image\); put a frictionless rigid wall on it",
+                        last), last
+    assert len(compax_run.history(tmp_path)["time"]) >= 1
