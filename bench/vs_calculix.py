@@ -349,6 +349,10 @@ def main(argv=None):
     ap.add_argument("--compax-run", help="read this finished compax run of the scene at -mesh_h_surface "
                     f"{COMPAX_H} instead of running it")
     args = ap.parse_args(argv)
+    if shutil.which("ccx") is None and os.geteuid() == 0 and shutil.which("apt-get"):
+        # The peer is the bench's own dependency, not the simulator's: ./run.sh does not install it.
+        print("bench/vs_calculix.py: installing calculix-ccx (apt-get)", flush=True)
+        subprocess.run(["apt-get", "install", "-y", "calculix-ccx"], stdout=subprocess.DEVNULL, check=False)
     if shutil.which("ccx") is None or shutil.which("gmsh") is None:
         print("bench/vs_calculix.py: ccx or gmsh not found (apt-get install calculix-ccx gmsh): skipped")
         return []
@@ -539,8 +543,7 @@ bench/vs_calculix.py.
             ("dev10", "max deviation past 10% of the stroke", "+.3%"),
             ("dev", "past 2%", "+.3%"), ("dev_peak", "relative to the peak", ".3%"),
             ("dev_cx", "against compax's extrapolation past 10%", "+.3%"), ("note", "", "")]
-    notes = f"""Runs on {benchlib.machine()}, partly at the same time as each other and as another test suite:
-the wall times are upper bounds.
+    notes = f"""Runs one after the other on {benchlib.machine()}: CalculiX (one thread), then compax.
 Reference: CalculiX {ccx_version()}, quarter disc, CPE8R h_s {ref['hs']:.4g} mm, node-to-surface penalty
 K = {PENALTY:g} MPa/mm (data, deck and README: tests/data/calculix/plastic_disc_soft/). Deviation:
 max over the reference points past 10% (2%) of the stroke of (F - F_ref)/F_ref, F interpolated on the
@@ -589,7 +592,8 @@ def plot(rows):
             pts = [(abs(r[key]), r["wall"]) for r in rows if sel(r) and np.isfinite(r[key]) and abs(r[key]) > 0]
             if pts:
                 ax.loglog(*zip(*pts), style, label=label)
-        ax.set_xlabel(f"max |F/F_ref - 1| past 10% of the stroke ({title})")
+        ax.set_title(title, fontsize=10)
+        ax.set_xlabel("max |F/F_ref - 1| past 10% of the stroke")
         ax.set_ylabel("wall time (s)")
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
