@@ -14,15 +14,12 @@ namespace compax {
 template <int dim>
 PetscErrorCode ModelBuilder<dim>::Build(MPI_Comm comm, const Scene &scene, const ModelSettings &settings, Model<dim> &m)
 {
-  bool brittle = false;
+  std::vector<char> brittle;
   PetscFunctionBeginUser;
   PetscCall(Materials(comm, scene, m));
   PetscCall(Particles(comm, scene, settings, m, brittle));
   Springs(scene, settings, m);
-  std::vector<char> brittleParticles(scene.particles.size(), 0);
-  for (size_t k = 0; k < brittleParticles.size(); ++k)
-    brittleParticles[k] = fracturing(*m.materials_[m.particleMaterial_[k]]) != nullptr;
-  PetscCall(Symmetry(comm, scene, brittleParticles, m));
+  PetscCall(Symmetry(comm, scene, brittle, m));
   Terms(m);
   PetscCall(InitialState(comm, scene, settings, m));
   PetscFunctionReturn(0);
@@ -53,9 +50,10 @@ PetscErrorCode ModelBuilder<dim>::Materials(MPI_Comm comm, const Scene &scene, M
 // links), their cells' point state, and contact.
 template <int dim>
 PetscErrorCode ModelBuilder<dim>::Particles(MPI_Comm comm, const Scene &scene, const ModelSettings &settings,
-                                            Model<dim> &m, bool &anyBrittle)
+                                            Model<dim> &m, std::vector<char> &brittle)
 {
   PetscBool cached = PETSC_TRUE;
+  bool anyBrittle = false;
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, "", "Assembly", "solver");
   PetscCall(PetscOptionsBool("-assembly_cached_positions",
@@ -63,8 +61,7 @@ PetscErrorCode ModelBuilder<dim>::Particles(MPI_Comm comm, const Scene &scene, c
                              "nonzero pattern (sequential AIJ; false: MatSetValuesBlocked)",
                              nullptr, cached, &cached, nullptr));
   PetscOptionsEnd();
-  std::vector<char> brittle(scene.particles.size(), 0);
-  anyBrittle = false;
+  brittle.assign(scene.particles.size(), 0);
   for (size_t k = 0; k < brittle.size(); ++k) {
     brittle[k] = fracturing(*m.materials_[m.particleMaterial_[k]]) != nullptr;
     anyBrittle = anyBrittle || brittle[k];

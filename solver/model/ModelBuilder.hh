@@ -23,8 +23,9 @@ class ModelBuilder {
 
  private:
   static PetscErrorCode Materials(MPI_Comm comm, const Scene &scene, Model<dim> &m);
+  // brittle: per particle, whether its material fractures (its mesh is split into cohesive links).
   static PetscErrorCode Particles(MPI_Comm comm, const Scene &scene, const ModelSettings &settings, Model<dim> &m,
-                                  bool &brittle);
+                                  std::vector<char> &brittle);
   static void Contact(const Scene &scene, const ModelSettings &settings, bool brittle, const std::vector<char> &split,
                       Model<dim> &m, double &pairMargin);
   static void Springs(const Scene &scene, const ModelSettings &settings, Model<dim> &m);
